@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every build, test and benchmark dependency of coverbal from Debian's packages.
+# Idempotent: packages already installed are skipped; nothing is downloaded from anywhere else.
+# The web viewer's npm packages are installed by scripts/setup-web.sh (called from here).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  clang libclang-rt-14-dev clang-format clang-tidy
+  libeigen3-dev libpugixml-dev libespeak-ng-dev espeak-ng-data
+  nlohmann-json3-dev libcli11-dev libtinygltf-dev
+  libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
+  nodejs chromium
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+# npm comes with nodejs here (Debian's npm package conflicts with the NodeSource nodejs).
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  if [ "$(id -u)" != 0 ]; then sudo_cmd=(sudo); fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq || "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+else
+  echo "setup: all Debian packages present" >&2
+fi
+
+if [ -x scripts/setup-web.sh ]; then
+  scripts/setup-web.sh
+fi

@@ -1,0 +1,102 @@
+// Joint limits: angle ranges for hinge and Euler joints, reach cones with varying twist limits for the
+// shoulder and wrist (Wilhelms & Van Gelder, "Fast and easy reach-cone joint limits", 2001).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "body/math.h"
+
+namespace coverbal::body {
+
+enum class LimitKind : std::uint8_t { kFree, kHinge, kEuler, kReachCone };
+
+struct AngleRange {
+  float min = 0.0f;  // radians
+  float max = 0.0f;
+  bool contains(float a, float tolerance = 0.0f) const { return a >= min - tolerance && a <= max + tolerance; }
+  float clamp(float a) const { return clampf(a, min, max); }
+  float excess(float a) const { return a < min ? min - a : (a > max ? a - max : 0.0f); }
+};
+
+// One rotational degree of freedom about a fixed unit axis of the joint's parent frame.
+struct HingeLimit {
+  Vec3 axis = Vec3::UnitX();
+  AngleRange range;
+
+  float angle(const Quat& q) const { return twist_angle(q, axis); }
+  Quat rotation(float angle) const { return axis_angle(axis, angle); }
+  float violation(const Quat& q) const;
+  Quat clamp(const Quat& q) const { return rotation(range.clamp(angle(q))); }
+};
+
+// One to three Euler angles about the parent frame's coordinate axes, applied in order:
+// R = R_axis[0](a0) * R_axis[1](a1) * R_axis[2](a2). Axes beyond `count` are locked at zero.
+struct EulerLimit {
+  int count = 3;
+  std::array<std::uint8_t, 3> axis = {2, 0, 1};  // 0 x, 1 y, 2 z; all three distinct
+  std::array<AngleRange, 3> range{};
+
+  // The three angles of q in this order (Tait-Bryan decomposition), free ones first.
+  std::array<float, 3> angles(const Quat& q) const;
+  Quat rotation(std::span<const float> angles) const;  // missing angles are zero
+  float violation(const Quat& q) const;
+  Quat clamp(const Quat& q) const;
+};
+
+// A reach cone: the joint's bone axis (its rest direction in the parent frame) may point anywhere inside a
+// spherical polygon of boundary directions around a center direction; the twist about the bone may vary
+// over the cone, given at the center and at each boundary direction and interpolated barycentrically in
+// the sector between them. Twist is measured from a frame carried from the center along the great circle
+// to the current direction, so it is smooth everywhere inside the cone (its only singularity, the direction
+// opposite the center, lies outside).
+class ReachCone {
+ public:
+  static constexpr int kMaxBoundary = 16;
+
+  ReachCone() = default;
+  // Validates the polygon (throws coverbal::Error): 3..16 directions, counter-clockwise about the center,
+  // every sector smaller than a hemisphere, the center inside, the axis inside.
+  ReachCone(const Vec3& axis, const Vec3& center, AngleRange center_twist, std::span<const Vec3> boundary,
+            std::span<const AngleRange> boundary_twist);
+
+  const Vec3& axis() const { return axis_; }
+  const Vec3& center() const { return center_; }
+  int boundary_size() const { return n_; }
+  const Vec3& boundary(int i) const { return boundary_[i]; }
+  AngleRange boundary_twist(int i) const { return boundary_twist_[i]; }
+  AngleRange center_twist() const { return center_twist_; }
+
+  // Is the unit direction inside (or on) the polygon, allowing `tolerance` radians outside?
+  bool contains(const Vec3& d, float tolerance = 0.0f) const;
+  // 0 inside; otherwise the angle to the nearest boundary direction.
+  float outside_angle(const Vec3& d) const;
+  // The unit direction inside the polygon nearest to d (d itself when inside).
+  Vec3 nearest_inside(const Vec3& d) const;
+  // The twist range at direction d, interpolated over the sector holding d (d is clamped into the cone).
+  AngleRange twist_range(const Vec3& d) const;
+
+  // Swing-twist decomposition of a joint rotation: its swing direction q * axis and its twist.
+  float twist(const Quat& q, const Vec3& direction) const;
+  Quat compose(const Vec3& direction, float twist) const;
+
+  float violation(const Quat& q) const;  // radians outside the cone plus radians outside the twist range
+  Quat clamp(const Quat& q) const;       // the nearest rotation within the limits (swing first, then twist)
+
+ private:
+  // The sector holding d and its barycentric weights (center, boundary i, boundary i+1); -1 if none.
+  int sector(const Vec3& d, Vec3* weights) const;
+
+  Vec3 axis_ = -Vec3::UnitY();
+  Vec3 center_ = -Vec3::UnitY();
+  Quat center_from_axis_ = Quat::Identity();
+  AngleRange center_twist_;
+  int n_ = 0;
+  std::array<Vec3, kMaxBoundary> boundary_{};
+  std::array<AngleRange, kMaxBoundary> boundary_twist_{};
+  std::array<Vec3, kMaxBoundary> edge_normal_{};  // unit b_i x b_{i+1}, towards the center
+  std::array<Mat3, kMaxBoundary> sector_inverse_{};  // inverse of [center, b_i, b_{i+1}]
+};
+
+}  // namespace coverbal::body

@@ -1,0 +1,28 @@
+// Subcommands of the coverbal command register themselves here: each cmd_<name>.cpp defines a static
+// `Command` whose setup adds a CLI11 subcommand and whose run is called when it was chosen.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <vector>
+
+namespace coverbal::cli {
+
+// Exit status of every subcommand (../shared/DESIGN.md).
+enum Exit : int { kOk = 0, kInvalidInput = 1, kUsage = 2, kEnvironment = 3 };
+
+struct Command {
+  // Adds the subcommand to `app`; returns it so main can tell which one ran.
+  std::function<CLI::App*(CLI::App& app)> setup;
+  // Runs it; returns the exit status.
+  std::function<int()> run;
+  int order = 100;  // position in --help
+};
+
+std::vector<Command>& commands();
+
+struct Register {
+  explicit Register(Command c) { commands().push_back(std::move(c)); }
+};
+
+}  // namespace coverbal::cli

@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "body/pose.h"
+
+namespace coverbal::body {
+namespace {
+
+// An independent forward kinematics: 4x4 double matrices, walking each joint's chain up to the root.
+Eigen::Matrix4d chain_transform(const Skeleton& s, const std::vector<Quat>& local, const Vec3& root_t, int j) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  for (int k = j; k >= 0; k = s.parent(k)) {
+    Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
+    t.block<3, 3>(0, 0) = local[k].cast<double>().toRotationMatrix();
+    Eigen::Vector3d o = s.offset(k).cast<double>();
+    if (k == 0) o += root_t.cast<double>();
+    t.block<3, 1>(0, 3) = o;
+    m = t * m;
+  }
+  return m;
+}
+
+TEST(ForwardKinematics, RejectsMismatchedSpans) {
+  const Skeleton& s = Skeleton::standard();
+  std::vector<Quat> local(s.size() - 1, Quat::Identity());
+  std::vector<Transform> model(s.size());
+  EXPECT_FALSE(local_to_model(s, local, Vec3::Zero(), model));
+  local.resize(s.size(), Quat::Identity());
+  std::vector<Transform> short_model(3);
+  EXPECT_FALSE(local_to_model(s, local, Vec3::Zero(), short_model));
+  EXPECT_TRUE(local_to_model(s, local, Vec3::Zero(), model));
+}
+
+TEST(ForwardKinematics, RestPoseGivesRestPositions) {
+  const Skeleton& s = Skeleton::standard();
+  const Pose pose(s);
+  std::vector<Transform> model(s.size());
+  ASSERT_TRUE(local_to_model(s, pose, model));
+  for (int j = 0; j < s.size(); ++j) {
+    EXPECT_LT((model[j].translation - s.rest_positions()[j]).norm(), 1e-6f) << s.name(j);
+    EXPECT_LT(rotation_distance(model[j].rotation, Quat::Identity()), 1e-6f);
+  }
+}
+
+TEST(ForwardKinematics, MatchesAnIndependentMatrixComputation) {
+  const Skeleton& s = Skeleton::standard();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  Pose pose(s);
+  std::vector<Transform> model(s.size());
+  for (int trial = 0; trial < 50; ++trial) {
+    for (auto& q : pose.local) q = Quat(1.0f + u(rng), u(rng), u(rng), u(rng)).normalized();
+    pose.root_translation = Vec3(u(rng), u(rng), u(rng)) * 0.5f;
+    ASSERT_TRUE(local_to_model(s, pose, model));
+    for (int j = 0; j < s.size(); ++j) {
+      const Eigen::Matrix4d m = chain_transform(s, pose.local, pose.root_translation, j);
+      EXPECT_LT((model[j].translation.cast<double>() - m.block<3, 1>(0, 3)).norm(), 2e-5) << s.name(j);
+      EXPECT_LT((model[j].rotation.cast<double>().toRotationMatrix() - m.block<3, 3>(0, 0)).norm(), 2e-5);
+    }
+  }
+}
+
+TEST(ForwardKinematics, WorstViolationFindsTheJoint) {
+  const Skeleton& s = Skeleton::standard();
+  Pose pose(s);
+  EXPECT_EQ(worst_violation(s, pose.local).radians, 0.0f);
+  const int elbow = s.require("r_elbow");
+  pose.local[elbow] = axis_angle(Vec3(1, 0, 0), 0.5f);  // hyperextension: the wrong way round
+  const PoseViolation v = worst_violation(s, pose.local);
+  EXPECT_EQ(v.joint, elbow);
+  EXPECT_NEAR(v.radians, 0.5f, 1e-4f);
+}
+
+}  // namespace
+}  // namespace coverbal::body
