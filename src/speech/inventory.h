@@ -1,0 +1,34 @@
+// What coverbal knows of its voices (data/speech/voices.json) and of their phonemes
+// (data/speech/phonemes.json: every phoneme of espeak-ng 1.51's en and de phoneme tables with its class).
+// Loaded once on first use; constant afterwards.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace coverbal::speech {
+
+// espeak-ng's phoneme classes, voiced and voiceless variants merged.
+enum class PhonemeClass : unsigned char { kPause, kVowel, kLiquid, kStop, kFricative, kNasal };
+
+struct Language {
+  std::string code;          // "en", "de"
+  std::string espeak_voice;  // the espeak-ng voice name
+  std::string name;          // "English", "German"
+  std::unordered_map<std::string, PhonemeClass> phonemes;
+
+  // The class of an espeak-ng phoneme mnemonic; a symbol the table lacks counts as a pause if it is empty
+  // or starts with '_' and as a consonant (kStop) otherwise, so an unexpected phoneme never becomes a
+  // syllable.
+  PhonemeClass classify(std::string_view symbol) const;
+};
+
+const std::vector<Language>& languages();
+const Language* find_language(std::string_view code);
+std::string language_codes();        // "en, de"
+const std::string& voice_package();  // the Debian package that brings the voices: "espeak-ng-data"
+int max_phrase_words();              // the most words synthesize() takes in one phrase
+
+}  // namespace coverbal::speech
