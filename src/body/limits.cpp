@@ -92,6 +92,7 @@ ReachCone::ReachCone(const Vec3& axis, const Vec3& center, AngleRange center_twi
                   " is not counter-clockwise about the center within a hemisphere");
     }
     edge_normal_[i] = e.normalized();
+    wedge_normal_[i] = center_.cross(a);
     Mat3 m;
     m.col(0) = center_;
     m.col(1) = a;
@@ -104,14 +105,44 @@ ReachCone::ReachCone(const Vec3& axis, const Vec3& center, AngleRange center_twi
 }
 
 int ReachCone::sector(const Vec3& d, Vec3* weights) const {
+  // d lies in wedge i when it is past boundary direction i but not past i + 1 (counter-clockwise about the
+  // center); the barycentric weights then confirm it (both boundary weights non-negative).
+  float past_first = wedge_normal_[0].dot(d);
+  float past = past_first;
+  for (int i = 0; i < n_; ++i) {
+    const float past_next = i + 1 < n_ ? wedge_normal_[i + 1].dot(d) : past_first;
+    if (past >= 0.0f && past_next <= 0.0f) {
+      const Vec3 w = sector_inverse_[i] * d;
+      if (w.y() >= -1e-6f && w.z() >= -1e-6f) {
+        if (weights) *weights = w;
+        return i;
+      }
+    }
+    past = past_next;
+  }
+  // Only directions (nearly) opposite the center fall through the wedges' sign test.
   for (int i = 0; i < n_; ++i) {
     const Vec3 w = sector_inverse_[i] * d;
-    if (w.y() >= -1e-6f && w.z() >= -1e-6f && (w.y() > 0.0f || w.z() > 0.0f || w.x() > 0.0f)) {
+    if (w.y() >= -1e-6f && w.z() >= -1e-6f) {
       if (weights) *weights = w;
       return i;
     }
   }
   return -1;
+}
+
+bool ReachCone::admits(const Quat& q) const {
+  const Vec3 d = q * axis_;
+  Vec3 w;
+  const int i = sector(d, &w);
+  if (i < 0 || w.x() < 0.0f) return false;
+  w = w.cwiseMax(0.0f);
+  w /= w.sum();
+  const AngleRange& a = boundary_twist_[i];
+  const AngleRange& b = boundary_twist_[(i + 1) % n_];
+  const float t = twist(q, d);
+  return t >= w.x() * center_twist_.min + w.y() * a.min + w.z() * b.min &&
+         t <= w.x() * center_twist_.max + w.y() * a.max + w.z() * b.max;
 }
 
 bool ReachCone::contains(const Vec3& d, float tolerance) const {

@@ -81,6 +81,9 @@ class ReachCone {
   float twist(const Quat& q, const Vec3& direction) const;
   Quat compose(const Vec3& direction, float twist) const;
 
+  // Is q within the limits (direction inside the cone, twist within its range there)? The fast test of the
+  // per-frame paths: one sector lookup, no projection.
+  bool admits(const Quat& q) const;
   float violation(const Quat& q) const;  // radians outside the cone plus radians outside the twist range
   Quat clamp(const Quat& q) const;       // the nearest rotation within the limits (swing first, then twist)
 
@@ -96,6 +99,7 @@ class ReachCone {
   std::array<Vec3, kMaxBoundary> boundary_{};
   std::array<AngleRange, kMaxBoundary> boundary_twist_{};
   std::array<Vec3, kMaxBoundary> edge_normal_{};  // unit b_i x b_{i+1}, towards the center
+  std::array<Vec3, kMaxBoundary> wedge_normal_{};  // center x b_i: d is past boundary i when positive
   std::array<Mat3, kMaxBoundary> sector_inverse_{};  // inverse of [center, b_i, b_{i+1}]
 };
 

@@ -42,7 +42,8 @@ inline Quat shortest_rotation(const Vec3& from, const Vec3& to) {
 // Signed angle of the twist of q about the unit axis a (the swing-twist decomposition q = swing * twist).
 inline float twist_angle(const Quat& q, const Vec3& a) {
   const float s = q.vec().dot(a);
-  return wrap_angle(2.0f * std::atan2(s, q.w()));
+  // q and -q are the same rotation: taking w >= 0 puts the angle in [-pi, pi] without wrapping.
+  return q.w() >= 0.0f ? 2.0f * std::atan2(s, q.w()) : 2.0f * std::atan2(-s, -q.w());
 }
 
 inline Quat axis_angle(const Vec3& unit_axis, float angle) {

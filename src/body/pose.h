@@ -29,6 +29,11 @@ struct Pose {
 bool local_to_model(const Skeleton& skeleton, std::span<const Quat> local, const Vec3& root_translation,
                     std::span<Transform> model);
 
+// The same for joints [first, last) only: their parents' model transforms must be current already. Lets a
+// frame compute the torso, solve the arms' IK on it, then finish the rest of the body.
+bool local_to_model_range(const Skeleton& skeleton, std::span<const Quat> local, const Vec3& root_translation,
+                          std::span<Transform> model, int first, int last);
+
 inline bool local_to_model(const Skeleton& skeleton, const Pose& pose, std::span<Transform> model) {
   return local_to_model(skeleton, pose.local, pose.root_translation, model);
 }

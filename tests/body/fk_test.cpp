@@ -61,6 +61,25 @@ TEST(ForwardKinematics, MatchesAnIndependentMatrixComputation) {
   }
 }
 
+TEST(ForwardKinematics, RangesComposeToTheWholePass) {
+  const Skeleton& s = Skeleton::standard();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  Pose pose(s);
+  for (auto& q : pose.local) q = Quat(1.0f + u(rng), u(rng), u(rng), u(rng)).normalized();
+  std::vector<Transform> whole(s.size()), parts(s.size());
+  ASSERT_TRUE(local_to_model(s, pose, whole));
+  const int split = s.require("r_sternoclavicular");
+  ASSERT_TRUE(local_to_model_range(s, pose.local, pose.root_translation, parts, 0, split));
+  ASSERT_TRUE(local_to_model_range(s, pose.local, pose.root_translation, parts, split, s.size()));
+  for (int j = 0; j < s.size(); ++j) {
+    EXPECT_EQ(whole[j].translation, parts[j].translation);
+    EXPECT_EQ(whole[j].rotation.coeffs(), parts[j].rotation.coeffs());
+  }
+  EXPECT_FALSE(local_to_model_range(s, pose.local, pose.root_translation, parts, 3, 2));
+  EXPECT_FALSE(local_to_model_range(s, pose.local, pose.root_translation, parts, 0, s.size() + 1));
+}
+
 TEST(ForwardKinematics, WorstViolationFindsTheJoint) {
   const Skeleton& s = Skeleton::standard();
   Pose pose(s);

@@ -1,0 +1,479 @@
+#include "ik/arm_ik.h"
+
+#include <nlohmann/json.hpp>
+
+#include "common/embedded_data.h"
+#include "common/error.h"
+
+namespace coverbal::ik {
+
+using body::kDegToRad;
+using body::kPi;
+using body::wrap_angle;
+
+namespace {
+
+float smoothstep(float from, float to, float x) {
+  const float t = body::clampf((x - from) / (to - from), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+// The data describe the right arm; the left one mirrors them in the sagittal plane (x -> -x).
+Vec3 for_side(const Vec3& right, float outward) { return outward > 0 ? Vec3(-right.x(), right.y(), right.z()) : right; }
+
+// Orthonormal frame about the shoulder-wrist axis n in which the swivel is measured: u is the elbow
+// direction at phi = 0, v = outward * (n x u) the one at phi = +90 degrees (outwards for either arm). u is
+// carried from the reference direction along the great circle to n, so it is smooth for every n but the
+// reference's opposite (behind, above and across the body: out of any arm's reach).
+struct SwivelFrame {
+  Vec3 u, v;
+};
+
+SwivelFrame swivel_frame(const ArmModel& arm, const Vec3& n) {
+  Vec3 u = body::shortest_rotation(arm.reference_direction, n) * arm.reference_elbow;
+  u = (u - u.dot(n) * n).normalized();
+  return {u, arm.outward * n.cross(u)};
+}
+
+float read_number(const nlohmann::json& obj, const char* key, std::string_view source) {
+  if (!obj.is_object() || !obj.contains(key) || !obj[key].is_number()) {
+    throw Error(std::string(source) + ": expected a number \"" + key + "\"");
+  }
+  return obj[key].get<float>();
+}
+
+}  // namespace
+
+ArmParameters ArmParameters::from_json(std::string_view text, std::string_view source) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string(source) + ": not valid JSON: " + e.what());
+  }
+  ArmParameters p;
+  const auto& s = doc.value("swivel", nlohmann::json::object());
+  p.a = read_number(s, "a", source);
+  p.b = read_number(s, "b", source);
+  p.d_min = read_number(s, "d_min", source);
+  p.d_max = read_number(s, "d_max", source);
+  if (!(p.d_max > p.d_min)) throw Error(std::string(source) + ": swivel d_max must exceed d_min");
+  auto vec = [&](const char* key) {
+    const auto& v = s.value(key, nlohmann::json());
+    if (!v.is_array() || v.size() != 3) throw Error(std::string(source) + ": expected [x, y, z] for " + key);
+    return Vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+  };
+  p.reference_direction = vec("reference_direction").normalized();
+  p.reference_elbow = vec("reference_elbow");
+  const auto& sf = doc.value("soechting_flanders", nlohmann::json::object());
+  const auto& th = sf.value("theta", nlohmann::json::object());
+  const auto& et = sf.value("eta", nlohmann::json::object());
+  p.theta_c = read_number(th, "constant", source);
+  p.theta_R = read_number(th, "R", source);
+  p.theta_psi = read_number(th, "psi", source);
+  p.eta_c = read_number(et, "constant", source);
+  p.eta_chi = read_number(et, "chi", source);
+  p.eta_psi = read_number(et, "psi", source);
+  const auto& c = doc.value("clavicle", nlohmann::json::object());
+  p.clavicle_elevation_max = read_number(c, "elevation_max", source) * kDegToRad;
+  p.clavicle_elevation_from = read_number(c, "elevation_from", source);
+  p.clavicle_elevation_to = read_number(c, "elevation_to", source);
+  p.clavicle_protraction_max = read_number(c, "protraction_max", source) * kDegToRad;
+  p.clavicle_protraction_from = read_number(c, "protraction_from", source);
+  p.clavicle_protraction_to = read_number(c, "protraction_to", source);
+  const auto& search = doc.value("search", nlohmann::json::object());
+  p.search_samples = static_cast<int>(read_number(search, "samples", source));
+  p.search_bisections = static_cast<int>(read_number(search, "bisections", source));
+  if (p.search_samples < 8 || p.search_samples > 720 || p.search_bisections < 1 || p.search_bisections > 40) {
+    throw Error(std::string(source) + ": search samples must be 8..720 and bisections 1..40");
+  }
+  return p;
+}
+
+const ArmParameters& ArmParameters::standard() {
+  static const ArmParameters params = from_json(data::file("ik/arm.json"), "data/ik/arm.json");
+  return params;
+}
+
+ArmModel ArmModel::build(const body::Skeleton& s, Side side) {
+  const char* prefix = side == Side::kLeft ? "l_" : "r_";
+  auto joint = [&](const char* name) { return s.require(std::string(prefix) + name); };
+  ArmModel a;
+  a.skeleton = &s;
+  a.side = side;
+  a.outward = side == Side::kLeft ? 1.0f : -1.0f;
+  a.clavicle = joint("sternoclavicular");
+  a.shoulder = joint("shoulder");
+  a.elbow = joint("elbow");
+  a.wrist = joint("wrist");
+  a.torso = s.parent(a.clavicle);
+  if (s.parent(a.shoulder) != a.clavicle || s.parent(a.elbow) != a.shoulder || s.parent(a.wrist) != a.elbow) {
+    throw Error("arm IK: expected the chain sternoclavicular - shoulder - elbow - wrist");
+  }
+  if (s.limit(a.shoulder).kind != body::LimitKind::kReachCone || s.limit(a.wrist).kind != body::LimitKind::kReachCone ||
+      s.limit(a.elbow).kind != body::LimitKind::kHinge || s.limit(a.clavicle).kind != body::LimitKind::kEuler) {
+    throw Error("arm IK: expected reach cones at shoulder and wrist, a hinge at the elbow, Euler clavicle limits");
+  }
+  a.clavicle_offset = s.offset(a.clavicle);
+  a.shoulder_offset = s.offset(a.shoulder);
+  a.upper_length = s.offset(a.elbow).norm();
+  a.forearm_length = s.offset(a.wrist).norm();
+  a.upper_axis = s.offset(a.elbow).normalized();
+  a.forearm_axis = s.offset(a.wrist).normalized();
+  const int middle = joint("middle1");
+  a.hand_axis = s.offset(middle).normalized();
+  a.hinge_axis = s.hinge(a.elbow).axis;
+  a.flexion = s.hinge(a.elbow).range;
+  if (std::abs(a.upper_axis.dot(a.hinge_axis)) > 1e-3f || std::abs(a.forearm_axis.dot(a.hinge_axis)) > 1e-3f) {
+    throw Error("arm IK: the elbow's hinge axis must be perpendicular to upper arm and forearm");
+  }
+  body::Mat3 rest;
+  rest.col(0) = a.upper_axis;
+  rest.col(1) = a.hinge_axis;
+  rest.col(2) = a.upper_axis.cross(a.hinge_axis);
+  a.rest_frame_inverse = Quat(rest).conjugate();
+  a.hanging_height = -(a.upper_length + a.forearm_length);
+  const ArmParameters& p = ArmParameters::standard();
+  a.reference_direction = for_side(p.reference_direction, a.outward).normalized();
+  const Vec3 e = for_side(p.reference_elbow, a.outward);
+  a.reference_elbow = (e - e.dot(a.reference_direction) * a.reference_direction).normalized();
+  return a;
+}
+
+float estimate_swivel(const ArmModel& arm, const ArmParameters& p, const Vec3& d, const Vec3& hand_axis) {
+  const float distance = d.norm();
+  if (distance < 1e-4f) return 0.0f;
+  const Vec3 n = d / distance;
+  // lambda(h): no swivel while the arm hangs, full swivel from d_max above the hanging height.
+  const float h = d.y() - arm.hanging_height;
+  float lambda = 1.0f;
+  if (h < p.d_min) {
+    return 0.0f;
+  } else if (h < p.d_max) {
+    lambda = std::sqrt((h - p.d_min) / (p.d_max - p.d_min));
+  }
+  const SwivelFrame f = swivel_frame(arm, n);
+  // phi_S: the elbow predicted by Soechting & Flanders' sensorimotor transformation.
+  const float r_cm = distance * 100.0f;
+  const float psi = std::asin(body::clampf(d.y() / distance, -1.0f, 1.0f)) * body::kRadToDeg;
+  const float chi = std::atan2(arm.outward * d.x(), d.z()) * body::kRadToDeg;
+  const float theta = (p.theta_c + p.theta_R * r_cm + p.theta_psi * psi) * kDegToRad;
+  const float eta = (p.eta_c + p.eta_chi * chi + p.eta_psi * psi) * kDegToRad;
+  const Vec3 upper(arm.outward * std::sin(theta) * std::sin(eta), -std::cos(theta), std::sin(theta) * std::cos(eta));
+  const Vec3 e_perp = upper - upper.dot(n) * n;
+  const float phi_s = e_perp.squaredNorm() < 1e-8f ? 0.0f : std::atan2(e_perp.dot(f.v), e_perp.dot(f.u));
+  // phi_G: the swivel that aligns the forearm best with the hand's axis (least wrist bending). Undefined
+  // when the hand axis is parallel to the shoulder-wrist axis: there it fades into phi_S.
+  float phi_g = phi_s;
+  const float zu = hand_axis.dot(f.u), zv = hand_axis.dot(f.v);
+  const float m = std::sqrt(zu * zu + zv * zv);
+  if (m > 1e-4f) {
+    const float g = phi_s + wrap_angle(std::atan2(-zv, -zu) - phi_s);
+    const float w = smoothstep(0.05f, 0.25f, m);
+    phi_g = w * g + (1.0f - w) * phi_s;
+  }
+  return wrap_angle(p.a * lambda * (phi_s + p.b * phi_g));
+}
+
+Quat clavicle_rotation(const ArmModel& arm, const ArmParameters& p, const body::Transform& torso,
+                       const Vec3& wrist_target) {
+  const Vec3 rest_shoulder = arm.clavicle_offset + arm.shoulder_offset;
+  const Vec3 t = torso.rotation.conjugate() * (wrist_target - torso.translation) - rest_shoulder;
+  const float elevation =
+      p.clavicle_elevation_max * smoothstep(p.clavicle_elevation_from, p.clavicle_elevation_to, t.y());
+  const float protraction =
+      p.clavicle_protraction_max * smoothstep(p.clavicle_protraction_from, p.clavicle_protraction_to, t.z());
+  // Right clavicle: protraction about +y, elevation about -z; the left one mirrored.
+  const body::EulerLimit& e = arm.skeleton->euler(arm.clavicle);
+  float angles[3] = {0.0f, 0.0f, 0.0f};
+  for (int k = 0; k < e.count; ++k) {
+    if (e.axis[k] == 1) angles[k] = -arm.outward * protraction;
+    if (e.axis[k] == 2) angles[k] = arm.outward * elevation;
+  }
+  return e.clamp(e.rotation(angles));
+}
+
+namespace {
+
+// One evaluation of the closed form at a swivel angle.
+struct Candidate {
+  float phi = 0.0f;
+  Quat shoulder = Quat::Identity();
+  Quat wrist = Quat::Identity();
+  bool shoulder_ok = true;
+  bool wrist_ok = true;
+  float shoulder_violation = 0.0f;  // measured only where asked (the fallbacks); 0 when ok
+  float wrist_violation = 0.0f;
+  bool feasible() const { return shoulder_ok && wrist_ok; }
+};
+
+// The arm at swivel phi is the arm at swivel 0 turned rigidly by phi about the shoulder-wrist axis n: the
+// shoulder rotation is R_n(phi) * shoulder_0, the wrist's F_0^-1 * R_n(-phi) * goal. One closed-form set-up,
+// then each evaluation costs a rotation about n and two limit tests.
+class ClosedForm {
+ public:
+  ClosedForm(const ArmModel& arm, const Vec3& n, float cos_a, float sin_a, const Quat& elbow, const Quat* goal)
+      : shoulder_cone_(arm.skeleton->cone(arm.shoulder)), wrist_cone_(arm.skeleton->cone(arm.wrist)), n_(n), goal_(goal) {
+    const SwivelFrame f = swivel_frame(arm, n);
+    const Vec3 e = cos_a * n + sin_a * f.u;  // upper arm direction at phi = 0
+    const Vec3 h = f.u.cross(n);             // elbow hinge axis: normal of the arm's plane
+    body::Mat3 m;
+    m.col(0) = e;
+    m.col(1) = h;
+    m.col(2) = e.cross(h);
+    shoulder_0_ = (Quat(m) * arm.rest_frame_inverse).normalized();
+    forearm_0_inverse_ = (shoulder_0_ * elbow).conjugate();
+    // The swivel frame's v is outward * (n x u): positive phi turns about n by outward * phi.
+    sense_ = arm.outward * (f.v.dot(n.cross(f.u)) > 0.0f ? 1.0f : -1.0f) * arm.outward;
+  }
+
+  // The closed form at swivel phi; `measure` also measures by how much limits are violated (slower).
+  void evaluate(float phi, Candidate& c, bool measure = false) const {
+    const Quat turn = body::axis_angle(n_, sense_ * phi);
+    c.phi = phi;
+    c.shoulder = turn * shoulder_0_;
+    c.shoulder_ok = shoulder_cone_.admits(c.shoulder);
+    c.shoulder_violation = (measure && !c.shoulder_ok) ? shoulder_cone_.violation(c.shoulder) : 0.0f;
+    if (goal_) {
+      c.wrist = forearm_0_inverse_ * (turn.conjugate() * *goal_);
+      c.wrist_ok = wrist_cone_.admits(c.wrist);
+      c.wrist_violation = (measure && !c.wrist_ok) ? wrist_cone_.violation(c.wrist) : 0.0f;
+    } else {
+      c.wrist = Quat::Identity();
+      c.wrist_ok = true;
+      c.wrist_violation = 0.0f;
+    }
+  }
+
+ private:
+  const body::ReachCone& shoulder_cone_;
+  const body::ReachCone& wrist_cone_;
+  Vec3 n_;
+  const Quat* goal_;
+  Quat shoulder_0_, forearm_0_inverse_;
+  float sense_ = 1.0f;
+};
+
+// Lexicographic quality of a candidate: the shoulder limit first (it moves the wrist), then the wrist's.
+bool better(const Candidate& a, const Candidate& b) {
+  if (a.shoulder_violation != b.shoulder_violation) return a.shoulder_violation < b.shoulder_violation;
+  return a.wrist_violation < b.wrist_violation;
+}
+
+// The feasible swivel nearest to phi_star, or the least violating one when none is feasible.
+Candidate search_swivel(const ClosedForm& form, const ArmParameters& p, float phi_star) {
+  Candidate best;
+  form.evaluate(phi_star, best);
+  if (best.feasible()) return best;
+  const int half = p.search_samples / 2;
+  const float step = 2.0f * kPi / static_cast<float>(2 * half);
+  Candidate c;
+  for (int k = 1; k <= half; ++k) {
+    for (const float sign : {1.0f, -1.0f}) {
+      if (k == half && sign < 0) continue;  // the opposite point, already sampled
+      const float offset = sign * static_cast<float>(k) * step;
+      form.evaluate(phi_star + offset, c);
+      if (!c.feasible()) continue;
+      // Bisect towards phi_star: the sample before this one on the same side was infeasible.
+      float lo = sign * static_cast<float>(k - 1) * step, hi = offset;
+      Candidate mid;
+      for (int b = 0; b < p.search_bisections; ++b) {
+        const float m = 0.5f * (lo + hi);
+        form.evaluate(phi_star + m, mid);
+        if (mid.feasible()) {
+          hi = m;
+          c = mid;
+        } else {
+          lo = m;
+        }
+      }
+      return c;
+    }
+  }
+  // Nothing feasible: the least violating sample, refined by a local descent.
+  Candidate least;
+  form.evaluate(phi_star, least, true);
+  float least_offset = 0.0f;
+  for (int k = 1 - half; k <= half; ++k) {
+    const float offset = static_cast<float>(k) * step;
+    form.evaluate(phi_star + offset, c, true);
+    if (better(c, least)) {
+      least = c;
+      least_offset = offset;
+    }
+  }
+  float h = 0.5f * step;
+  for (int b = 0; b < p.search_bisections; ++b, h *= 0.5f) {
+    for (const float sign : {1.0f, -1.0f}) {
+      form.evaluate(phi_star + least_offset + sign * h, c, true);
+      if (better(c, least)) {
+        least = c;
+        least_offset += sign * h;
+        break;
+      }
+    }
+  }
+  return least;
+}
+
+// Frame-to-frame tracking: from the previous swivel, towards phi_star by at most max_step, staying within
+// the feasible interval that holds the previous swivel; where that interval has vanished, the least
+// violating swivel near the previous one.
+Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi_star, float previous, float max_step) {
+  const float delta = body::clampf(wrap_angle(phi_star - previous), -max_step, max_step);
+  Candidate from, to;
+  form.evaluate(previous + delta, to);
+  form.evaluate(previous, from);
+  // A stride shorter than any feasible interval of interest: the segment is checked at this resolution.
+  constexpr float kStride = 1.0f * body::kDegToRad;
+  if (from.feasible()) {
+    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(delta) / kStride)));
+    float last_ok = 0.0f;
+    Candidate c;
+    for (int i = 1; i <= n; ++i) {
+      const float t = delta * static_cast<float>(i) / static_cast<float>(n);
+      if (i == n) {
+        c = to;
+      } else {
+        form.evaluate(previous + t, c);
+      }
+      if (!c.feasible()) {
+        // Bisect the boundary between the last feasible point and this one.
+        float lo = last_ok, hi = t;
+        Candidate mid, ok = from;
+        if (last_ok != 0.0f) form.evaluate(previous + last_ok, ok);
+        for (int b = 0; b < p.search_bisections; ++b) {
+          const float m = 0.5f * (lo + hi);
+          form.evaluate(previous + m, mid);
+          if (mid.feasible()) {
+            lo = m;
+            ok = mid;
+          } else {
+            hi = m;
+          }
+        }
+        return ok;
+      }
+      last_ok = t;
+    }
+    return to;
+  }
+  // The previous swivel is infeasible now: the nearest feasible swivel within max_step, else the least
+  // violating one there (a local descent, which moves continuously with the goal).
+  form.evaluate(previous + delta, to, true);
+  form.evaluate(previous, from, true);
+  Candidate least = better(to, from) ? to : from;
+  const int n = std::max(1, static_cast<int>(std::ceil(max_step / kStride)));
+  for (int i = 1; i <= n; ++i) {
+    for (const float sign : {1.0f, -1.0f}) {
+      const float t = sign * max_step * static_cast<float>(i) / static_cast<float>(n);
+      Candidate c;
+      form.evaluate(previous + t, c, true);
+      if (c.feasible()) {
+        float lo = t - sign * max_step / static_cast<float>(n), hi = t;
+        Candidate mid;
+        for (int b = 0; b < p.search_bisections; ++b) {
+          const float m = 0.5f * (lo + hi);
+          form.evaluate(previous + m, mid);
+          if (mid.feasible()) {
+            hi = m;
+            c = mid;
+          } else {
+            lo = m;
+          }
+        }
+        return c;
+      }
+      if (better(c, least)) least = c;
+    }
+  }
+  float h = 0.5f * max_step / static_cast<float>(n);
+  for (int b = 0; b < p.search_bisections; ++b, h *= 0.5f) {
+    for (const float sign : {1.0f, -1.0f}) {
+      Candidate c;
+      const float phi = least.phi + sign * h;
+      if (std::abs(wrap_angle(phi - previous)) > max_step) continue;
+      form.evaluate(phi, c, true);
+      if (better(c, least)) {
+        least = c;
+        break;
+      }
+    }
+  }
+  return least;
+}
+
+}  // namespace
+
+ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::Transform& torso,
+                      const ArmGoal& goal, std::span<Quat> local) {
+  ArmSolution sol;
+  const body::Skeleton& s = *arm.skeleton;
+  if (static_cast<int>(local.size()) != s.size()) return sol;
+
+  // Shoulder girdle first: it places the shoulder for the rest of the chain.
+  const Quat clavicle = clavicle_rotation(arm, p, torso, goal.wrist_position);
+  const Quat clavicle_model = torso.rotation * clavicle;
+  const Vec3 shoulder_position =
+      torso.translation + torso.rotation * arm.clavicle_offset + clavicle_model * arm.shoulder_offset;
+  const Quat to_local = clavicle_model.conjugate();
+  const Vec3 d = to_local * (goal.wrist_position - shoulder_position);
+  const Quat goal_local = (to_local * goal.hand_orientation).normalized();
+
+  // Elbow flexion from the shoulder-wrist distance (law of cosines), within the hinge's range.
+  const float l1 = arm.upper_length, l2 = arm.forearm_length;
+  float distance = d.norm();
+  const float cos_interior = body::clampf((l1 * l1 + l2 * l2 - distance * distance) / (2.0f * l1 * l2), -1.0f, 1.0f);
+  float flexion = kPi - std::acos(cos_interior);
+  const float clamped_flexion = arm.flexion.clamp(flexion);
+  if (clamped_flexion != flexion || distance > l1 + l2 || distance < std::abs(l1 - l2)) {
+    sol.status |= kOutOfReach;
+  }
+  flexion = clamped_flexion;
+  const float reach = std::sqrt(std::max(0.0f, l1 * l1 + l2 * l2 + 2.0f * l1 * l2 * std::cos(flexion)));
+  const Vec3 n = distance > 1e-6f ? Vec3(d / distance) : arm.upper_axis;
+  distance = reach;
+  // Angle at the shoulder between the shoulder-wrist axis and the upper arm.
+  const float cos_a =
+      distance > 1e-6f ? body::clampf((l1 * l1 + distance * distance - l2 * l2) / (2.0f * l1 * distance), -1.0f, 1.0f)
+                       : 1.0f;
+  const float sin_a = std::sqrt(std::max(0.0f, 1.0f - cos_a * cos_a));
+  const Quat elbow = s.hinge(arm.elbow).rotation(flexion);
+
+  // The swivel: given, or Eq. 1.
+  const Vec3 hand_axis = goal.has_orientation ? Vec3(goal_local * arm.hand_axis) : Vec3::Zero();
+  const float phi_star = std::isfinite(goal.swivel) ? wrap_angle(goal.swivel) : estimate_swivel(arm, p, d, hand_axis);
+  sol.requested_swivel = phi_star;
+
+  const ClosedForm form(arm, n, cos_a, sin_a, elbow, goal.has_orientation ? &goal_local : nullptr);
+  Candidate c = std::isfinite(goal.previous_swivel)
+                    ? track_swivel(form, p, phi_star, goal.previous_swivel, std::max(goal.max_swivel_step, 1e-4f))
+                    : search_swivel(form, p, phi_star);
+  if (std::abs(wrap_angle(c.phi - phi_star)) > 1e-6f) sol.status |= kSwivelLimited;
+  sol.swivel = wrap_angle(c.phi);
+
+  Quat shoulder = c.shoulder;
+  Quat wrist = c.wrist;
+  if (!c.shoulder_ok) {
+    sol.status |= kShoulderLimited;
+    shoulder = s.cone(arm.shoulder).clamp(shoulder);
+    if (goal.has_orientation) wrist = ((shoulder * elbow).conjugate() * goal_local).normalized();
+  }
+  if (goal.has_orientation && s.cone(arm.wrist).violation(wrist) > 0.0f) {
+    sol.status |= kOrientationLimited;
+    wrist = s.cone(arm.wrist).clamp(wrist);
+  }
+
+  local[arm.clavicle] = clavicle;
+  local[arm.shoulder] = shoulder;
+  local[arm.elbow] = elbow;
+  local[arm.wrist] = wrist;
+
+  // Report what was reached, from the chain itself.
+  const Vec3 reached = shoulder * (arm.upper_axis * l1 + elbow * (arm.forearm_axis * l2));
+  sol.position_error = (reached - d).norm();
+  sol.orientation_error = goal.has_orientation ? body::rotation_distance(shoulder * elbow * wrist, goal_local) : 0.0f;
+  return sol;
+}
+
+}  // namespace coverbal::ik
