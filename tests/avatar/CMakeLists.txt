@@ -1,0 +1,1 @@
+coverbal_add_test(test_avatar MODULES avatar SOURCES avatar_test.cpp glb_test.cpp LIBS TinyGLTF::TinyGLTF)
