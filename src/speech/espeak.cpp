@@ -67,6 +67,43 @@ std::string missing_voice_message(const Language& lang, const char* why) {
          voice_package() + " (apt-get install " + voice_package() + ")";
 }
 
+// espeak-ng's dictionary speaks some word pairs as one ("this one" -> D'Isw,0n): the later words get no
+// phoneme of their own. Their run of phonemes is shared out in proportion to the words' lengths, each word
+// keeping at least one phoneme where the run is long enough.
+void share_merged_words(const std::vector<Word>& words, std::vector<Phoneme>& phonemes) {
+  const int n_words = static_cast<int>(words.size());
+  std::vector<int> first(n_words, -1), last(n_words, -1);
+  for (int i = 0; i < static_cast<int>(phonemes.size()); ++i) {
+    const int w = phonemes[i].word;
+    if (w < 0) continue;
+    if (first[w] < 0) first[w] = i;
+    last[w] = i;
+  }
+  for (int w = 0; w < n_words; ++w) {
+    if (first[w] < 0) continue;
+    int m = w + 1;  // words w+1 .. m-1 were spoken inside w
+    while (m < n_words && first[m] < 0 && has_letters(words[m].text)) ++m;
+    if (m == w + 1) continue;
+    const int count = last[w] - first[w] + 1;
+    if (count < m - w) continue;  // too short to share: the words stay unspoken and are reported
+    std::size_t total = 0;
+    for (int k = w; k < m; ++k) total += words[k].text.size();
+    std::size_t sum = 0;
+    int begin = first[w];
+    for (int k = w; k < m; ++k) {
+      sum += words[k].text.size();
+      const int later = m - k - 1;  // words still to get phonemes
+      int end = k + 1 == m ? last[w] + 1 : first[w] + static_cast<int>((count * sum + total / 2) / total);
+      end = std::clamp(end, begin + 1, last[w] + 1 - later);
+      for (int i = begin; i < end; ++i) {
+        if (!phonemes[i].pause) phonemes[i].word = k;
+      }
+      begin = end;
+    }
+    w = m - 1;
+  }
+}
+
 class EspeakSynthesizer final : public Synthesizer {
  public:
   Phrase synthesize(const PhraseRequest& request) override;
@@ -136,10 +173,11 @@ Phrase EspeakSynthesizer::synthesize(const PhraseRequest& request) {
     p.symbol = e.name;
     const std::int64_t previous = phrase.phonemes.empty() ? 0 : phrase.phonemes.back().start;
     p.start = std::clamp<std::int64_t>(e.sample, previous, total);
-    // A word opening with a stop: its WORD event marks the closure, before the release reported here.
-    p.closure = word_event >= 0 ? std::clamp<std::int64_t>(word_event, previous, p.start) : p.start;
-    word_event = -1;
     const PhonemeClass cls = lang.classify(p.symbol);
+    // A word opening with a stop: its WORD event marks the closure, before the release reported here.
+    const bool closure = cls == PhonemeClass::kStop && word_event > previous && word_event < p.start;
+    p.closure = closure ? word_event : p.start;
+    word_event = -1;
     p.pause = cls == PhonemeClass::kPause;
     p.syllabic = cls == PhonemeClass::kVowel;
     if (!p.pause) {
@@ -151,6 +189,7 @@ Phrase EspeakSynthesizer::synthesize(const PhraseRequest& request) {
     phrase.phonemes.push_back(std::move(p));
   }
   phrase.last_event = latest;
+  if (!phrase.phonemes.empty()) phrase.phonemes.front().closure = 0;  // the audio before it is its silence
   for (std::size_t i = 0; i < phrase.phonemes.size(); ++i) {
     phrase.phonemes[i].end = i + 1 < phrase.phonemes.size() ? phrase.phonemes[i + 1].closure : total;
   }
@@ -158,11 +197,12 @@ Phrase EspeakSynthesizer::synthesize(const PhraseRequest& request) {
   // Words: from their first phoneme (espeak-ng's WORD event can come ~30 ms early) to their last.
   const int n_words = static_cast<int>(ssml.word_begin.size());
   phrase.words.resize(n_words);
-  std::vector<bool> spoken(n_words, false);
   int w_index = 0;
   for (const Token& t : request.tokens) {
     if (t.is_word()) phrase.words[w_index++].text = t.text;
   }
+  share_merged_words(phrase.words, phrase.phonemes);
+  std::vector<bool> spoken(n_words, false);
   for (const Phoneme& p : phrase.phonemes) {
     if (p.word < 0) continue;
     Word& w = phrase.words[p.word];
@@ -183,23 +223,25 @@ Phrase EspeakSynthesizer::synthesize(const PhraseRequest& request) {
     previous_end = w.end;
   }
 
-  // Marks: from the MARK events; one espeak-ng did not report is placed at its word boundary.
-  for (const std::string& id : ssml.mark_ids) {
-    const auto it = std::find_if(c.events.begin(), c.events.end(),
-                                 [&](const Event& e) { return e.type == espeakEVENT_MARK && e.name == id; });
-    if (it != c.events.end()) {
-      phrase.marks.push_back(Mark{id, std::min(it->sample, total)});
+  // Marks: from the MARK events, kept between the words they stand between (espeak-ng places a mark up
+  // to ~40 ms off the boundary of the phonemes around it); one it did not report goes to the boundary.
+  int words_before = 0;
+  for (const Token& t : request.tokens) {
+    if (t.is_word()) {
+      ++words_before;
       continue;
     }
-    int words_before = 0;
-    for (const Token& t : request.tokens) {
-      if (!t.is_word() && t.text == id) break;
-      words_before += t.is_word();
+    const std::int64_t lo = words_before == 0 ? 0 : phrase.words[words_before - 1].end;
+    const std::int64_t hi = words_before == n_words ? total : phrase.words[words_before].start;
+    const auto it = std::find_if(c.events.begin(), c.events.end(), [&](const Event& e) {
+      return e.type == espeakEVENT_MARK && e.name == t.text;
+    });
+    if (it != c.events.end()) {
+      phrase.marks.push_back(Mark{t.text, std::clamp(it->sample, lo, std::max(lo, hi))});
+    } else {
+      phrase.marks.push_back(Mark{t.text, lo});
+      ++phrase.estimated_marks;
     }
-    const std::int64_t at =
-        words_before == 0 ? (n_words > 0 ? phrase.words[0].start : 0) : phrase.words[words_before - 1].end;
-    phrase.marks.push_back(Mark{id, at});
-    ++phrase.estimated_marks;
   }
 
   align_stress(c.transcription, phrase.phonemes);

@@ -148,6 +148,7 @@ SsmlPhrase build_ssml(const PhraseRequest& request, int max_words) {
     held.clear();
     out.word_begin.push_back(w.chars);
     w.escaped(std::string_view(t.text).substr(0, core));
+    out.word_end.push_back(w.chars);
     if (focus) w.raw("</emphasis>");
     // The marks that follow this word, up to the next word.
     int j = i + 1;
@@ -161,7 +162,6 @@ SsmlPhrase build_ssml(const PhraseRequest& request, int max_words) {
       for (const auto& m : marks) w.mark(m);
     }
     w.escaped(punct);
-    out.word_end.push_back(w.chars);
     if (final_dot) {
       for (const auto& m : marks) {
         w.raw(" ");

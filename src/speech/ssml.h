@@ -19,8 +19,8 @@ namespace coverbal::speech {
 
 struct SsmlPhrase {
   std::string text;  // UTF-8: "<speak>...</speak>"
-  // Per requested word: its position in `text` in code points from 0 ([begin, end) of the word itself,
-  // punctuation included). espeak-ng's text_position is 1-based in the same unit.
+  // Per requested word: its position in `text` in code points from 0 ([begin, end) of the word without
+  // its trailing punctuation). espeak-ng's text_position is 1-based in the same unit.
   std::vector<int> word_begin;
   std::vector<int> word_end;
   std::vector<std::string> mark_ids;  // in request order
