@@ -124,6 +124,7 @@ class BodyBuilder {
     if (!t.contains("rings") || !t["rings"].is_array() || t["rings"].size() < 2)
       fail("torso needs two rings or more");
     std::vector<Ring> rings;
+    std::vector<Vec3> colors;
     for (std::size_t i = 0; i < t["rings"].size(); ++i) {
       const json& r = t["rings"][i];
       const std::string w = where + ".rings[" + std::to_string(i) + "]";
@@ -133,6 +134,7 @@ class BodyBuilder {
       // u x v = +y: the rings run upwards.
       rings.push_back({s_.rest_positions()[j] + offset(r, "offset", w), Vec3::UnitX(), -Vec3::UnitZ(),
                        radii[0], radii[1], weights(r, Side{}, j, w)});
+      colors.push_back(color(r.contains("color") ? r : t, w));
     }
     Ring bottom = rings.front(), top = rings.back();
     bottom.center.y() -= 0.5f * bottom.rv;
@@ -141,7 +143,15 @@ class BodyBuilder {
     rings.insert(rings.begin(), bottom);
     rings.push_back(top);
     b_.begin_part("torso");
-    b_.loft(rings, t.value("segments", 24), color(t, where), t.value("exponent", 2.0f));
+    const int segments = t.value("segments", 24);
+    std::uint32_t v = b_.loft(rings, segments, colors.front(), t.value("exponent", 2.0f));
+    // Each ring in its own colour (trousers below the waist); the closing poles take their ring's.
+    auto& m = *out_;
+    m.colors[v++] = colors.front();
+    for (const Vec3& c : colors) {
+      for (int k = 0; k < segments; ++k) m.colors[v++] = c;
+    }
+    m.colors[v] = colors.back();
   }
 
   void capsule(const json& c, std::size_t index) {
@@ -215,7 +225,7 @@ class BodyBuilder {
     const auto hairline = pair(h, "hairline", {0.15f, 0.5f}, "head");
     for (std::size_t i = c0; i < m.positions.size(); ++i) {
       const Vec3 n = (m.positions[i] - origin - cr.center).cwiseQuotient(cr.radii);
-      const float t = smoothstep((n.y() - (hairline[0] + hairline[1] * n.z())) / 0.08f + 0.5f);
+      const float t = smoothstep((n.y() - (hairline[0] + hairline[1] * n.z())) / 0.2f + 0.5f);
       m.colors[i] = skin_color * (1.0f - t) + hair_color * t;
     }
 

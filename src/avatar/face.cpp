@@ -222,12 +222,23 @@ class FaceGeometry {
     const float yc = 0.5f * (inner[n / 4].y() + inner[3 * n / 4].y()) - origin_.y();
     Skin mid;
     mid.add(head_joint_, 0.5f).add(jaw_, 0.5f);
-    const std::uint32_t center = b.vertex(on_surface(mouth_center_[0], yc, 0.0005f), mouth_, mid);
-    std::vector<std::uint32_t> ring;
+    const std::uint32_t center = b.vertex(on_surface(mouth_center_[0], yc, 0.002f), mouth_, mid);
+    // A middle ring on the surface too: a flat fan from the center would sink behind the curved skin.
+    std::vector<std::uint32_t> middle, ring;
+    for (int k = 0; k < n; ++k) {
+      const Vec3 q =
+          0.5f * (inner[k] + Vec3(mouth_center_[0], yc, 0) + Vec3(origin_.x(), origin_.y(), 0)) - origin_;
+      middle.push_back(
+          b.vertex(on_surface(q.x(), q.y(), 0.0018f), mouth_, Skin::mix(mid, inner_skin[k], 0.5f)));
+    }
     for (int k = 0; k < n; ++k)
-      ring.push_back(b.vertex(inner[k] - Vec3(0, 0, lip_lift_[0] - 0.0007f), mouth_, inner_skin[k]));
-    for (int k = 0; k < n; ++k)
-      b.triangle(center, ring[k], ring[(k + 1) % n]);  // counter-clockwise seen from +z
+      ring.push_back(b.vertex(inner[k] - Vec3(0, 0, lip_lift_[0] - 0.0009f), mouth_, inner_skin[k]));
+    for (int k = 0; k < n; ++k) {  // counter-clockwise seen from +z
+      const int k1 = (k + 1) % n;
+      b.triangle(center, middle[k], middle[k1]);
+      b.triangle(middle[k], ring[k], ring[k1]);
+      b.triangle(middle[k], ring[k1], middle[k1]);
+    }
   }
 
   void brow(const BrowShape& s, float side, const std::string& tag, MeshBuilder& b) const {
