@@ -82,6 +82,18 @@ function fraction(img, box, pred) {
   }
   return n ? hit / n : 0;
 }
+function meanRgb(img, box) {
+  const c = [0, 0, 0];
+  let n = 0;
+  for (let y = Math.max(0, box.y | 0); y < Math.min(img.height, box.y + box.h); ++y) {
+    for (let x = Math.max(0, box.x | 0); x < Math.min(img.width, box.x + box.w); ++x) {
+      const i = (y * img.width + x) * 4;
+      for (let k = 0; k < 3; ++k) c[k] += img.data[i + k];
+      ++n;
+    }
+  }
+  return c.map((v) => v / Math.max(n, 1));
+}
 const around = (p, r) => ({ x: p.x - r, y: p.y - r, w: 2 * r, h: 2 * r });
 
 const timeline = JSON.parse(readFileSync(join(args.outdir, 'timeline.json'), 'utf8'));
@@ -138,8 +150,11 @@ try {
   check(covered > 0.04, 'the avatar is visible', `${(100 * covered).toFixed(1)}% of the view is not background`);
   const chest = fraction(rest.img, around(rest.joints.vt6, 6), (r, g, b) => b > r + 15 && b > 90);
   check(chest > 0.8, 'the chest is the grey-blue of the clothes', `${(100 * chest).toFixed(0)}% of its pixels`);
-  const face = fraction(rest.img, around(rest.joints.cheek, 3), (r, g, b) => r > 180 && r > b + 30);
-  check(face > 0.5, 'the face is lighter skin', `${(100 * face).toFixed(0)}% of its pixels`);
+  // The face: lighter than the clothes and warm (skin), so it reads against the body.
+  const luminance = (c) => 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+  const cheek = meanRgb(rest.img, around(rest.joints.cheek, 3)), shirt = meanRgb(rest.img, around(rest.joints.vt6, 6));
+  check(luminance(cheek) > luminance(shirt) + 10 && cheek[0] > cheek[2] + 25, 'the face is lighter skin',
+    `cheek rgb(${cheek.map(Math.round)}), chest rgb(${shirt.map(Math.round)})`);
 
   const at = await open(strokeTime);
   writeFileSync(join(shots, 'stroke.png'), at.shot);

@@ -41,9 +41,9 @@ function setupScene(canvas, params) {
   controls.target.set(view[3], view[4], view[5]);
   controls.enableDamping = false;
   controls.update();
-  scene.add(new THREE.HemisphereLight(0xe4ecff, 0x3a3530, 1.7));
-  const key = new THREE.DirectionalLight(0xffffff, 2.0);
-  key.position.set(1.2, 2.6, 2.4);
+  scene.add(new THREE.HemisphereLight(0xe4ecff, 0x3a3530, 2.0));
+  const key = new THREE.DirectionalLight(0xffffff, 2.4);
+  key.position.set(0.9, 2.1, 2.8);
   scene.add(key);
   const fill = new THREE.DirectionalLight(0xa9bcff, 0.6);
   fill.position.set(-2.0, 1.4, 0.8);
