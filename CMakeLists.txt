@@ -14,7 +14,8 @@ option(COVERBAL_BENCH "Build coverbal-bench (Google Benchmark)" ON)
 option(COVERBAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COVERBAL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
-add_compile_options(-Wall -Wextra -Werror)
+# -fno-math-errno: nothing reads errno, and it lets sqrt and friends compile to single instructions.
+add_compile_options(-Wall -Wextra -Werror -fno-math-errno)
 if(COVERBAL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

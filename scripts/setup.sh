@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Installs every build, test and benchmark dependency of coverbal from Debian's packages.
-# Idempotent: packages already installed are skipped; nothing is downloaded from anywhere else.
-# The web viewer's npm packages are installed by scripts/setup-web.sh (called from here).
+# Installs every build, test and benchmark dependency of coverbal from Debian's packages, then the web
+# viewer's npm packages (scripts/setup-web.sh). Idempotent: what is installed is skipped; nothing is
+# downloaded from anywhere but Debian's archive and the npm registry.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -20,14 +20,17 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+# npm ships with NodeSource's nodejs; Debian's own nodejs needs Debian's npm beside it.
+if ! command -v npm >/dev/null 2>&1; then
+  missing+=(npm)
+fi
 
-# npm comes with nodejs here (Debian's npm package conflicts with the NodeSource nodejs).
 if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}" >&2
   sudo_cmd=()
   if [ "$(id -u)" != 0 ]; then sudo_cmd=(sudo); fi
   export DEBIAN_FRONTEND=noninteractive
-  "${sudo_cmd[@]}" apt-get update -qq || "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get update -qq
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 else
   echo "setup: all Debian packages present" >&2

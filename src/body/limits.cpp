@@ -99,12 +99,28 @@ ReachCone::ReachCone(const Vec3& axis, const Vec3& center, AngleRange center_twi
     m.col(2) = b;
     sector_inverse_[i] = m.inverse();
   }
+  // The cap about the center that no edge's great circle cuts lies inside the polygon.
+  float radius = kPi;
+  common_twist_ = center_twist_;
+  for (int i = 0; i < n_; ++i) {
+    radius = std::min(radius, std::asin(clampf(center_.dot(edge_normal_[i]), -1.0f, 1.0f)));
+    common_twist_.min = std::max(common_twist_.min, boundary_twist_[i].min);
+    common_twist_.max = std::min(common_twist_.max, boundary_twist_[i].max);
+  }
+  inscribed_cos_ = std::cos(std::max(0.0f, radius) * 0.999f);
   if (center_.dot(axis_) < -0.999f) throw Error("reach cone: the axis is opposite the center");
   center_from_axis_ = shortest_rotation(axis_, center_);
   if (!contains(axis_, 1e-4f)) throw Error("reach cone: the rest direction (axis) lies outside the cone");
 }
 
-int ReachCone::sector(const Vec3& d, Vec3* weights) const {
+int ReachCone::sector(const Vec3& d, Vec3* weights, int hint) const {
+  if (hint >= 0 && hint < n_) {
+    const Vec3 w = sector_inverse_[hint] * d;
+    if (w.y() >= 0.0f && w.z() >= 0.0f) {
+      if (weights) *weights = w;
+      return hint;
+    }
+  }
   // d lies in wedge i when it is past boundary direction i but not past i + 1 (counter-clockwise about the
   // center); the barycentric weights then confirm it (both boundary weights non-negative).
   float past_first = wedge_normal_[0].dot(d);
@@ -133,6 +149,10 @@ int ReachCone::sector(const Vec3& d, Vec3* weights) const {
 
 bool ReachCone::admits(const Quat& q) const {
   const Vec3 d = q * axis_;
+  if (d.dot(center_) >= inscribed_cos_ && common_twist_.min <= common_twist_.max) {
+    const float t = twist(q, d);
+    if (t >= common_twist_.min && t <= common_twist_.max) return true;
+  }
   Vec3 w;
   const int i = sector(d, &w);
   if (i < 0 || w.x() < 0.0f) return false;
@@ -207,6 +227,25 @@ float ReachCone::twist(const Quat& q, const Vec3& direction) const {
 
 Quat ReachCone::compose(const Vec3& direction, float twist) const {
   return shortest_rotation(center_, direction) * center_from_axis_ * axis_angle(axis_, twist);
+}
+
+float ReachCone::margin(const Quat& q, int* sector_hint) const {
+  const Vec3 d = q * axis_;
+  Vec3 w;
+  const int i = sector(d, &w, sector_hint ? *sector_hint : -1);
+  if (sector_hint) *sector_hint = i;
+  if (i < 0) return -1.0f;
+  const float swing = w.x();
+  // Clearly outside the cone: the twist cannot matter to the sign, and callers only need the value to be
+  // continuous near the boundary.
+  if (swing < -0.05f) return swing;
+  const Vec3 v = w.cwiseMax(0.0f) / w.cwiseMax(0.0f).sum();
+  const AngleRange& a = boundary_twist_[i];
+  const AngleRange& b = boundary_twist_[(i + 1) % n_];
+  const float t = twist(q, d);
+  const float lo = v.x() * center_twist_.min + v.y() * a.min + v.z() * b.min;
+  const float hi = v.x() * center_twist_.max + v.y() * a.max + v.z() * b.max;
+  return std::min(swing, std::min(t - lo, hi - t));
 }
 
 float ReachCone::violation(const Quat& q) const {

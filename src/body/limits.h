@@ -84,12 +84,18 @@ class ReachCone {
   // Is q within the limits (direction inside the cone, twist within its range there)? The fast test of the
   // per-frame paths: one sector lookup, no projection.
   bool admits(const Quat& q) const;
+  // A signed, continuous measure of how far inside the limits q is: > 0 inside, < 0 outside, 0 on the
+  // boundary (the smaller of the center's barycentric weight in the direction's sector and the radians
+  // to the nearer twist limit). Root-finding on it locates limit boundaries quickly.
+  // `sector_hint` (in/out) is the sector to try first, as found by the previous call: successive calls on
+  // nearby rotations then skip the search.
+  float margin(const Quat& q, int* sector_hint = nullptr) const;
   float violation(const Quat& q) const;  // radians outside the cone plus radians outside the twist range
   Quat clamp(const Quat& q) const;       // the nearest rotation within the limits (swing first, then twist)
 
  private:
   // The sector holding d and its barycentric weights (center, boundary i, boundary i+1); -1 if none.
-  int sector(const Vec3& d, Vec3* weights) const;
+  int sector(const Vec3& d, Vec3* weights, int hint = -1) const;
 
   Vec3 axis_ = -Vec3::UnitY();
   Vec3 center_ = -Vec3::UnitY();
@@ -101,6 +107,10 @@ class ReachCone {
   std::array<Vec3, kMaxBoundary> edge_normal_{};  // unit b_i x b_{i+1}, towards the center
   std::array<Vec3, kMaxBoundary> wedge_normal_{};  // center x b_i: d is past boundary i when positive
   std::array<Mat3, kMaxBoundary> sector_inverse_{};  // inverse of [center, b_i, b_{i+1}]
+  // Fast acceptance: every direction within the inscribed cap (cos of its radius about the center) is
+  // inside, and every twist within the intersection of all twist ranges is allowed everywhere.
+  float inscribed_cos_ = 1.0f;
+  AngleRange common_twist_;
 };
 
 }  // namespace coverbal::body

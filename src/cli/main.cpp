@@ -1,5 +1,6 @@
 // The coverbal command: dispatches to the self-registered subcommands (cli/command.h).
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/command.h"
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < subs.size(); ++i) {
       if (subs[i]->parsed()) return list[i].run();
     }
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "coverbal: error: " << e.what() << "\n";
+    return kEnvironment;
   } catch (const coverbal::Error& e) {
     std::cerr << "coverbal: error: " << e.what() << "\n";
     return kEnvironment;

@@ -155,20 +155,21 @@ float estimate_swivel(const ArmModel& arm, const ArmParameters& p, const Vec3& d
   const SwivelFrame f = swivel_frame(arm, n);
   // phi_S: the elbow predicted by Soechting & Flanders' sensorimotor transformation.
   const float r_cm = distance * 100.0f;
-  const float psi = std::asin(body::clampf(d.y() / distance, -1.0f, 1.0f)) * body::kRadToDeg;
-  const float chi = std::atan2(arm.outward * d.x(), d.z()) * body::kRadToDeg;
+  const float horizontal = std::sqrt(d.x() * d.x() + d.z() * d.z());
+  const float psi = body::fast_atan2(d.y(), horizontal) * body::kRadToDeg;
+  const float chi = body::fast_atan2(arm.outward * d.x(), d.z()) * body::kRadToDeg;
   const float theta = (p.theta_c + p.theta_R * r_cm + p.theta_psi * psi) * kDegToRad;
   const float eta = (p.eta_c + p.eta_chi * chi + p.eta_psi * psi) * kDegToRad;
   const Vec3 upper(arm.outward * std::sin(theta) * std::sin(eta), -std::cos(theta), std::sin(theta) * std::cos(eta));
   const Vec3 e_perp = upper - upper.dot(n) * n;
-  const float phi_s = e_perp.squaredNorm() < 1e-8f ? 0.0f : std::atan2(e_perp.dot(f.v), e_perp.dot(f.u));
+  const float phi_s = e_perp.squaredNorm() < 1e-8f ? 0.0f : body::fast_atan2(e_perp.dot(f.v), e_perp.dot(f.u));
   // phi_G: the swivel that aligns the forearm best with the hand's axis (least wrist bending). Undefined
   // when the hand axis is parallel to the shoulder-wrist axis: there it fades into phi_S.
   float phi_g = phi_s;
   const float zu = hand_axis.dot(f.u), zv = hand_axis.dot(f.v);
   const float m = std::sqrt(zu * zu + zv * zv);
   if (m > 1e-4f) {
-    const float g = phi_s + wrap_angle(std::atan2(-zv, -zu) - phi_s);
+    const float g = phi_s + wrap_angle(body::fast_atan2(-zv, -zu) - phi_s);
     const float w = smoothstep(0.05f, 0.25f, m);
     phi_g = w * g + (1.0f - w) * phi_s;
   }
@@ -183,14 +184,17 @@ Quat clavicle_rotation(const ArmModel& arm, const ArmParameters& p, const body::
       p.clavicle_elevation_max * smoothstep(p.clavicle_elevation_from, p.clavicle_elevation_to, t.y());
   const float protraction =
       p.clavicle_protraction_max * smoothstep(p.clavicle_protraction_from, p.clavicle_protraction_to, t.z());
-  // Right clavicle: protraction about +y, elevation about -z; the left one mirrored.
+  // Right clavicle: protraction about +y, elevation about -z; the left one mirrored. Each angle is kept
+  // within its range before composing, so the rotation is within the joint's limits by construction.
   const body::EulerLimit& e = arm.skeleton->euler(arm.clavicle);
-  float angles[3] = {0.0f, 0.0f, 0.0f};
+  Quat q = Quat::Identity();
   for (int k = 0; k < e.count; ++k) {
-    if (e.axis[k] == 1) angles[k] = -arm.outward * protraction;
-    if (e.axis[k] == 2) angles[k] = arm.outward * elevation;
+    float angle = 0.0f;
+    if (e.axis[k] == 1) angle = -arm.outward * protraction;
+    if (e.axis[k] == 2) angle = arm.outward * elevation;
+    q = q * body::axis_angle(Vec3::Unit(e.axis[k]), e.range[k].clamp(angle));
   }
-  return e.clamp(e.rotation(angles));
+  return q;
 }
 
 namespace {
@@ -202,8 +206,9 @@ struct Candidate {
   Quat wrist = Quat::Identity();
   bool shoulder_ok = true;
   bool wrist_ok = true;
-  float shoulder_violation = 0.0f;  // measured only where asked (the fallbacks); 0 when ok
-  float wrist_violation = 0.0f;
+  float shoulder_margin = 1.0f;  // signed limit margins (ReachCone::margin): >= 0 within the limits
+  float wrist_margin = 1.0f;
+  float margin = 1.0f;  // the smaller of both
   bool feasible() const { return shoulder_ok && wrist_ok; }
 };
 
@@ -227,21 +232,23 @@ class ClosedForm {
     sense_ = arm.outward * (f.v.dot(n.cross(f.u)) > 0.0f ? 1.0f : -1.0f) * arm.outward;
   }
 
-  // The closed form at swivel phi; `measure` also measures by how much limits are violated (slower).
-  void evaluate(float phi, Candidate& c, bool measure = false) const {
+  // The closed form at swivel phi and its limit margins.
+  void evaluate(float phi, Candidate& c) const {
     const Quat turn = body::axis_angle(n_, sense_ * phi);
     c.phi = phi;
     c.shoulder = turn * shoulder_0_;
-    c.shoulder_ok = shoulder_cone_.admits(c.shoulder);
-    c.shoulder_violation = (measure && !c.shoulder_ok) ? shoulder_cone_.violation(c.shoulder) : 0.0f;
+    c.shoulder_margin = shoulder_cone_.margin(c.shoulder, &shoulder_sector_);
+    c.shoulder_ok = c.shoulder_margin >= 0.0f;
+    c.margin = c.shoulder_margin;
     if (goal_) {
       c.wrist = forearm_0_inverse_ * (turn.conjugate() * *goal_);
-      c.wrist_ok = wrist_cone_.admits(c.wrist);
-      c.wrist_violation = (measure && !c.wrist_ok) ? wrist_cone_.violation(c.wrist) : 0.0f;
+      c.wrist_margin = wrist_cone_.margin(c.wrist, &wrist_sector_);
+      c.wrist_ok = c.wrist_margin >= 0.0f;
+      c.margin = std::min(c.margin, c.wrist_margin);
     } else {
       c.wrist = Quat::Identity();
       c.wrist_ok = true;
-      c.wrist_violation = 0.0f;
+      c.wrist_margin = 1.0f;
     }
   }
 
@@ -252,12 +259,46 @@ class ClosedForm {
   const Quat* goal_;
   Quat shoulder_0_, forearm_0_inverse_;
   float sense_ = 1.0f;
+  // Successive evaluations are at nearby swivels: each cone's last sector is tried first.
+  mutable int shoulder_sector_ = -1, wrist_sector_ = -1;
 };
 
-// Lexicographic quality of a candidate: the shoulder limit first (it moves the wrist), then the wrist's.
+// Lexicographic quality of a candidate: the shoulder's limits first (missing them moves the wrist), then
+// the wrist's (missing them only changes the hand's orientation).
 bool better(const Candidate& a, const Candidate& b) {
-  if (a.shoulder_violation != b.shoulder_violation) return a.shoulder_violation < b.shoulder_violation;
-  return a.wrist_violation < b.wrist_violation;
+  if (a.shoulder_ok != b.shoulder_ok) return a.shoulder_ok;
+  if (!a.shoulder_ok) return a.shoulder_margin > b.shoulder_margin;
+  return a.wrist_margin > b.wrist_margin;
+}
+
+// The limit boundary between an infeasible and a feasible swivel, by regula falsi (Illinois) on the
+// continuous limit margin; returns the feasible end, within 1e-5 rad of the boundary or after the
+// configured number of steps.
+Candidate boundary(const ClosedForm& form, const ArmParameters& p, float phi_star, Candidate out, Candidate in) {
+  float a = out.phi - phi_star, fa = out.margin;
+  float b = in.phi - phi_star, fb = in.margin;
+  int side = 0;
+  Candidate c;
+  for (int k = 0; k < p.search_bisections && std::abs(b - a) > 1e-5f; ++k) {
+    float m = (fb - fa) != 0.0f ? b - fb * (b - a) / (fb - fa) : 0.5f * (a + b);
+    // Keep the step strictly inside the bracket (regula falsi can stall on an end).
+    const float lo = std::min(a, b), hi = std::max(a, b), eps = 1e-3f * (hi - lo);
+    m = body::clampf(m, lo + eps, hi - eps);
+    form.evaluate(phi_star + m, c);
+    if (c.feasible()) {
+      b = m;
+      fb = c.margin;
+      in = c;
+      if (side == 1) fa *= 0.5f;
+      side = 1;
+    } else {
+      a = m;
+      fa = c.margin;
+      if (side == -1) fb *= 0.5f;
+      side = -1;
+    }
+  }
+  return in;
 }
 
 // The feasible swivel nearest to phi_star, or the least violating one when none is feasible.
@@ -268,35 +309,23 @@ Candidate search_swivel(const ClosedForm& form, const ArmParameters& p, float ph
   const int half = p.search_samples / 2;
   const float step = 2.0f * kPi / static_cast<float>(2 * half);
   Candidate c;
+  Candidate inner[2] = {best, best};  // the last infeasible sample on either side
   for (int k = 1; k <= half; ++k) {
-    for (const float sign : {1.0f, -1.0f}) {
-      if (k == half && sign < 0) continue;  // the opposite point, already sampled
-      const float offset = sign * static_cast<float>(k) * step;
-      form.evaluate(phi_star + offset, c);
-      if (!c.feasible()) continue;
-      // Bisect towards phi_star: the sample before this one on the same side was infeasible.
-      float lo = sign * static_cast<float>(k - 1) * step, hi = offset;
-      Candidate mid;
-      for (int b = 0; b < p.search_bisections; ++b) {
-        const float m = 0.5f * (lo + hi);
-        form.evaluate(phi_star + m, mid);
-        if (mid.feasible()) {
-          hi = m;
-          c = mid;
-        } else {
-          lo = m;
-        }
-      }
-      return c;
+    for (int side = 0; side < 2; ++side) {
+      if (k == half && side == 1) continue;  // the opposite point, already sampled
+      const float sign = side == 0 ? 1.0f : -1.0f;
+      form.evaluate(phi_star + sign * static_cast<float>(k) * step, c);
+      if (c.feasible()) return boundary(form, p, phi_star, inner[side], c);
+      inner[side] = c;
     }
   }
   // Nothing feasible: the least violating sample, refined by a local descent.
   Candidate least;
-  form.evaluate(phi_star, least, true);
+  form.evaluate(phi_star, least);
   float least_offset = 0.0f;
   for (int k = 1 - half; k <= half; ++k) {
     const float offset = static_cast<float>(k) * step;
-    form.evaluate(phi_star + offset, c, true);
+    form.evaluate(phi_star + offset, c);
     if (better(c, least)) {
       least = c;
       least_offset = offset;
@@ -305,7 +334,7 @@ Candidate search_swivel(const ClosedForm& form, const ArmParameters& p, float ph
   float h = 0.5f * step;
   for (int b = 0; b < p.search_bisections; ++b, h *= 0.5f) {
     for (const float sign : {1.0f, -1.0f}) {
-      form.evaluate(phi_star + least_offset + sign * h, c, true);
+      form.evaluate(phi_star + least_offset + sign * h, c);
       if (better(c, least)) {
         least = c;
         least_offset += sign * h;
@@ -321,79 +350,42 @@ Candidate search_swivel(const ClosedForm& form, const ArmParameters& p, float ph
 // violating swivel near the previous one.
 Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi_star, float previous, float max_step) {
   const float delta = body::clampf(wrap_angle(phi_star - previous), -max_step, max_step);
-  Candidate from, to;
-  form.evaluate(previous + delta, to);
-  form.evaluate(previous, from);
-  // A stride shorter than any feasible interval of interest: the segment is checked at this resolution.
+  // A stride shorter than any feasible interval of interest: the way is checked at this resolution.
   constexpr float kStride = 1.0f * body::kDegToRad;
+  Candidate from, c;
+  form.evaluate(previous, from);
   if (from.feasible()) {
     const int n = std::max(1, static_cast<int>(std::ceil(std::abs(delta) / kStride)));
-    float last_ok = 0.0f;
-    Candidate c;
     for (int i = 1; i <= n; ++i) {
-      const float t = delta * static_cast<float>(i) / static_cast<float>(n);
-      if (i == n) {
-        c = to;
-      } else {
-        form.evaluate(previous + t, c);
-      }
-      if (!c.feasible()) {
-        // Bisect the boundary between the last feasible point and this one.
-        float lo = last_ok, hi = t;
-        Candidate mid, ok = from;
-        if (last_ok != 0.0f) form.evaluate(previous + last_ok, ok);
-        for (int b = 0; b < p.search_bisections; ++b) {
-          const float m = 0.5f * (lo + hi);
-          form.evaluate(previous + m, mid);
-          if (mid.feasible()) {
-            lo = m;
-            ok = mid;
-          } else {
-            hi = m;
-          }
-        }
-        return ok;
-      }
-      last_ok = t;
+      form.evaluate(previous + delta * static_cast<float>(i) / static_cast<float>(n), c);
+      if (!c.feasible()) return boundary(form, p, previous, c, from);
+      from = c;
     }
-    return to;
+    return from;
   }
   // The previous swivel is infeasible now: the nearest feasible swivel within max_step, else the least
-  // violating one there (a local descent, which moves continuously with the goal).
-  form.evaluate(previous + delta, to, true);
-  form.evaluate(previous, from, true);
-  Candidate least = better(to, from) ? to : from;
+  // violating one there (a local ascent of the margin, which moves continuously with the goal).
+  Candidate least = from;
   const int n = std::max(1, static_cast<int>(std::ceil(max_step / kStride)));
+  Candidate inner[2] = {from, from};
   for (int i = 1; i <= n; ++i) {
-    for (const float sign : {1.0f, -1.0f}) {
-      const float t = sign * max_step * static_cast<float>(i) / static_cast<float>(n);
-      Candidate c;
-      form.evaluate(previous + t, c, true);
-      if (c.feasible()) {
-        float lo = t - sign * max_step / static_cast<float>(n), hi = t;
-        Candidate mid;
-        for (int b = 0; b < p.search_bisections; ++b) {
-          const float m = 0.5f * (lo + hi);
-          form.evaluate(previous + m, mid);
-          if (mid.feasible()) {
-            hi = m;
-            c = mid;
-          } else {
-            lo = m;
-          }
-        }
-        return c;
-      }
+    for (int side = 0; side < 2; ++side) {
+      const float sign = side == 0 ? 1.0f : -1.0f;
+      form.evaluate(previous + sign * max_step * static_cast<float>(i) / static_cast<float>(n), c);
+      if (c.feasible()) return boundary(form, p, previous, inner[side], c);
+      inner[side] = c;
       if (better(c, least)) least = c;
     }
   }
+  // The wrist position comes first: where no swivel within reach of the last one keeps the shoulder in its
+  // cone, a jump to the nearest one that does is better than missing the target.
+  if (!least.shoulder_ok) return search_swivel(form, p, phi_star);
   float h = 0.5f * max_step / static_cast<float>(n);
   for (int b = 0; b < p.search_bisections; ++b, h *= 0.5f) {
     for (const float sign : {1.0f, -1.0f}) {
-      Candidate c;
       const float phi = least.phi + sign * h;
       if (std::abs(wrap_angle(phi - previous)) > max_step) continue;
-      form.evaluate(phi, c, true);
+      form.evaluate(phi, c);
       if (better(c, least)) {
         least = c;
         break;
@@ -454,12 +446,16 @@ ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::T
 
   Quat shoulder = c.shoulder;
   Quat wrist = c.wrist;
+  bool wrist_ok = c.wrist_ok;
   if (!c.shoulder_ok) {
     sol.status |= kShoulderLimited;
     shoulder = s.cone(arm.shoulder).clamp(shoulder);
-    if (goal.has_orientation) wrist = ((shoulder * elbow).conjugate() * goal_local).normalized();
+    if (goal.has_orientation) {
+      wrist = ((shoulder * elbow).conjugate() * goal_local).normalized();
+      wrist_ok = s.cone(arm.wrist).admits(wrist);
+    }
   }
-  if (goal.has_orientation && s.cone(arm.wrist).violation(wrist) > 0.0f) {
+  if (!wrist_ok) {
     sol.status |= kOrientationLimited;
     wrist = s.cone(arm.wrist).clamp(wrist);
   }

@@ -148,6 +148,22 @@ TEST(EulerLimit, LockedAxesAndRangesAreEnforced) {
   EXPECT_LE(e.violation(c), 1e-5f);
 }
 
+TEST(Math, FastAtan2MatchesLibm) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  float worst = 0.0f;
+  for (int n = 0; n < 200000; ++n) {
+    const float y = u(rng), x = u(rng);
+    worst = std::max(worst, std::abs(fast_atan2(y, x) - static_cast<float>(std::atan2(double(y), double(x)))));
+  }
+  EXPECT_LT(worst, 4e-7f);
+  EXPECT_EQ(fast_atan2(0.0f, 0.0f), 0.0f);
+  EXPECT_NEAR(fast_atan2(1.0f, 0.0f), kPi / 2, 1e-7f);
+  EXPECT_NEAR(fast_atan2(0.0f, -1.0f), kPi, 1e-6f);
+  EXPECT_NEAR(fast_atan2(-1e-30f, -1.0f), -kPi, 1e-6f);
+  EXPECT_NEAR(fast_atan2(1e30f, 1e-30f), kPi / 2, 1e-7f);
+}
+
 TEST(HingeLimit, OneAxisOnly) {
   HingeLimit h;
   h.axis = Vec3(-1, 0, 0);

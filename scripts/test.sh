@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Every test on a fresh Debian 12 machine: set up, build, run all tests (unit, end-to-end, browser), then the
+# unit tests again under AddressSanitizer and UndefinedBehaviorSanitizer (build-asan/), and the MURML fuzzer
+# for a bounded time. Exit status 0 only when everything passed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc)
+
+scripts/setup.sh
+scripts/build.sh
+(cd build && ctest --output-on-failure -j "$jobs")
+# The benchmarks must run (their numbers are not judged here; see docs/benchmarks.md).
+./build/bench/coverbal-bench --benchmark_min_time=0.001 >/dev/null
+
+# Sanitizers: the unit tests again, in a second build folder.
+if [ ! -f build-asan/build.ninja ]; then
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOVERBAL_SANITIZE=ON -DCOVERBAL_BENCH=OFF \
+    -DCMAKE_CXX_FLAGS="-O1"
+fi
+cmake --build build-asan
+(cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --output-on-failure -j "$jobs" -L unit)
+
+if [ -x scripts/fuzz.sh ]; then
+  scripts/fuzz.sh "${COVERBAL_FUZZ_SECONDS:-60}"
+fi
+echo "coverbal: all tests passed"

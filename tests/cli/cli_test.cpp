@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "body/pose.h"
+#include "io/bvh.h"
+#include "run.h"
+
+namespace coverbal {
+namespace {
+
+using test::run_coverbal;
+
+std::filesystem::path scratch_dir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("coverbal-cli-" + std::to_string(::getpid()) + "-" + name);
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run_coverbal("").status, 2);
+  EXPECT_EQ(run_coverbal("no-such-command").status, 2);
+  EXPECT_EQ(run_coverbal("body-demo").status, 2);  // -o is required
+  EXPECT_EQ(run_coverbal("--help").status, 0);
+}
+
+TEST(Cli, SkeletonJsonListsEveryJoint) {
+  const auto r = run_coverbal("skeleton --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto doc = nlohmann::json::parse(r.out);
+  ASSERT_EQ(doc["joints"].size(), 57u);
+  int dof = 0;
+  for (const auto& j : doc["joints"]) {
+    for (const char* key : {"name", "parent", "dof", "offset", "limits"}) EXPECT_TRUE(j.contains(key)) << key;
+    dof += j["dof"].get<int>();
+    EXPECT_TRUE(j["limits"].contains("type"));
+  }
+  EXPECT_EQ(dof, 103);
+  EXPECT_TRUE(doc["joints"][0]["parent"].is_null());
+  EXPECT_EQ(doc["joints"][0]["name"], "humanoid_root");
+}
+
+TEST(Cli, BodyDemoVisitsItsTargetsWithinTheLimits) {
+  const auto dir = scratch_dir("demo");
+  const auto r = run_coverbal("body-demo -o " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const io::BvhFile f = io::parse_bvh(slurp(dir / "body-demo.bvh"));
+  const body::Skeleton& s = body::Skeleton::standard();
+  ASSERT_EQ(f.joints.size(), 57u);
+  ASSERT_GT(f.motion.frame_count(), 600);
+  EXPECT_NEAR(f.frame_time, 1.0f / 60.0f, 1e-6f);
+  std::vector<body::Transform> model(s.size());
+  std::vector<body::Quat> local(s.size());
+  const int wrist = s.require("r_wrist");
+  body::Vec3 lo = body::Vec3::Constant(1e9f), hi = body::Vec3::Constant(-1e9f);
+  for (int fr = 0; fr < f.motion.frame_count(); ++fr) {
+    for (std::size_t k = 0; k < f.joints.size(); ++k) local[s.require(f.joints[k].name)] = f.motion.frame(fr)[k];
+    // Rotations as written (4 decimals of a degree): within 1e-3 rad of the limits.
+    const body::PoseViolation v = body::worst_violation(s, local);
+    EXPECT_LE(v.radians, 1e-3f) << "frame " << fr << " joint " << (v.joint >= 0 ? s.name(v.joint) : "");
+    body::local_to_model(s, local, f.motion.root_translations[fr] - s.offset(0), model);
+    lo = lo.cwiseMin(model[wrist].translation);
+    hi = hi.cwiseMax(model[wrist].translation);
+  }
+  // The grid spans about 22 cm across, 30 cm up and down, and reaches 38 cm in front of the shoulder.
+  const body::Vec3 shoulder = s.rest_positions()[s.require("r_shoulder")];
+  EXPECT_GT(hi.x() - lo.x(), 0.2f);
+  EXPECT_GT(hi.y() - lo.y(), 0.28f);
+  EXPECT_GT(hi.z() - shoulder.z(), 0.37f);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, BodyDemoIntoAnUnwritablePlaceFailsCleanly) {
+  const auto r = run_coverbal("body-demo -o /proc/coverbal-cannot-write-here");
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("error"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace coverbal
