@@ -1,0 +1,364 @@
+#include "production/gesture_planner.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace coverbal::production {
+
+namespace {
+
+using body::Quat;
+using body::Vec3;
+using murml::Part;
+using murml::ResolvedConstraint;
+using murml::SegmentKind;
+using murml::TimingNode;
+
+Vec3d d(const Vec3& v) { return v.cast<double>(); }
+
+Part part_of(spec::Arm arm) { return arm == spec::Arm::kRight ? Part::kRightArm : Part::kLeftArm; }
+
+// A constraint's place on the stroke's clock.
+struct Placement {
+  double begin = 0.0;
+  double end = 0.0;
+};
+
+class Planner {
+ public:
+  Planner(const murml::ResolvedGesture& g, const ProductionParams& p) : g_(g), p_(p), place_(g.constraints.size()) {}
+
+  GesturePlan run(int index) {
+    GesturePlan plan;
+    plan.id = g_.id;
+    plan.gesture = index;
+    if (!g_.timing_tree.empty()) place(0, 0.0, natural(0));
+    for (const spec::Arm arm : {spec::Arm::kRight, spec::Arm::kLeft}) {
+      if (!g_.uses(part_of(arm))) continue;
+      ArmStroke s = plan_arm(arm);
+      plan.stroke_duration = std::max(plan.stroke_duration, s.duration);
+      for (const auto& stroke : s.strokes) plan.breakpoints.push_back(stroke.end_time);
+      plan.arms.push_back(std::move(s));
+    }
+    plan_gaze(plan);
+    for (auto& a : plan.arms) a.duration = plan.stroke_duration;
+    std::sort(plan.breakpoints.begin(), plan.breakpoints.end());
+    plan.breakpoints.erase(std::unique(plan.breakpoints.begin(), plan.breakpoints.end(),
+                                       [](double a, double b) { return std::abs(a - b) < 1e-6; }),
+                           plan.breakpoints.end());
+    return plan;
+  }
+
+ private:
+  // The time a guiding stroke of this length takes (the log law with the stroke constant).
+  double segment_time(double length, SegmentKind kind) const {
+    double t = std::max(p_.min_segment, p_.stroke_c * std::log(1.0 + length));
+    if (kind == SegmentKind::kChop) t = std::max(p_.min_segment * p_.chop_factor, t * p_.chop_factor);
+    return t;
+  }
+
+  // Natural durations: movements of the wrist take the log law's time; other dynamics adapt to what runs
+  // beside them (0 here), static constraints hold throughout (0).
+  double leaf_natural(const ResolvedConstraint& c) const {
+    if (!c.dynamic) return 0.0;
+    if (c.slot == spec::Slot::kHandLocation) {
+      double t = 0.0;
+      for (const auto& s : c.locations) {
+        if (s.kind == SegmentKind::kTarget) continue;
+        const double length = s.has_start || s.relative ? (s.end - (s.relative ? Vec3::Zero() : s.start)).norm() : 0.2;
+        t += segment_time(length, s.kind);
+      }
+      return t;
+    }
+    return 0.0;
+  }
+
+  double flexible_natural(const ResolvedConstraint& c) const {
+    const std::size_t n = std::max({c.directions.size(), c.hand_shapes.size(), std::size_t{1}});
+    return 0.3 * static_cast<double>(n);
+  }
+
+  double natural(int node) const {
+    const TimingNode& n = g_.timing_tree[node];
+    double t = 0.0;
+    if (n.kind == TimingNode::Kind::kConstraint) {
+      const ResolvedConstraint& c = g_.constraints[n.constraint];
+      t = leaf_natural(c);
+      if (t == 0.0 && c.dynamic) t = flexible_natural(c);
+    } else if (n.kind == TimingNode::Kind::kSequence) {
+      for (int k : n.children) t += natural(k);
+    } else {
+      for (int k : n.children) t = std::max(t, natural(k));
+    }
+    if (n.start && n.end && *n.end > *n.start) t = *n.end - *n.start;
+    return t;
+  }
+
+  void place(int node, double begin, double duration) {
+    const TimingNode& n = g_.timing_tree[node];
+    if (n.start && n.end && *n.end > *n.start && node != 0) {
+      begin = *n.start;
+      duration = *n.end - *n.start;
+    }
+    if (n.kind == TimingNode::Kind::kConstraint) {
+      place_[n.constraint] = {begin, begin + duration};
+      return;
+    }
+    if (n.kind == TimingNode::Kind::kParallel) {
+      for (int k : n.children) place(k, begin, duration);
+      return;
+    }
+    double total = 0.0;
+    for (int k : n.children) total += natural(k);
+    double t = begin;
+    for (int k : n.children) {
+      const double share = total > 0.0 ? duration * natural(k) / total : duration / n.children.size();
+      place(k, t, share);
+      t += share;
+    }
+  }
+
+  ArmStroke plan_arm(spec::Arm arm) {
+    ArmStroke s;
+    s.arm = arm;
+    const Part part = part_of(arm);
+    std::vector<int> moves;
+    const ResolvedConstraint* static_location = nullptr;
+    for (std::size_t i = 0; i < g_.constraints.size(); ++i) {
+      const ResolvedConstraint& c = g_.constraints[i];
+      if (c.part != part || c.slot != spec::Slot::kHandLocation) continue;
+      if (c.dynamic) {
+        moves.push_back(static_cast<int>(i));
+      } else if (!static_location && !c.locations.empty()) {
+        static_location = &c;
+      }
+    }
+    std::sort(moves.begin(), moves.end(), [&](int a, int b) { return place_[a].begin < place_[b].begin; });
+
+    // Where the stroke starts: the first movement's start, else the static location, else the hand.
+    bool known = false;
+    if (!moves.empty()) {
+      const auto& first = g_.constraints[moves.front()].locations;
+      for (const auto& seg : first) {
+        if (seg.kind == SegmentKind::kTarget) continue;
+        if (seg.has_start && !seg.relative) {
+          s.start = d(seg.start);
+          known = true;
+        }
+        break;
+      }
+    }
+    if (!known && static_location) {
+      s.start = d(static_location->locations.front().end);
+      known = true;
+    }
+    s.start_from_current = !known;
+
+    // The guiding strokes, in time order; a movement that does not start where the last one ended is joined
+    // to it by a connecting stroke, which delays what follows.
+    Vec3d at = known ? s.start : Vec3d::Zero();
+    double delay = 0.0;
+    for (int m : moves) {
+      const ResolvedConstraint& c = g_.constraints[m];
+      std::vector<const murml::LocationSegment*> segs;
+      for (const auto& seg : c.locations) {
+        if (seg.kind != SegmentKind::kTarget) segs.push_back(&seg);
+      }
+      if (segs.empty()) continue;
+      double natural_total = 0.0;
+      std::vector<double> natural_each;
+      Vec3d from = at;
+      for (const auto* seg : segs) {
+        const Vec3d a = seg->has_start && !seg->relative ? d(seg->start) : from;
+        const Vec3d b = seg->relative ? from + d(seg->end) : d(seg->end);
+        natural_each.push_back(segment_time((b - a).norm(), seg->kind));
+        natural_total += natural_each.back();
+        from = b;
+      }
+      const Placement pl = place_[m];
+      const double span = std::max(pl.end - pl.begin, 1e-3);
+      double t = std::max(pl.begin + delay, s.strokes.empty() ? 0.0 : s.strokes.back().end_time);
+      for (std::size_t k = 0; k < segs.size(); ++k) {
+        const auto* seg = segs[k];
+        if (seg->has_start && !seg->relative && (d(seg->start) - at).norm() > 1e-3) {
+          // A jump between movements: bridge it.
+          const double bridge = segment_time((d(seg->start) - at).norm(), SegmentKind::kLinear);
+          t += bridge;
+          delay += bridge;
+          s.strokes.push_back(motor::GuidingStroke::linear(d(seg->start), t));
+          at = d(seg->start);
+        }
+        const Vec3d end = seg->relative ? at + d(seg->end) : d(seg->end);
+        t += span * natural_each[k] / natural_total;
+        if (seg->kind == SegmentKind::kCurve) {
+          motor::CurveForm form = motor::CurveForm::kLeftC;
+          motor::parse_curve_form(seg->curve.shape, &form);
+          s.strokes.push_back(motor::GuidingStroke::curve(end, t, d(seg->curve.normal), form,
+                                                          std::clamp<double>(seg->curve.extent, 0.05, 1.0),
+                                                          seg->curve.roundness, seg->curve.skewedness));
+        } else {
+          s.strokes.push_back(motor::GuidingStroke::linear(end, t, seg->kind == SegmentKind::kVia ? p_.via_gain : motor::kNaN));
+        }
+        at = end;
+      }
+    }
+    s.dynamic = !s.strokes.empty();
+    double duration = s.dynamic ? s.strokes.back().end_time : p_.static_duration;
+    if (s.dynamic) {
+      s.repeatable = (s.strokes.back().end_position - (s.start_from_current ? Vec3d::Zero() : s.start)).norm() <
+                     p_.repeat_closure;
+    }
+    // Hand orientation and shape keyed over the stroke.
+    plan_orientation(arm, s, duration);
+    plan_hand_shape(arm, s, duration);
+    for (const auto& k : s.orientation) duration = std::max(duration, k.time);
+    for (const auto& k : s.hand_shape) duration = std::max(duration, k.time);
+    s.duration = duration;
+    return s;
+  }
+
+  // A direction constraint as keys: (time, direction) on the stroke's clock.
+  std::vector<std::pair<double, Vec3>> direction_keys(Part part, spec::Slot slot, double duration) const {
+    std::vector<std::pair<double, Vec3>> keys;
+    for (std::size_t i = 0; i < g_.constraints.size(); ++i) {
+      const ResolvedConstraint& c = g_.constraints[i];
+      if (c.part != part || c.slot != slot || c.directions.empty()) continue;
+      if (!c.dynamic) {
+        if (keys.empty()) keys.push_back({0.0, c.directions.front().end.normalized()});
+        continue;
+      }
+      Placement pl = place_[i];
+      if (pl.end - pl.begin < 1e-6) pl = {0.0, duration};
+      const int n = static_cast<int>(c.directions.size());
+      keys.clear();
+      const auto& first = c.directions.front();
+      keys.push_back({pl.begin, (first.has_start ? first.start : first.end).normalized()});
+      for (int k = 0; k < n; ++k) {
+        keys.push_back({pl.begin + (pl.end - pl.begin) * (k + 1) / n, c.directions[k].end.normalized()});
+      }
+      break;  // one dynamic constraint per slot
+    }
+    return keys;
+  }
+
+  static Vec3 direction_at(const std::vector<std::pair<double, Vec3>>& keys, double t) {
+    if (keys.empty()) return Vec3::Zero();
+    if (t <= keys.front().first) return keys.front().second;
+    for (std::size_t k = 1; k < keys.size(); ++k) {
+      if (t <= keys[k].first) {
+        const double u = (t - keys[k - 1].first) / std::max(keys[k].first - keys[k - 1].first, 1e-9);
+        const Quat r = Quat::FromTwoVectors(keys[k - 1].second, keys[k].second);
+        return Quat::Identity().slerp(static_cast<float>(u), r) * keys[k - 1].second;
+      }
+    }
+    return keys.back().second;
+  }
+
+  void plan_orientation(spec::Arm arm, ArmStroke& s, double duration) const {
+    const Part part = part_of(arm);
+    const auto palm = direction_keys(part, spec::Slot::kPalmOrientation, duration);
+    const auto fingers = direction_keys(part, spec::Slot::kExtFingerOrientation, duration);
+    if (palm.empty() && fingers.empty()) return;
+    std::vector<double> times;
+    for (const auto& k : palm) times.push_back(k.first);
+    for (const auto& k : fingers) times.push_back(k.first);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-6; }), times.end());
+    const float out = arm == spec::Arm::kRight ? -1.0f : 1.0f;
+    for (const double t : times) {
+      Vec3 p = palm.empty() ? Vec3::Zero() : direction_at(palm, t);
+      Vec3 f = fingers.empty() ? Vec3::Zero() : direction_at(fingers, t);
+      if (palm.empty()) {
+        // Fingers only: the palm faces down, or inwards when the fingers point down or up.
+        p = std::abs(f.y()) > 0.9f ? Vec3(-out, 0.0f, 0.0f) : Vec3(0.0f, -1.0f, 0.0f);
+      }
+      if (fingers.empty()) f = Vec3::UnitZ();
+      s.orientation.push_back({t, hand_orientation(arm, p, f)});
+    }
+  }
+
+  void plan_hand_shape(spec::Arm arm, ArmStroke& s, double duration) const {
+    const Part part = part_of(arm);
+    for (std::size_t i = 0; i < g_.constraints.size(); ++i) {
+      const ResolvedConstraint& c = g_.constraints[i];
+      if (c.part != part || c.slot != spec::Slot::kHandShape || c.hand_shapes.empty()) continue;
+      if (!c.dynamic) {
+        if (s.hand_shape.empty()) s.hand_shape.push_back({0.0, c.hand_shapes.front().end});
+        continue;
+      }
+      Placement pl = place_[i];
+      if (pl.end - pl.begin < 1e-6) pl = {0.0, duration};
+      s.hand_shape.clear();
+      const auto& first = c.hand_shapes.front();
+      s.hand_shape.push_back({pl.begin, first.has_start ? first.start : first.end});
+      const int n = static_cast<int>(c.hand_shapes.size());
+      for (int k = 0; k < n; ++k) {
+        s.hand_shape.push_back({pl.begin + (pl.end - pl.begin) * (k + 1) / n, c.hand_shapes[k].end});
+      }
+      break;
+    }
+  }
+
+  void plan_gaze(GesturePlan& plan) const {
+    for (const Part part : {Part::kHead, Part::kNeck}) {
+      for (std::size_t i = 0; i < g_.constraints.size(); ++i) {
+        const ResolvedConstraint& c = g_.constraints[i];
+        if (c.part != part || c.directions.empty()) continue;
+        if (c.slot != spec::Slot::kGazeDirection && c.slot != spec::Slot::kNeck) continue;
+        plan.gaze_point_to = c.point_to;
+        const double dur = std::max(plan.stroke_duration, p_.static_duration);
+        if (!c.dynamic) {
+          plan.gaze.push_back({0.0, c.directions.front().end});
+        } else {
+          const auto& first = c.directions.front();
+          plan.gaze.push_back({0.0, first.has_start ? first.start : first.end});
+          const int n = static_cast<int>(c.directions.size());
+          for (int k = 0; k < n; ++k) plan.gaze.push_back({dur * (k + 1) / n, c.directions[k].end});
+        }
+        return;
+      }
+    }
+  }
+
+  const murml::ResolvedGesture& g_;
+  const ProductionParams& p_;
+  std::vector<Placement> place_;
+};
+
+}  // namespace
+
+body::Quat hand_orientation(spec::Arm arm, const body::Vec3& palm, const body::Vec3& fingers) {
+  const Vec3 rest_fingers(0.0f, -1.0f, 0.0f);
+  const Vec3 rest_palm(arm == spec::Arm::kRight ? 1.0f : -1.0f, 0.0f, 0.0f);
+  const Vec3 p = palm.normalized();
+  Vec3 f = fingers - fingers.dot(p) * p;
+  if (f.norm() < 0.15f) {
+    // The fingers along the palm's normal: take forward, or up when the palm faces forward or back.
+    const Vec3 fallback = std::abs(p.z()) > 0.9f ? Vec3::UnitY() : Vec3::UnitZ();
+    f = fallback - fallback.dot(p) * p;
+  }
+  f.normalize();
+  body::Mat3 rest, target;
+  rest.col(0) = rest_fingers;
+  rest.col(1) = rest_palm;
+  rest.col(2) = rest_fingers.cross(rest_palm);
+  target.col(0) = f;
+  target.col(1) = p;
+  target.col(2) = f.cross(p);
+  return Quat(target * rest.transpose()).normalized();
+}
+
+bool GesturePlan::uses(spec::Arm a) const { return arm(a) != nullptr; }
+
+const ArmStroke* GesturePlan::arm(spec::Arm a) const {
+  for (const auto& s : arms) {
+    if (s.arm == a) return &s;
+  }
+  return nullptr;
+}
+
+GesturePlan plan_gesture(const murml::ResolvedGesture& gesture, int index, const ProductionParams& params) {
+  return Planner(gesture, params).run(index);
+}
+
+}  // namespace coverbal::production

@@ -1,0 +1,73 @@
+// The gesture planner of the InPrep stage: a resolved gesture (its MURML form features placed on the body)
+// becomes the movement constraints of its expressive phase, per arm, on a clock that starts at the stroke's
+// onset — the guiding strokes of the wrist, the hand's orientation and shape over the stroke, and the gaze.
+// The scheduler later places that clock on the utterance's; the motor layer adds the preparation (from
+// wherever the hand is then) and the retraction.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "motor/guiding_stroke.h"
+#include "murml/resolved.h"
+#include "production/params.h"
+
+namespace coverbal::production {
+
+using motor::Vec3d;
+
+// The body-frame rotation of a hand (from its rest orientation: fingers down, palm towards the thigh) whose
+// palm faces `palm` and whose extended fingers point along `fingers` (made perpendicular to the palm's
+// normal; when they are parallel to it, the fingers point forward, or up). Unit inputs.
+body::Quat hand_orientation(spec::Arm arm, const body::Vec3& palm, const body::Vec3& fingers);
+
+struct OrientationKey {
+  double time = 0.0;  // seconds from the stroke's onset
+  body::Quat hand = body::Quat::Identity();
+};
+
+struct PostureKey {
+  double time = 0.0;
+  murml::HandPosture posture;
+};
+
+// One arm's expressive phase.
+struct ArmStroke {
+  spec::Arm arm = spec::Arm::kRight;
+  // Where the wrist is at the stroke's onset: the preparation's goal. When the MURML places the movement
+  // relative to the hand (no start, no location), the stroke starts wherever the hand is.
+  Vec3d start = Vec3d::Zero();
+  bool start_from_current = false;
+  bool dynamic = false;  // the wrist moves during the stroke (strokes is not empty)
+  // The wrist's guiding strokes; end times from the stroke's onset. For a start_from_current stroke the
+  // positions are offsets from the start.
+  std::vector<motor::GuidingStroke> strokes;
+  std::vector<OrientationKey> orientation;  // empty: no orientation constraint (the wrist stays straight)
+  std::vector<PostureKey> hand_shape;       // empty: the hand keeps its shape
+  bool repeatable = false;  // the movement ends where it starts: repetitions may fill a long affiliate
+  double duration = 0.0;    // of the stroke on this arm
+};
+
+// Gaze (head) direction over the stroke: unit body-frame directions, or points when point_to.
+struct GazeKey {
+  double time = 0.0;
+  body::Vec3 direction = body::Vec3::UnitZ();
+};
+
+struct GesturePlan {
+  std::string id;
+  int gesture = -1;  // index into the utterance's gestures
+  std::vector<ArmStroke> arms;
+  std::vector<GazeKey> gaze;
+  bool gaze_point_to = false;
+  double stroke_duration = 0.0;  // the longest arm's
+  std::vector<double> breakpoints;  // stroke-relative times of the movement's segmentation points
+  bool uses(spec::Arm arm) const;
+  const ArmStroke* arm(spec::Arm arm) const;
+};
+
+// Plans a resolved gesture. Never throws: a gesture with nothing for the arms gives a plan without arms.
+GesturePlan plan_gesture(const murml::ResolvedGesture& gesture, int index, const ProductionParams& params);
+
+}  // namespace coverbal::production

@@ -1,0 +1,102 @@
+#include "production/gesture_planner.h"
+
+#include <gtest/gtest.h>
+
+#include "murml/reader.h"
+#include "murml/resolver.h"
+
+namespace coverbal::production {
+namespace {
+
+murml::ResolvedGesture resolve_one(const std::string& xml) {
+  auto r = murml::parse(xml, "test.xml");
+  for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
+  auto res = murml::resolve(r.utterance);
+  for (const auto& d : res.diagnostics) {
+    if (d.severity == spec::Severity::kError) ADD_FAILURE() << spec::to_string(d);
+  }
+  EXPECT_EQ(res.gestures.size(), 1u);
+  return res.gestures.empty() ? murml::ResolvedGesture{} : res.gestures.front();
+}
+
+std::string description(const std::string& body) {
+  return R"(<murml-description scope="hand">)" + body + "</murml-description>";
+}
+
+TEST(HandOrientation, PalmAndFingersAreWhereAsked) {
+  for (const spec::Arm arm : {spec::Arm::kRight, spec::Arm::kLeft}) {
+    const body::Vec3 rest_palm(arm == spec::Arm::kRight ? 1.0f : -1.0f, 0, 0);
+    for (const auto& [palm, fingers] : std::vector<std::pair<body::Vec3, body::Vec3>>{
+             {{1, 0, 0}, {0, 0, 1}}, {{0, -1, 0}, {0, 0, 1}}, {{0, 0, 1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 1, 1}}}) {
+      const body::Quat q = hand_orientation(arm, palm, fingers.normalized());
+      EXPECT_LT((q * rest_palm - palm).norm(), 1e-5f);
+      const body::Vec3 f = q * body::Vec3(0, -1, 0);
+      const body::Vec3 want = (fingers - fingers.dot(palm) * palm).normalized();
+      EXPECT_LT((f - want).norm(), 1e-5f);
+    }
+  }
+  // Figure 2's right hand: palm left, fingers away from the body: a quarter turn about x from the rest.
+  const body::Quat q = hand_orientation(spec::Arm::kRight, body::Vec3(1, 0, 0), body::Vec3(0, 0, 1));
+  EXPECT_LT(body::rotation_distance(q, body::axis_angle(body::Vec3::UnitX(), -body::kPi / 2)), 1e-5f);
+}
+
+TEST(GesturePlanner, Figure2IsAStaticTwoHandedStroke) {
+  const auto g = resolve_one(description(R"xml(
+    <symmetrical dominant="right_arm" symmetry="SymMS"><parallel>
+      <static slot="HandShape" value="BSflat(FBround all o)(ThCpart o)"/>
+      <static slot="PalmOrientation" value="DirL"/>
+      <static slot="ExtFingerOrientation" value="DirA"/>
+      <static slot="HandLocation" value="LocChest LocCenterRight LocNorm"/>
+    </parallel></symmetrical>)xml"));
+  const GesturePlan plan = plan_gesture(g, 0, ProductionParams::standard());
+  ASSERT_EQ(plan.arms.size(), 2u);
+  const ArmStroke* r = plan.arm(spec::Arm::kRight);
+  const ArmStroke* l = plan.arm(spec::Arm::kLeft);
+  ASSERT_TRUE(r && l);
+  EXPECT_FALSE(r->dynamic);
+  EXPECT_FALSE(r->start_from_current);
+  EXPECT_NEAR(plan.stroke_duration, ProductionParams::standard().static_duration, 1e-9);
+  // Mirror images: x negated.
+  EXPECT_NEAR(r->start.x(), -l->start.x(), 1e-6);
+  EXPECT_NEAR(r->start.y(), l->start.y(), 1e-6);
+  EXPECT_LT(r->start.x(), 0.0);  // right of centre
+  ASSERT_EQ(r->orientation.size(), 1u);
+  // The palms face each other.
+  const body::Vec3 rp = r->orientation[0].hand * body::Vec3(1, 0, 0);
+  const body::Vec3 lp = l->orientation[0].hand * body::Vec3(-1, 0, 0);
+  EXPECT_GT(rp.x(), 0.99f);
+  EXPECT_LT(lp.x(), -0.99f);
+  ASSERT_EQ(r->hand_shape.size(), 1u);
+}
+
+TEST(GesturePlanner, ALinearMovementBecomesGuidingStrokesInTime) {
+  const auto g = resolve_one(description(R"xml(
+    <parallel>
+      <static scope="right_arm" slot="HandShape" value="BSflat"/>
+      <dynamic scope="right_arm" slot="HandLocation">
+        <dynamicElement type="linear">
+          <value type="start" name="LocChest LocCenterRight LocNorm"/>
+          <value type="end" name="LocShoulder LocCenterRight LocNorm"/>
+        </dynamicElement>
+        <dynamicElement type="linear">
+          <value type="start" name="LocShoulder LocCenterRight LocNorm"/>
+          <value type="end" name="LocShoulder LocRight LocNorm"/>
+        </dynamicElement>
+      </dynamic>
+    </parallel>)xml"));
+  const GesturePlan plan = plan_gesture(g, 0, ProductionParams::standard());
+  ASSERT_EQ(plan.arms.size(), 1u);
+  const ArmStroke& a = plan.arms[0];
+  EXPECT_TRUE(a.dynamic);
+  ASSERT_EQ(a.strokes.size(), 2u);
+  EXPECT_GT(a.strokes[0].end_time, 0.1);
+  EXPECT_GT(a.strokes[1].end_time, a.strokes[0].end_time + 0.1);
+  EXPECT_GT(a.strokes[0].end_position.y(), a.start.y() + 0.05);  // up
+  EXPECT_LT(a.strokes[1].end_position.x(), a.strokes[0].end_position.x() - 0.03);  // then to the right
+  EXPECT_NEAR(plan.stroke_duration, a.strokes[1].end_time, 1e-9);
+  EXPECT_EQ(plan.breakpoints.size(), 2u);
+  EXPECT_FALSE(a.repeatable);
+}
+
+}  // namespace
+}  // namespace coverbal::production
