@@ -204,4 +204,28 @@ Quat Skeleton::clamp(int j, const Quat& q) const {
   return q;
 }
 
+Quat Skeleton::interpolate(int j, const Quat& a, const Quat& b, float u) const {
+  switch (limits_[j].kind) {
+    case LimitKind::kFree:
+      return a.slerp(u, b).normalized();
+    case LimitKind::kHinge: {
+      const HingeLimit& h = hinge(j);
+      const float x = h.range.clamp(h.angle(a)), y = h.range.clamp(h.angle(b));
+      return h.rotation(x + u * (y - x));
+    }
+    case LimitKind::kEuler: {
+      const EulerLimit& e = euler(j);
+      const auto x = e.angles(a), y = e.angles(b);
+      std::array<float, 3> v{};
+      for (int k = 0; k < e.count; ++k) {
+        v[k] = e.range[k].clamp(x[k] + u * (y[k] - x[k]));
+      }
+      return e.rotation(v);
+    }
+    case LimitKind::kReachCone:
+      return cone(j).clamp(a.slerp(u, b).normalized());
+  }
+  return b;
+}
+
 }  // namespace coverbal::body

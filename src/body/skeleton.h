@@ -60,6 +60,9 @@ class Skeleton {
   }
   // The nearest local rotation of joint j within its limits.
   Quat clamp(int j, const Quat& local) const;
+  // From a to b (both within joint j's limits) by u in [0, 1], staying within them: angle ranges are
+  // interpolated in their own angles (a box is convex), reach cones by slerp then clamped.
+  Quat interpolate(int j, const Quat& a, const Quat& b, float u) const;
 
  private:
   std::vector<std::string> names_;

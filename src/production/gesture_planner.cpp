@@ -30,7 +30,7 @@ class Planner {
 
   GesturePlan run(int index) {
     GesturePlan plan;
-    plan.id = g_.id;
+    plan.id = g_.id.empty() ? g_.behavior_id : g_.id;  // MURML names a gesture by either
     plan.gesture = index;
     if (!g_.timing_tree.empty()) place(0, 0.0, natural(0));
     for (const spec::Arm arm : {spec::Arm::kRight, spec::Arm::kLeft}) {

@@ -175,6 +175,24 @@ TEST(HingeLimit, OneAxisOnly) {
   EXPECT_NEAR(h.angle(h.clamp(h.rotation(2.9f))), 2.5f, 1e-5f);
 }
 
+TEST(StandardLimits, InterpolationStaysWithinEveryJointsLimits) {
+  const Skeleton& s = Skeleton::standard();
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (int j = 1; j < s.size(); ++j) {
+    for (int n = 0; n < 50; ++n) {
+      const Quat a = s.clamp(j, Quat(1.0f + u(rng), u(rng), u(rng), u(rng)).normalized());
+      const Quat b = s.clamp(j, Quat(1.0f + u(rng), u(rng), u(rng), u(rng)).normalized());
+      for (float t : {0.0f, 0.25f, 0.5f, 0.75f, 1.0f}) {
+        const Quat q = s.interpolate(j, a, b, t);
+        EXPECT_LE(s.violation(j, q), 1e-4f) << s.name(j);
+      }
+      EXPECT_LT(rotation_distance(s.interpolate(j, a, b, 0.0f), a), 2e-3f) << s.name(j);
+      EXPECT_LT(rotation_distance(s.interpolate(j, a, b, 1.0f), b), 2e-3f) << s.name(j);
+    }
+  }
+}
+
 TEST(StandardLimits, ShoulderConeMatchesHumanRanges) {
   const Skeleton& s = Skeleton::standard();
   for (const char* side : {"r", "l"}) {

@@ -1,0 +1,56 @@
+// coverbal render INPUT -o OUTDIR [--fps N] [--voice en|de] [--rate WPM] [--quiet]: performs a MURML
+// utterance and writes speech.wav, animation.bvh, animation.glb, timeline.json, timeline.svg and the viewer.
+#include <iostream>
+
+#include "cli/command.h"
+#include "render/render.h"
+
+namespace coverbal::cli {
+namespace {
+
+std::string input, out_dir, voice = "en";
+double fps = 60.0;
+int rate = 160;
+bool quiet = false;
+
+int run() {
+  render::RenderOptions o;
+  o.fps = fps;
+  o.voice = voice;
+  o.rate = rate;
+  if (!quiet) {
+    o.progress = [](double t) { std::cerr << "coverbal: rendered " << static_cast<int>(t) << " s\r" << std::flush; };
+  }
+  const render::RenderResult r = render::render(input, out_dir, o);
+  for (const auto& d : r.diagnostics) std::cerr << spec::to_string(d) << "\n";
+  if (!r.message.empty()) std::cerr << r.message << "\n";
+  if (r.status != 0) return r.status;
+  if (!quiet) {
+    const auto& rec = r.recording;
+    std::cerr << "coverbal: " << rec.timeline.chunks.size() << " chunks, " << rec.timeline.gestures.size()
+              << " gestures, " << rec.duration() << " s, " << rec.motion.frame_count() << " frames\n";
+    std::cout << "wrote " << out_dir << ": ";
+    for (std::size_t k = 0; k < r.files.size(); ++k) std::cout << (k ? ", " : "") << r.files[k];
+    std::cout << "\nopen it with: coverbal view " << out_dir << "\n";
+  }
+  return kOk;
+}
+
+const Register reg{{
+    .setup =
+        [](CLI::App& app) {
+          auto* sub = app.add_subcommand("render", "Perform a MURML utterance and write audio, BVH, GLB, timeline and viewer");
+          sub->add_option("input", input, "MURML file")->required()->check(CLI::ExistingFile);
+          sub->add_option("-o,--output", out_dir, "Output folder")->required();
+          sub->add_option("--fps", fps, "Frames per second of the animation")->check(CLI::Range(1.0, 1000.0));
+          sub->add_option("--voice", voice, "Voice: en or de")->check(CLI::IsMember({"en", "de"}));
+          sub->add_option("--rate", rate, "Speech rate, words per minute")->check(CLI::Range(80, 450));
+          sub->add_flag("-q,--quiet", quiet, "No progress or summary");
+          return sub;
+        },
+    .run = run,
+    .order = 10,
+}};
+
+}  // namespace
+}  // namespace coverbal::cli

@@ -1,0 +1,41 @@
+// Recording an engine's performance offline: the simulated clock advanced one frame at a time from 0 until
+// the engine is idle, every frame's pose and face weights kept, the speech clips mixed into one track on the
+// same clock, and the timeline completed with both wrists' speed.
+#pragma once
+
+#include <coverbal/engine.h>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "io/clip.h"
+
+namespace coverbal::render {
+
+struct Recording {
+  io::MotionClip motion;
+  io::FaceClip face;
+  int sample_rate = 22050;
+  std::vector<std::int16_t> audio;  // mono; exactly duration * sample_rate samples
+  Timeline timeline;
+  double duration() const { return motion.fps > 0 ? motion.frame_count() / static_cast<double>(motion.fps) : 0.0; }
+};
+
+struct RecordOptions {
+  double fps = 60.0;
+  double tail = 0.25;           // s recorded after the engine is idle, the body at rest
+  double max_duration = 3600.0;  // s: longer performances are an error
+  // Called now and then with the simulated time (for progress on long inputs).
+  std::function<void(double)> progress;
+};
+
+// Records until the engine is idle (and every phrase has played). Throws coverbal::Error when the
+// performance would exceed max_duration or the engine reported an error (the message says which).
+Recording record(Engine& engine, const RecordOptions& options = {});
+
+// The speed (m/s) of a joint's position over the recorded frames (central differences; one-sided at the
+// ends), by forward kinematics of the clip.
+std::vector<float> joint_speed(const io::MotionClip& motion, int joint);
+
+}  // namespace coverbal::render

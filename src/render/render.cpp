@@ -1,0 +1,109 @@
+#include "render/render.h"
+
+#include <unistd.h>
+
+#include <system_error>
+
+#include "avatar/glb.h"
+#include "avatar/viewer.h"
+#include "common/error.h"
+#include "io/atomic_file.h"
+#include "io/bvh.h"
+#include "io/wav.h"
+#include "murml/reader.h"
+#include "render/timeline_files.h"
+#include "speech/synthesizer.h"
+
+namespace coverbal::render {
+
+namespace fs = std::filesystem;
+
+RenderResult perform(const fs::path& input, const RenderOptions& options) {
+  RenderResult r;
+  murml::ReadResult read = murml::parse_file(input);
+  r.diagnostics = read.diagnostics;
+  if (!read.ok()) {
+    r.status = 1;
+    return r;
+  }
+  // The voice first: a missing voice is the environment's fault, whatever the input says.
+  try {
+    speech::PhraseRequest probe;
+    probe.tokens = {speech::Token::word("a")};
+    probe.voice = options.voice;
+    speech::synthesize(probe);
+  } catch (const speech::VoiceUnavailable& e) {
+    r.status = 3;
+    r.message = e.what();
+    return r;
+  } catch (const Error& e) {
+    r.status = 1;
+    r.message = e.what();
+    return r;
+  }
+  EngineOptions eo;
+  eo.clock = Clock::kSimulated;
+  eo.voice = options.voice;
+  eo.rate = options.rate;
+  Engine engine(eo);
+  SubmitResult submitted = engine.submit(read.utterance);
+  r.diagnostics.insert(r.diagnostics.end(), submitted.diagnostics.begin(), submitted.diagnostics.end());
+  if (!submitted.ok()) {
+    r.status = 1;
+    return r;
+  }
+  RecordOptions ro;
+  ro.fps = options.fps;
+  ro.progress = options.progress;
+  try {
+    r.recording = record(engine, ro);
+  } catch (const speech::VoiceUnavailable& e) {
+    r.status = 3;
+    r.message = e.what();
+  } catch (const Error& e) {
+    r.status = 1;
+    r.message = input.string() + ": error: " + e.what();
+  }
+  return r;
+}
+
+RenderResult render(const fs::path& input, const fs::path& outdir, const RenderOptions& options) {
+  RenderResult r = perform(input, options);
+  if (r.status != 0) return r;
+  const Recording& rec = r.recording;
+  // Stage everything beside the output folder, then move it in.
+  const fs::path target = fs::absolute(outdir);
+  const fs::path parent = target.parent_path();
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  const fs::path staging = parent / (".coverbal-render-" + std::to_string(::getpid()) + "-" + target.filename().string());
+  fs::remove_all(staging, ec);
+  try {
+    if (!fs::create_directories(staging, ec) && ec) throw Error("cannot create " + staging.string() + ": " + ec.message());
+    const body::Skeleton& s = body::Skeleton::standard();
+    io::write_wav(staging / "speech.wav", rec.audio, rec.sample_rate);
+    io::write_bvh(staging / "animation.bvh", s, rec.motion);
+    avatar::write_glb(staging / "animation.glb", s, rec.motion, rec.face);
+    io::write_file_atomically(staging / "timeline.json", timeline_json(rec.timeline));
+    io::write_file_atomically(staging / "timeline.svg", timeline_svg(rec.timeline));
+    if (options.viewer) avatar::write_viewer(staging);
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(staging)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    if (!fs::exists(target)) {
+      fs::rename(staging, target);
+    } else {
+      if (!fs::is_directory(target)) throw Error(target.string() + " exists and is not a folder");
+      for (const auto& n : names) fs::rename(staging / n, target / n);
+      fs::remove_all(staging, ec);
+    }
+    r.files = names;
+  } catch (const std::exception& e) {
+    fs::remove_all(staging, ec);
+    r.status = 3;
+    r.message = std::string("coverbal: error: ") + e.what();
+  }
+  return r;
+}
+
+}  // namespace coverbal::render

@@ -1,0 +1,40 @@
+// `coverbal render`: one MURML file performed offline on the simulated clock and written as the files of
+// ../shared/DESIGN.md's contract — speech.wav, animation.bvh, animation.glb, timeline.json, timeline.svg and
+// the viewer (index.html, viewer.js). Everything is written into a staging folder first and moved into
+// place only when complete, so a failed render leaves nothing behind. Same input, same bytes out (in a
+// fresh process: espeak-ng carries state from one phrase to the next within a process).
+#pragma once
+
+#include <coverbal/spec.h>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "render/recorder.h"
+
+namespace coverbal::render {
+
+struct RenderOptions {
+  double fps = 60.0;
+  std::string voice = "en";
+  int rate = 160;
+  bool viewer = true;  // write index.html and viewer.js
+  std::function<void(double)> progress;
+};
+
+struct RenderResult {
+  int status = 0;  // 0 ok, 1 invalid input (diagnostics), 3 environment (message)
+  std::vector<spec::Diagnostic> diagnostics;
+  std::string message;
+  Recording recording;
+  std::vector<std::string> files;  // written, relative to the output folder
+};
+
+// Reads, performs and records an utterance (no files).
+RenderResult perform(const std::filesystem::path& input, const RenderOptions& options);
+// perform(), then writes the outputs into `outdir` (created if need be).
+RenderResult render(const std::filesystem::path& input, const std::filesystem::path& outdir, const RenderOptions& options);
+
+}  // namespace coverbal::render

@@ -1,0 +1,386 @@
+// `coverbal render` end to end: each example rendered once by the command (as a user runs it), then its
+// outputs checked — synchrony, phases, states, pauses, continuity, holds, lengths, the hand's place — from
+// the files alone (speech.wav, animation.bvh, timeline.json), plus determinism and bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "body/pose.h"
+#include "io/bvh.h"
+#include "io/wav.h"
+#include "murml/reader.h"
+#include "murml/resolver.h"
+#include "run.h"
+
+namespace coverbal {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path example(const std::string& name) { return fs::path(COVERBAL_SOURCE_DIR) / "examples" / (name + ".xml"); }
+
+const fs::path& scratch() {
+  static const fs::path dir = [] {
+    auto d = fs::temp_directory_path() / ("coverbal-render-test-" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// One render per example, shared by the tests.
+struct Rendered {
+  fs::path dir;
+  json timeline;
+  io::BvhFile bvh;
+  io::WavData wav;
+  // Per BVH frame: both wrists' positions (body frame) by FK.
+  std::vector<body::Vec3> right, left;
+  std::vector<std::vector<body::Quat>> local;
+};
+
+const Rendered& rendered(const std::string& name) {
+  static std::map<std::string, Rendered> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  Rendered r;
+  r.dir = scratch() / name;
+  const std::string voice = name.size() > 3 && name.substr(name.size() - 3) == "_de" ? "de" : "en";
+  const auto run = test::run_coverbal("render " + example(name).string() + " -o " + r.dir.string() + " --voice " + voice + " -q");
+  EXPECT_EQ(run.status, 0) << run.out;
+  r.timeline = json::parse(slurp(r.dir / "timeline.json"));
+  r.bvh = io::parse_bvh(slurp(r.dir / "animation.bvh"));
+  r.wav = io::read_wav(r.dir / "speech.wav");
+  const body::Skeleton& s = body::Skeleton::standard();
+  std::vector<body::Transform> model(s.size());
+  const int rw = s.require("r_wrist"), lw = s.require("l_wrist");
+  for (int f = 0; f < r.bvh.motion.frame_count(); ++f) {
+    std::vector<body::Quat> local(s.size());
+    for (std::size_t k = 0; k < r.bvh.joints.size(); ++k) local[s.require(r.bvh.joints[k].name)] = r.bvh.motion.frame(f)[k];
+    body::local_to_model(s, local, r.bvh.motion.root_translations[f] - s.offset(0), model);
+    r.right.push_back(model[rw].translation);
+    r.left.push_back(model[lw].translation);
+    r.local.push_back(std::move(local));
+  }
+  return cache.emplace(name, std::move(r)).first->second;
+}
+
+const std::vector<std::string> kExamples = {"figure2",           "circle",   "shape_de", "early_affiliate",
+                                            "quick_succession", "symmetric_dynamic", "pointing"};
+
+double frame_time(const Rendered& r) { return 1.0 / r.timeline["fps"].get<double>(); }
+
+const json* phase(const json& g, const std::string& type) {
+  for (const auto& p : g["phases"]) {
+    if (p["type"] == type) return &p;
+  }
+  return nullptr;
+}
+
+class Render : public testing::TestWithParam<std::string> {};
+
+TEST_P(Render, TheStrokeMeetsItsAffiliateOrNucleusWithinOneFrame) {
+  const Rendered& r = rendered(GetParam());
+  const double frame = frame_time(r);
+  for (const auto& g : r.timeline["gestures"]) {
+    const json* stroke = phase(g, "stroke");
+    ASSERT_TRUE(stroke) << g["id"];
+    const double onset = (*stroke)["start"].get<double>();
+    if (!g["affiliate"]["focus"].is_null()) {
+      const auto& chunk = r.timeline["chunks"][g["chunk"].get<int>()];
+      ASSERT_FALSE(chunk["nucleus"].is_null());
+      EXPECT_NEAR(onset, chunk["nucleus"].get<double>(), frame) << g["id"];
+      // The nucleus lies in the focus word.
+      bool inside = false;
+      for (const auto& w : r.timeline["words"]) {
+        if (w["chunk"] == g["chunk"] && w["start"].get<double>() <= chunk["nucleus"].get<double>() + 1e-6 &&
+            chunk["nucleus"].get<double>() < w["end"].get<double>()) {
+          inside = w["text"].get<std::string>().find(g["affiliate"]["focus"].get<std::string>()) != std::string::npos;
+        }
+      }
+      EXPECT_TRUE(inside) << g["id"];
+    } else {
+      EXPECT_NEAR(onset, g["affiliate"]["start"].get<double>() - 0.3, frame) << g["id"];
+    }
+  }
+}
+
+TEST_P(Render, StrokeAndHoldCoverTheAffiliate) {
+  const Rendered& r = rendered(GetParam());
+  for (const auto& g : r.timeline["gestures"]) {
+    const json* stroke = phase(g, "stroke");
+    const json* hold = phase(g, "hold");
+    ASSERT_TRUE(stroke);
+    const double end = hold ? (*hold)["end"].get<double>() : (*stroke)["end"].get<double>();
+    EXPECT_LE((*stroke)["start"].get<double>(), g["affiliate"]["start"].get<double>() + 1e-6 +
+                                                    (g["affiliate"]["focus"].is_null() ? 0.0 : 0.5));
+    EXPECT_GE(end, g["affiliate"]["end"].get<double>() - 1e-6) << g["id"];
+  }
+}
+
+TEST_P(Render, PhasesOfOneArmNeverOverlapAndComeInOrder) {
+  const Rendered& r = rendered(GetParam());
+  for (const std::string arm : {"right_arm", "left_arm"}) {
+    std::vector<std::pair<double, double>> spans;
+    for (const auto& g : r.timeline["gestures"]) {
+      bool uses = false;
+      for (const auto& a : g["arms"]) uses = uses || a == arm;
+      if (!uses) continue;
+      double last_end = -1.0;
+      static const std::vector<std::string> order = {"preparation", "stroke", "hold", "retraction"};
+      int last = -1;
+      for (const auto& p : g["phases"]) {
+        const int k = static_cast<int>(std::find(order.begin(), order.end(), p["type"]) - order.begin());
+        EXPECT_GT(k, last) << g["id"] << " " << p["type"];
+        last = k;
+        EXPECT_GE(p["start"].get<double>(), last_end - 1e-6);
+        EXPECT_GE(p["end"].get<double>(), p["start"].get<double>());
+        last_end = p["end"].get<double>();
+        spans.push_back({p["start"].get<double>(), p["end"].get<double>()});
+      }
+    }
+    std::sort(spans.begin(), spans.end());
+    for (std::size_t k = 1; k < spans.size(); ++k) EXPECT_GE(spans[k].first, spans[k - 1].second - 1e-6) << arm;
+  }
+}
+
+TEST_P(Render, EveryChunkPassesEveryStateInOrder) {
+  const Rendered& r = rendered(GetParam());
+  static const std::vector<std::string> order = {"InPrep", "Pending", "Lurking", "InExec", "Subsiding", "Done"};
+  for (const auto& c : r.timeline["chunks"]) {
+    std::vector<std::string> seen;
+    double t = -1.0;
+    for (const auto& s : c["states"]) {
+      seen.push_back(s["state"]);
+      EXPECT_GE(s["t"].get<double>(), t - 1e-9);
+      t = s["t"].get<double>();
+    }
+    // Subsiding only when a gesture of the chunk was still moving when speech and strokes were over.
+    std::vector<std::string> expected = order;
+    if (std::find(seen.begin(), seen.end(), "Subsiding") == seen.end()) expected.erase(expected.begin() + 4);
+    EXPECT_EQ(seen, expected) << "chunk " << c["index"];
+  }
+}
+
+TEST_P(Render, ThePauseIsStretchedExactlyWhenAPreparationNeedsIt) {
+  const Rendered& r = rendered(GetParam());
+  const auto& chunks = r.timeline["chunks"];
+  for (std::size_t k = 1; k < chunks.size(); ++k) {
+    const auto& c = chunks[k];
+    const double stretch = c["pause_stretch"].get<double>();
+    EXPECT_NEAR(c["pause_before"].get<double>(), 0.25 + stretch, 1e-5);
+    // A stretched pause: some gesture of the chunk began preparing the moment the chunk could start (it
+    // lurked), and its stroke still only just meets its synchrony point.
+    double lurk = 0.0;
+    for (const auto& s : c["states"]) {
+      if (s["state"] == "Lurking") lurk = s["t"].get<double>();
+    }
+    bool needed = false;
+    for (const auto& g : r.timeline["gestures"]) {
+      if (g["chunk"] != c["index"]) continue;
+      const json* prep = phase(g, "preparation");
+      if (prep && std::abs((*prep)["start"].get<double>() - lurk) < frame_time(r) + 1e-6) needed = true;
+    }
+    EXPECT_EQ(stretch > 1e-6, needed) << "chunk " << k << " stretch " << stretch;
+  }
+}
+
+TEST_P(Render, WristVelocityIsContinuous) {
+  const Rendered& r = rendered(GetParam());
+  const double dt = frame_time(r);
+  for (const auto* track : {&r.right, &r.left}) {
+    const auto& p = *track;
+    double worst = 0.0;
+    for (std::size_t f = 2; f < p.size(); ++f) {
+      const body::Vec3 v1 = (p[f - 1] - p[f - 2]) / dt, v2 = (p[f] - p[f - 1]) / dt;
+      worst = std::max(worst, static_cast<double>((v2 - v1).norm()) / dt);
+    }
+    // No velocity jump: the change per frame stays within what human arm acceleration allows (< 40 m/s^2).
+    EXPECT_LT(worst, 40.0) << GetParam();
+  }
+}
+
+TEST_P(Render, HandsAreStillDuringHolds) {
+  const Rendered& r = rendered(GetParam());
+  const double fps = r.timeline["fps"].get<double>();
+  for (const auto& g : r.timeline["gestures"]) {
+    const json* hold = phase(g, "hold");
+    if (!hold) continue;
+    for (const auto& arm : g["arms"]) {
+      const auto& p = arm == "right_arm" ? r.right : r.left;
+      const int a = static_cast<int>(std::ceil((*hold)["start"].get<double>() * fps)) + 1;
+      const int b = static_cast<int>(std::floor((*hold)["end"].get<double>() * fps)) - 1;
+      for (int f = a + 1; f <= b && f < static_cast<int>(p.size()); ++f) {
+        EXPECT_LT((p[f] - p[f - 1]).norm() * fps, 0.01) << g["id"] << " frame " << f;
+      }
+    }
+  }
+}
+
+TEST_P(Render, LengthsAgree) {
+  const Rendered& r = rendered(GetParam());
+  const double duration = r.timeline["duration"].get<double>();
+  const double fps = r.timeline["fps"].get<double>();
+  EXPECT_EQ(r.bvh.motion.frame_count(), static_cast<int>(std::lround(duration * fps)));
+  // The WAV as long as the frames (frame f at f / fps: the frames cover frames / fps seconds).
+  EXPECT_EQ(static_cast<long>(r.wav.samples.size()),
+            std::lround(r.bvh.motion.frame_count() / fps * r.wav.sample_rate));
+  EXPECT_NEAR(duration, r.bvh.motion.frame_count() / fps, 1e-6);
+  EXPECT_EQ(r.wav.channels, 1);
+  EXPECT_EQ(r.timeline["wrist_speed"]["right"].size(), static_cast<std::size_t>(r.bvh.motion.frame_count()));
+  // Every word of the timeline is heard: the audio is not silent there.
+  for (const auto& w : r.timeline["words"]) {
+    const long a = std::lround(w["start"].get<double>() * r.wav.sample_rate);
+    const long b = std::lround(w["end"].get<double>() * r.wav.sample_rate);
+    int peak = 0;
+    for (long k = a; k < b && k < static_cast<long>(r.wav.samples.size()); ++k) peak = std::max(peak, std::abs(int(r.wav.samples[k])));
+    EXPECT_GT(peak, 1000) << w["text"];
+  }
+}
+
+TEST_P(Render, NoPoseViolatesAJointLimit) {
+  const Rendered& r = rendered(GetParam());
+  const body::Skeleton& s = body::Skeleton::standard();
+  for (std::size_t f = 0; f < r.local.size(); ++f) {
+    const auto v = body::worst_violation(s, r.local[f]);
+    ASSERT_LE(v.radians, 1e-3f) << "frame " << f << " " << (v.joint >= 0 ? s.name(v.joint) : "");
+  }
+}
+
+TEST_P(Render, TheHandIsAtTheStrokeWhereTheMurmlPutIt) {
+  const Rendered& r = rendered(GetParam());
+  auto read = murml::parse_file(example(GetParam()));
+  ASSERT_TRUE(read.ok());
+  const auto resolved = murml::resolve(read.utterance);
+  const double fps = r.timeline["fps"].get<double>();
+  for (const auto& g : r.timeline["gestures"]) {
+    const murml::ResolvedGesture* rg = nullptr;
+    for (const auto& x : resolved.gestures) {
+      if ((x.id.empty() ? x.behavior_id : x.id) == g["id"]) rg = &x;
+    }
+    ASSERT_TRUE(rg);
+    const json* stroke = phase(g, "stroke");
+    const int f = static_cast<int>(std::lround((*stroke)["start"].get<double>() * fps));
+    for (const auto& c : rg->constraints) {
+      if (c.slot != spec::Slot::kHandLocation || c.locations.empty()) continue;
+      const auto& seg = c.locations.front();
+      const body::Vec3 want = c.dynamic ? (seg.has_start ? seg.start : seg.end) : seg.end;
+      const auto& p = c.part == murml::Part::kRightArm ? r.right : r.left;
+      ASSERT_LT(f, static_cast<int>(p.size()));
+      EXPECT_LT((p[f] - want).norm(), 0.005f) << g["id"] << " " << murml::part_name(c.part);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, Render, testing::ValuesIn(kExamples));
+
+TEST(RenderFigure2, TwoChunksTheGestureInTheSecondAtTheNucleus) {
+  const Rendered& r = rendered("figure2");
+  const auto& tl = r.timeline;
+  ASSERT_EQ(tl["chunks"].size(), 2u);
+  ASSERT_EQ(tl["gestures"].size(), 1u);
+  const auto& g = tl["gestures"][0];
+  EXPECT_EQ(g["chunk"], 1);
+  EXPECT_EQ(g["arms"], json::array({"right_arm", "left_arm"}));
+  EXPECT_EQ(g["affiliate"]["focus"], "this");
+  // t1 after "bar", t2 before "this", t3 after "big".
+  const auto& w = tl["words"];
+  EXPECT_NEAR(tl["marks"]["t1"].get<double>(), w[4]["end"].get<double>(), 0.03);
+  EXPECT_LE(tl["marks"]["t2"].get<double>(), w[8]["start"].get<double>() + 1e-6);
+  EXPECT_NEAR(tl["marks"]["t3"].get<double>(), w[9]["end"].get<double>(), 0.03);
+  // The two hands mirror each other at the stroke: palms facing each other.
+  const body::Skeleton& s = body::Skeleton::standard();
+  const int f = static_cast<int>(std::lround(phase(g, "stroke")->at("end").get<double>() * 60));
+  EXPECT_NEAR(r.right[f].x(), -r.left[f].x(), 0.01f);
+  EXPECT_NEAR(r.right[f].y(), r.left[f].y(), 0.01f);
+  std::vector<body::Transform> model(s.size());
+  body::local_to_model(s, r.local[f], body::Vec3::Zero(), model);
+  const body::Vec3 right_palm = model[s.require("r_wrist")].rotation * body::Vec3(1, 0, 0);
+  const body::Vec3 left_palm = model[s.require("l_wrist")].rotation * body::Vec3(-1, 0, 0);
+  EXPECT_GT(right_palm.x(), 0.9f);   // the right palm faces left
+  EXPECT_LT(left_palm.x(), -0.9f);   // the left palm faces right
+  const body::Vec3 fingers = model[s.require("r_wrist")].rotation * body::Vec3(0, -1, 0);
+  EXPECT_GT(fingers.z(), 0.9f);  // extended fingers away from the body
+}
+
+TEST(RenderExamples, EarlyAffiliateStretchesThePauseAndPreparesBeforeSpeech) {
+  const Rendered& r = rendered("early_affiliate");
+  const auto& c = r.timeline["chunks"][1];
+  EXPECT_GT(c["pause_stretch"].get<double>(), 0.3);
+  const auto& g = r.timeline["gestures"][1];
+  EXPECT_LT(phase(g, "preparation")->at("start").get<double>(), c["speech"]["start"].get<double>() - 0.3);
+}
+
+TEST(RenderExamples, QuickSuccessionCoarticulates) {
+  const Rendered& r = rendered("quick_succession");
+  EXPECT_EQ(r.timeline["gestures"][0]["transition"], "direct");
+  EXPECT_EQ(r.timeline["gestures"][1]["transition"], "rest");
+}
+
+TEST(RenderExamples, TheCircleHasThreeSpeedPeaks) {
+  const Rendered& r = rendered("circle");
+  const auto& g = r.timeline["gestures"][0];
+  const double a = phase(g, "stroke")->at("start").get<double>(), b = phase(g, "stroke")->at("end").get<double>();
+  const auto& v = r.timeline["wrist_speed"]["right"];
+  int peaks = 0;
+  const int fa = static_cast<int>(a * 60) + 1, fb = static_cast<int>(b * 60) - 1;
+  for (int f = fa + 1; f < fb; ++f) {
+    if (v[f] > v[f - 1] && v[f] >= v[f + 1] && v[f].get<double>() > 0.05) ++peaks;
+  }
+  EXPECT_EQ(peaks, 3);
+}
+
+TEST(RenderExamples, TheGermanExampleSpeaksGerman) {
+  const Rendered& r = rendered("shape_de");
+  EXPECT_EQ(r.timeline["chunks"].size(), 3u);
+  EXPECT_EQ(r.timeline["gestures"].size(), 3u);
+  bool umlaut = false;
+  for (const auto& w : r.timeline["words"]) umlaut = umlaut || w["text"] == "schräg";
+  EXPECT_TRUE(umlaut);
+}
+
+TEST(RenderCommand, SameInputSameBytes) {
+  const fs::path a = scratch() / "same-a", b = scratch() / "same-b";
+  ASSERT_EQ(test::run_coverbal("render " + example("figure2").string() + " -o " + a.string() + " -q").status, 0);
+  ASSERT_EQ(test::run_coverbal("render " + example("figure2").string() + " -o " + b.string() + " -q").status, 0);
+  for (const char* f : {"speech.wav", "animation.bvh", "animation.glb", "timeline.json", "timeline.svg", "index.html"}) {
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+  }
+}
+
+TEST(RenderCommand, BadInputIsExitOneAndLeavesNothing) {
+  const fs::path bad = scratch() / "bad.xml";
+  std::ofstream(bad) << R"(<definition><utterance><specification>Hello <time id="t1"/> there.</specification>
+<behaviorspec id="g"><gesture><affiliate onset="t1" end="t9"/><constraints><static slot="HandShape" value="BSfist"/></constraints></gesture></behaviorspec>
+</utterance></definition>)";
+  const fs::path out = scratch() / "bad-out";
+  const auto r = test::run_coverbal("render " + bad.string() + " -o " + out.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("bad.xml:2:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("error:"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+  const auto usage = test::run_coverbal("render " + example("figure2").string() + " -o " + out.string() + " --voice xx");
+  EXPECT_EQ(usage.status, 2);
+  EXPECT_FALSE(fs::exists(out));
+  // An output folder that cannot be written: exit 3, nothing half-written left.
+  const auto env = test::run_coverbal("render " + example("figure2").string() + " -o /proc/coverbal-no/out -q");
+  EXPECT_EQ(env.status, 3) << env.out;
+}
+
+}  // namespace
+}  // namespace coverbal
