@@ -58,6 +58,7 @@ struct Event {
     kMark,           // time tag `text` reached
     kUtteranceDone,  // every chunk of utterance `utterance` is Done
     kError,          // planning failed (text says why); the utterance is dropped
+    kWarning,        // something was resolved as documented, not as asked (text says what)
   };
   Kind kind = Kind::kChunkState;
   double time = 0.0;

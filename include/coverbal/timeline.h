@@ -60,6 +60,9 @@ struct TimelineGesture {
   std::vector<double> breakpoints;  // the wrist movement's segmentation points (preparation's end included)
   Transition transition = Transition::kRest;
   int repetitions = 1;
+  // Seconds the stroke began after its synchrony point because its arm was still busy with an earlier
+  // gesture or its preparation could not be shorter (the later gesture waits; 0 normally).
+  double stroke_delay = 0.0;
 };
 
 struct TimelineViseme {

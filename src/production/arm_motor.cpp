@@ -93,10 +93,16 @@ void ArmMotor::activate(double t, std::span<const body::Transform> model, const 
 
   const Vec3d x0 = wrist_, v0 = wrist_velocity_;
   const Vec3d xs = s.start_from_current ? x0 : s.start;
-  // A preparation needs at least the log law's shortest movement; a late activation delays the stroke.
+  // A preparation takes at least the log law's time (never an impossible velocity); an activation too late
+  // for it (the arm was busy) delays the stroke: the later gesture waits.
   double onset = active_.stroke_onset;
   const bool moves = (xs - x0).norm() > 1e-4 || v0.norm() > 1e-4;
-  const double earliest = t + (moves ? trajectory_params_.min_preparation : 0.0);
+  const double needed = moves ? std::max(trajectory_params_.min_preparation, preparation_time(xs)) : 0.0;
+  // The self-activation fires at the first frame past onset - T: the law is an estimate, so the
+  // preparation may be up to a frame (or a tenth) shorter rather than the stroke late.
+  const double frame = last_t_ >= 0.0 ? std::max(0.0, t - last_t_) : 0.0;
+  const double earliest = t + std::max(moves ? trajectory_params_.min_preparation : 0.0,
+                                       needed - std::max(frame, 0.1 * needed));
   const double delay = std::max(0.0, earliest - onset);
   onset += delay;
   stroke_start_ = onset;
@@ -296,8 +302,10 @@ void ArmMotor::update(double t, const body::Transform& torso, std::span<const bo
         events.push_back(e);
       }
       if (direct) {
+        // Co-articulation: the next preparation takes over right away, from the still hand.
         stage_ = Stage::kParked;
         transition_ = Transition::kDirect;
+        activate(hold_end_, model, pose, events);
       } else {
         // The hand holds still until hold_end_, so the retraction can begin exactly then.
         begin_retraction(hold_end_, pose, events);

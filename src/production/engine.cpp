@@ -473,6 +473,22 @@ struct Engine::Impl {
         }
       }
       if (!found) phases.push_back({e.phase, e.time, e.time});
+      if (e.phase == GesturePhase::kStroke && e.time > g.stroke_onset + 1e-6) {
+        const double delay = e.time - g.stroke_onset;
+        if (delay > g.record.stroke_delay + 1e-6) {
+          g.record.stroke_delay = delay;
+          Event w;
+          w.kind = Event::Kind::kWarning;
+          w.time = e.time;
+          w.utterance = g.utterance;
+          w.chunk = g.chunk;
+          w.gesture = g.record.id;
+          w.text = "gesture '" + g.record.id + "': its stroke starts " + std::to_string(static_cast<int>(delay * 1000)) +
+                   " ms after its synchrony point: the " + arm_name(e.arm) +
+                   " was still busy with an earlier gesture or could not prepare faster, so this gesture waits";
+          events.push_back(w);
+        }
+      }
       Event ev;
       ev.kind = Event::Kind::kPhaseStart;
       ev.time = e.time;

@@ -47,6 +47,7 @@ Recording record(Engine& engine, const RecordOptions& options) {
   auto check_errors = [&] {
     for (const Event& e : engine.poll_events()) {
       if (e.kind == Event::Kind::kError && error.empty()) error = e.text;
+      if (e.kind == Event::Kind::kWarning) r.warnings.push_back(e.text);
     }
   };
   // Frame f shows the body at time f / fps.

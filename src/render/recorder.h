@@ -19,6 +19,7 @@ struct Recording {
   int sample_rate = 22050;
   std::vector<std::int16_t> audio;  // mono; exactly duration * sample_rate samples
   Timeline timeline;
+  std::vector<std::string> warnings;  // the engine's kWarning events
   double duration() const { return motion.fps > 0 ? motion.frame_count() / static_cast<double>(motion.fps) : 0.0; }
 };
 

@@ -57,6 +57,9 @@ RenderResult perform(const fs::path& input, const RenderOptions& options) {
   ro.progress = options.progress;
   try {
     r.recording = record(engine, ro);
+    for (const auto& w : r.recording.warnings) {
+      r.diagnostics.push_back({spec::Severity::kWarning, spec::SourceLocation{input.string(), 0, 0}, w});
+    }
   } catch (const speech::VoiceUnavailable& e) {
     r.status = 3;
     r.message = e.what();

@@ -55,7 +55,8 @@ std::string timeline_json(const Timeline& tl) {
                         {"phases", phases},
                         {"breakpoints", breakpoints},
                         {"transition", to_string(g.transition)},
-                        {"repetitions", g.repetitions}});
+                        {"repetitions", g.repetitions},
+                        {"stroke_delay", us(g.stroke_delay)}});
   }
   doc["gestures"] = gestures;
   json visemes = json::array();

@@ -328,8 +328,42 @@ TEST(RenderExamples, EarlyAffiliateStretchesThePauseAndPreparesBeforeSpeech) {
 
 TEST(RenderExamples, QuickSuccessionCoarticulates) {
   const Rendered& r = rendered("quick_succession");
-  EXPECT_EQ(r.timeline["gestures"][0]["transition"], "direct");
-  EXPECT_EQ(r.timeline["gestures"][1]["transition"], "rest");
+  const auto& g = r.timeline["gestures"];
+  ASSERT_EQ(g.size(), 3u);
+  // The next preparation due within the threshold: no retraction, the preparation starts at the hold's end.
+  EXPECT_EQ(g[0]["transition"], "direct");
+  EXPECT_EQ(phase(g[0], "retraction"), nullptr);
+  EXPECT_NEAR(phase(g[1], "preparation")->at("start").get<double>(), phase(g[0], "hold")->at("end").get<double>(), 1e-6);
+  // The next chunk's preparation takes over the retraction in mid-movement (the hand still moving).
+  EXPECT_EQ(g[1]["transition"], "direct");
+  const double cut = phase(g[1], "retraction")->at("end").get<double>();
+  EXPECT_NEAR(phase(g[2], "preparation")->at("start").get<double>(), cut, 1e-6);
+  const auto& v = r.timeline["wrist_speed"]["right"];
+  EXPECT_GT(v[static_cast<int>(std::lround(cut * 60))].get<double>(), 0.05);
+  EXPECT_EQ(g[2]["transition"], "rest");
+  for (const auto& x : g) EXPECT_EQ(x["stroke_delay"].get<double>(), 0.0);
+}
+
+TEST(RenderCommand, AGestureThatCannotBePreparedInTimeWaitsWithAWarning) {
+  // Two gestures on one arm whose affiliates follow each other too closely: the later one waits.
+  const fs::path in = scratch() / "crowded.xml";
+  std::ofstream(in) << R"xml(<definition><utterance><specification>
+    Put <time id="a"/> this <time id="b"/> <time id="c"/> here. <time id="d"/></specification>
+  <behaviorspec id="one"><gesture><affiliate onset="a" end="b"/><constraints><parallel>
+    <static scope="right_arm" slot="HandLocation" value="LocHip LocCenterRight LocNorm"/></parallel></constraints></gesture></behaviorspec>
+  <behaviorspec id="two"><gesture><affiliate onset="c" end="d"/><constraints><parallel>
+    <static scope="right_arm" slot="HandLocation" value="LocAboveHead LocPeripheryRight LocFar"/></parallel></constraints></gesture></behaviorspec>
+</utterance></definition>)xml";
+  const fs::path out = scratch() / "crowded";
+  const auto r = test::run_coverbal("render " + in.string() + " -o " + out.string() + " -q");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("warning: gesture 'two'"), std::string::npos) << r.out;
+  const json tl = json::parse(slurp(out / "timeline.json"));
+  EXPECT_GT(tl["gestures"][1]["stroke_delay"].get<double>(), 0.05);
+  // Waiting, the phases of the arm still do not overlap and the hand never moves impossibly fast.
+  EXPECT_GE(phase(tl["gestures"][1], "preparation")->at("start").get<double>(),
+            phase(tl["gestures"][0], "hold")->at("end").get<double>() - 1e-6);
+  for (const auto& v : tl["wrist_speed"]["right"]) EXPECT_LT(v.get<double>(), 4.0);
 }
 
 TEST(RenderExamples, TheCircleHasThreeSpeedPeaks) {
