@@ -5,7 +5,7 @@
 //
 // node viewer_test.mjs --web WEB_DIR --coverbal COVERBAL --outdir OUTDIR [--chromium PATH]
 //                      [--screenshots DIR] [--image PATH]    (--image: keep the stroke screenshot there)
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
@@ -99,6 +99,17 @@ const around = (p, r) => ({ x: p.x - r, y: p.y - r, w: 2 * r, h: 2 * r });
 const timeline = JSON.parse(readFileSync(join(args.outdir, 'timeline.json'), 'utf8'));
 const stroke = timeline.gestures?.[0]?.phases?.find((p) => p.type === 'stroke');
 const strokeTime = stroke ? 0.5 * (stroke.start + stroke.end) : timeline.duration / 2;
+
+// Bad input gets a clear error and the documented exit status (1 invalid input, 2 usage).
+for (const [argv, code, what] of [
+  [['view', join(args.outdir, 'no-such-folder')], 1, 'a missing folder'],
+  [['view', join(args.outdir, 'screenshots-none')], 1, 'a folder without index.html'],
+  [['view', args.outdir, '--port', '70000'], 2, 'a port out of range'],
+]) {
+  if (what === 'a folder without index.html') mkdirSync(argv[1], { recursive: true });
+  const r = spawnSync(args.coverbal, argv, { encoding: 'utf8', timeout: 10000 });
+  check(r.status === code && r.stderr.includes('error'), `view refuses ${what}`, `exit ${r.status}: ${r.stderr.trim()}`);
+}
 
 const { child, url } = await startServer();
 let browser;
