@@ -51,9 +51,10 @@ struct Word {
 };
 
 // A phoneme runs from `start` (its event) to `end` (where the next one begins). espeak-ng reports a stop at
-// its release; when a word opens with a stop, the word's event comes earlier, at the start of the silent
-// closure (the "~30 ms early" WORD event): that sample is the stop's `closure`, and the phoneme before it
-// ends there. For every other phoneme closure == start. So [closure, end) tile the phrase without gaps.
+// its release, after its silent closure: when a word opens with a stop, the word's event marks the closure
+// (the "~30 ms early" WORD event); inside a word the closure is found in the audio (the quiet stretch before
+// the release). That sample is the stop's `closure`, and the phoneme before it ends there. For every other
+// phoneme closure == start. So [closure, end) tile the phrase without gaps.
 struct Phoneme {
   std::string symbol;  // espeak-ng's phoneme mnemonic ("t", "eI", "_:" for a pause)
   std::int64_t start;
