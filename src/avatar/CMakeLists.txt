@@ -55,4 +55,4 @@ ${_table}  }};
 set_source_files_properties(${_generated} PROPERTIES OBJECT_DEPENDS "${_viewer_files}")
 
 coverbal_module(avatar SOURCES avatar.cpp face.cpp glb.cpp head.cpp mesh_builder.cpp viewer.cpp ${_generated}
-  DEPS body LIBS TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+  DEPS body io LIBS TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

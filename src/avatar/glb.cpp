@@ -6,11 +6,11 @@
 #include <cstring>
 #include <fstream>
 #include <map>
-#include <random>
 #include <sstream>
 #include <string>
 
 #include "common/error.h"
+#include "io/atomic_file.h"
 
 namespace coverbal::avatar {
 
@@ -344,35 +344,11 @@ std::vector<std::uint8_t> glb_bytes(const body::Skeleton& skeleton, const Avatar
   return std::vector<std::uint8_t>(s.begin(), s.end());
 }
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
-  namespace fs = std::filesystem;
-  std::random_device rd;
-  const fs::path tmp = path.string() + ".tmp" + std::to_string(rd() % 1000000);
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw Error("cannot write " + path.string() + ": cannot create " + tmp.string());
-    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    f.flush();
-    if (!f) {
-      f.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw Error("cannot write " + path.string() + " (disk full?)");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw Error("cannot write " + path.string() + ": " + ec.message());
-  }
-}
-
 void write_glb(const std::filesystem::path& path, const body::Skeleton& skeleton, const Avatar& avatar,
                const io::MotionClip& motion, const io::FaceClip& face) {
   const std::vector<std::uint8_t> bytes = glb_bytes(skeleton, avatar, motion, face);
-  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  io::write_file_atomically(path,
+                            std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 void write_glb(const std::filesystem::path& path, const body::Skeleton& skeleton,

@@ -30,8 +30,4 @@ void write_glb(const std::filesystem::path& path, const body::Skeleton& skeleton
 void write_glb(const std::filesystem::path& path, const body::Skeleton& skeleton, const Avatar& avatar,
                const io::MotionClip& motion, const io::FaceClip& face);
 
-// Writes `bytes` to `path` through a temporary file beside it and a rename; throws coverbal::Error on
-// failure, leaving no temporary file behind.
-void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
-
 }  // namespace coverbal::avatar

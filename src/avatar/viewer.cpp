@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "avatar/glb.h"
 #include "common/error.h"
+#include "io/atomic_file.h"
 
 namespace coverbal::avatar {
 
@@ -16,7 +16,7 @@ void write_viewer(const std::filesystem::path& outdir) {
   }
   if (!std::filesystem::is_directory(outdir))
     throw Error("cannot write the viewer: " + outdir.string() + " is not a folder");
-  for (const ViewerFile& f : files) write_file_atomically(outdir / std::string(f.name), f.bytes);
+  for (const ViewerFile& f : files) io::write_file_atomically(outdir / std::string(f.name), f.bytes);
 }
 
 }  // namespace coverbal::avatar

@@ -15,6 +15,7 @@
 #include "avatar/viewer.h"
 #include "body/pose.h"
 #include "common/error.h"
+#include "io/atomic_file.h"
 
 namespace {
 
@@ -110,7 +111,7 @@ void write_wav(const std::filesystem::path& path) {
   bytes += "data";
   u32(2 * n);
   bytes.append(reinterpret_cast<const char*>(samples.data()), 2 * samples.size());
-  avatar::write_file_atomically(path, bytes);
+  io::write_file_atomically(path, bytes);
 }
 
 int run(const std::filesystem::path& out) {
@@ -220,7 +221,7 @@ int run(const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
   avatar::write_glb(out / "animation.glb", s, motion, face);
   write_wav(out / "speech.wav");
-  avatar::write_file_atomically(out / "timeline.json", timeline.dump(1));
+  io::write_file_atomically(out / "timeline.json", timeline.dump(1));
   avatar::write_viewer(out);
   std::cout << "wrote " << out.string() << "\n";
   return 0;
