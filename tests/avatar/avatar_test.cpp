@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "body/pose.h"
@@ -191,6 +192,15 @@ TEST(Face, HasOneTargetPerFaceChannel) {
       EXPECT_LT(largest, 0.03f) << kChannels[i];
     }
   }
+}
+
+// The face module's channels (data/face/channels.json) are exactly the avatar's targets, in order.
+TEST(Face, TargetsAreTheFaceModulesChannels) {
+  const auto doc = nlohmann::json::parse(data::file("face/channels.json"));
+  const Avatar& a = standard_avatar();
+  ASSERT_EQ(doc.at("channels").size(), a.targets.size());
+  for (std::size_t i = 0; i < a.targets.size(); ++i)
+    EXPECT_EQ(doc["channels"][i].get<std::string>(), a.targets[i].name);
 }
 
 // The mean y offset a target gives the vertices of a part.
