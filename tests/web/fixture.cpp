@@ -16,6 +16,7 @@
 #include "body/pose.h"
 #include "common/error.h"
 #include "io/atomic_file.h"
+#include "io/wav.h"
 
 namespace {
 
@@ -95,23 +96,7 @@ void write_wav(const std::filesystem::path& path) {
       samples[i] = static_cast<std::int16_t>(6000.0f * env * v);
     }
   }
-  std::string bytes;
-  auto u32 = [&](std::uint32_t v) { bytes.append(reinterpret_cast<const char*>(&v), 4); };
-  auto u16 = [&](std::uint16_t v) { bytes.append(reinterpret_cast<const char*>(&v), 2); };
-  bytes += "RIFF";
-  u32(36 + 2 * n);
-  bytes += "WAVEfmt ";
-  u32(16);
-  u16(1);
-  u16(1);
-  u32(rate);
-  u32(2 * rate);
-  u16(2);
-  u16(16);
-  bytes += "data";
-  u32(2 * n);
-  bytes.append(reinterpret_cast<const char*>(samples.data()), 2 * samples.size());
-  io::write_file_atomically(path, bytes);
+  io::write_wav(path, samples, rate);
 }
 
 int run(const std::filesystem::path& out) {
