@@ -1,0 +1,388 @@
+#include "motor/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "common/embedded_data.h"
+#include "common/error.h"
+#include "motor/json_util.h"
+
+namespace coverbal::motor {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTinyLength = 1e-9;  // metres
+
+// The times of a curvilinear stroke's two inner data points (the paper's t_1 and t_2).
+std::array<double, 2> inner_times(double ts, double te) {
+  return {ts + 2.0 * (te - ts) / 5.0, ts + 3.0 * (te - ts) / 5.0};
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------- params
+
+TrajectoryParams TrajectoryParams::from_json(std::string_view text, const body::Skeleton& skeleton,
+                                             std::string_view source) {
+  const JsonReader r(text, source);
+  TrajectoryParams p;
+  const auto& law = r.object(r.root(), "log_law");
+  p.log_law_c = r.number(law, "c", 0.0, 100.0);
+  p.min_preparation = r.number(law, "min_duration", 0.0, 10.0);
+  p.velocity_gain = r.number(r.root(), "velocity_gain", 1e-3, 100.0);
+  p.curvature = r.number(r.root(), "curvature", 1e-3, 1.0);
+  p.clearance = r.number(r.root(), "clearance", 0.0, 1.0);
+
+  const auto& torso = r.object(r.root(), "torso");
+  const auto& joints = r.array(torso, "joints");
+  if (joints.empty()) r.fail("torso.joints", "must name at least one joint");
+  Vec3d lo = Vec3d::Constant(1e30), hi = Vec3d::Constant(-1e30);
+  for (const auto& name : joints) {
+    if (!name.is_string()) r.fail("torso.joints", "must be joint names");
+    const int j = skeleton.find(name.get<std::string>());
+    if (j < 0) r.fail("torso.joints", "no joint '" + name.get<std::string>() + "' in the skeleton");
+    const Vec3d q = skeleton.rest_positions()[j].cast<double>();
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  p.torso.min = lo + r.vec3(torso, "pad_min");
+  p.torso.max = hi + r.vec3(torso, "pad_max");
+  if (!(p.torso.min.array() < p.torso.max.array()).all()) r.fail("torso", "the padded box is empty");
+
+  const auto& avoid = r.object(r.root(), "avoidance");
+  p.samples_per_component = static_cast<int>(r.number(avoid, "samples_per_component", 1, 1000));
+  p.max_avoidance_passes = static_cast<int>(r.number(avoid, "max_passes", 0, 100));
+  p.max_split_depth = static_cast<int>(r.number(avoid, "max_split_depth", 0, 8));
+  return p;
+}
+
+const TrajectoryParams& TrajectoryParams::standard() {
+  static const TrajectoryParams p =
+      from_json(data::file("motor/trajectory.json"), body::Skeleton::standard(), "motor/trajectory.json");
+  return p;
+}
+
+// ---------------------------------------------------------------------------------------------- step 1
+
+double preparation_duration(const TrajectoryParams& params, const Vec3d& x, const Vec3d& x_s) {
+  const double d = (x - x_s).norm();
+  if (!(d > kTinyLength)) return 0.0;
+  return std::max(params.min_preparation, params.log_law_c * std::log(d + 1.0));
+}
+
+GuidingStroke preparatory_stroke(const TrajectoryParams& params, const Vec3d& x_s, double t_s) {
+  return GuidingStroke::linear(x_s, t_s, params.velocity_gain);
+}
+
+// ---------------------------------------------------------------------------------------------- step 4
+
+Vec3d segmentation_velocity(const Vec3d& d_prev, double u_prev, const Vec3d& d, double u, const Vec3d& d_next,
+                            double u_next, double k) {
+  const Vec3d in = d - d_prev, out = d_next - d, chord = d_next - d_prev;
+  // A stroke of no length is a rest at its end point, and a full reversal (alpha = pi) stops the hand too.
+  if (in.norm() < kTinyLength || out.norm() < kTinyLength || chord.norm() < kTinyLength) return Vec3d::Zero();
+  const double nu = 0.5 * (in.norm() / (u - u_prev) + out.norm() / (u_next - u));  // Eq. 2
+  const double alpha = std::atan2(in.cross(out).norm(), in.dot(out));
+  const double r = std::max(0.0, 1.0 - alpha / kPi);    // Eq. 3
+  return chord.normalized() * (k * nu * std::cbrt(r));  // Eq. 4
+}
+
+// ---------------------------------------------------------------------------------------------- Trajectory
+
+const char* to_string(FormStatus status) {
+  switch (status) {
+    case FormStatus::kOk:
+      return "ok";
+    case FormStatus::kInvalidStrokes:
+      return "invalid guiding strokes";
+    case FormStatus::kTooManyStrokes:
+      return "too many guiding strokes for the trajectory's capacity";
+    case FormStatus::kSingular:
+      return "the trajectory's constraints have no unique solution";
+  }
+  return "?";
+}
+
+Trajectory::Trajectory(int max_strokes) : capacity_(std::max(1, max_strokes)) {
+  const auto n = static_cast<std::size_t>(capacity_);
+  strokes_.reserve(n);
+  origins_.reserve(n);
+  stroke_start_.reserve(n);
+  inner_.reserve(n);
+  positions_.reserve(3 * n + 1);
+  velocities_.reserve(n + 1);
+  breakpoints_.reserve(n + 1);
+  knots_.reserve(4 * n + 6);
+  rows_.reserve(4 * n + 2);
+  spline_.reserve(static_cast<int>(4 * n + 2));
+}
+
+void Trajectory::evaluate(double t, Vec3d* position, Vec3d* velocity) const {
+  spline_.evaluate(t, position, velocity);
+  if (velocity && !(t >= start_time() && t <= end_time())) velocity->setZero();
+}
+
+Vec3d Trajectory::velocity(double t) const {
+  if (!(t >= start_time() && t <= end_time())) return Vec3d::Zero();
+  return spline_.evaluate(t, 1);
+}
+
+int Trajectory::circumventions() const {
+  return static_cast<int>(std::count(origins_.begin(), origins_.end(), StrokeOrigin::kCircumvention));
+}
+
+namespace {
+
+// The working state of one formation, over the Trajectory's own (reserved) storage.
+class Former {
+ public:
+  Former(const TrajectoryParams& params, std::vector<GuidingStroke>& strokes,
+         std::vector<StrokeOrigin>& origins, std::vector<Vec3d>& starts,
+         std::vector<std::array<Vec3d, 2>>& inner, int capacity, const HandState& start)
+      : p_(params),
+        strokes_(strokes),
+        origins_(origins),
+        starts_(starts),
+        inner_(inner),
+        capacity_(capacity),
+        start_(start) {}
+
+  // Step 2, before the curve exists: targets inside the torso moved out of it, linear strokes that would
+  // cross it split by via points beside it, inner points of curves moved out of it.
+  void avoid_torso_polyline() {
+    const TorsoBox& box = p_.torso;
+    for (auto& s : strokes_) {
+      if (box.contains(s.end_position)) s.end_position = box.push_out(s.end_position, p_.clearance);
+    }
+    update_geometry();
+    std::size_t i = 0;
+    while (i < strokes_.size()) {
+      if (strokes_[i].kind == StrokeKind::kCurvilinear) {
+        for (auto& q : inner_[i]) q = box.push_out(q, 1.5 * p_.clearance);
+        ++i;
+        continue;
+      }
+      double enter = 0.0, leave = 0.0;
+      const Vec3d a = starts_[i], b = strokes_[i].end_position;
+      const bool crosses =
+          !box.contains(a, p_.clearance) && box.intersects(a, b, p_.clearance, &enter, &leave);
+      // After a split, stroke i is the first piece: it is checked again.
+      if (!crosses) {
+        ++i;
+        continue;
+      }
+      const Vec3d via =
+          box.detour(a, b, a + 0.5 * (enter + leave) * (b - a), p_.clearance, 1.5 * p_.clearance);
+      if (!split(i, via)) ++i;
+    }
+  }
+
+  // Step 2, on the formed curve: where a sample of it lies in the torso box, a linear stroke is split
+  // there by a via point beside the box, a curvilinear stroke's inner points are moved out.
+  enum class Check { kClear, kChanged, kStuck };
+  Check avoid_torso_curve(const CubicBSpline& curve, bool fix) {
+    const TorsoBox& box = p_.torso;
+    Check result = Check::kClear;
+    int span = 0, first_span = 0;
+    for (std::size_t i = 0; i < strokes_.size(); ++i) {
+      const double ts = i == 0 ? start_.time : strokes_[i - 1].end_time, te = strokes_[i].end_time;
+      // The stroke's spans lie within their control points' boxes: where none of these meets the torso
+      // box, neither does the curve, and sampling is not needed.
+      bool may_enter = false;
+      while (first_span + 1 < curve.span_count() && curve.span_start(first_span + 1) <= ts) ++first_span;
+      for (int k = first_span; k < curve.span_count() && curve.span_start(k) < te && !may_enter; ++k) {
+        const auto& b = curve.span_bounds(k);
+        may_enter = (b[0].array() < box.max.array()).all() && (b[1].array() > box.min.array()).all();
+      }
+      if (!may_enter) continue;
+      const bool curved = strokes_[i].kind == StrokeKind::kCurvilinear;
+      const int samples = p_.samples_per_component * (curved ? 3 : 1);
+      double deepest = 0.0, t_deep = 0.0;
+      for (int k = 1; k < samples; ++k) {
+        const double t = ts + (te - ts) * k / samples;
+        const double d = box.depth(curve.position_forward(t, span));
+        if (d > deepest) {
+          deepest = d;
+          t_deep = t;
+        }
+      }
+      if (deepest <= 0.0 || (i == 0 && box.contains(start_.position, p_.clearance))) continue;
+      if (!fix) return Check::kStuck;
+      const Vec3d q = curve.evaluate(t_deep);
+      if (curved) {
+        const Vec3d push = box.push_out(q, 2.0 * p_.clearance) - q;
+        for (auto& inner : inner_[i]) inner += push;
+        result = Check::kChanged;
+      } else if (split_at(
+                     i, box.detour(starts_[i], strokes_[i].end_position, q, p_.clearance, 2.0 * p_.clearance),
+                     t_deep)) {
+        result = Check::kChanged;
+        ++i;  // the second piece is checked in the next pass
+      } else if (result == Check::kClear) {
+        result = Check::kStuck;
+      }
+    }
+    return result;
+  }
+
+  bool overflow() const { return overflow_; }
+
+  // Stroke starts and curvilinear inner points from the current strokes.
+  void update_geometry() {
+    starts_.resize(strokes_.size());
+    inner_.resize(strokes_.size());
+    for (std::size_t i = 0; i < strokes_.size(); ++i) {
+      starts_[i] = i == 0 ? start_.position : strokes_[i - 1].end_position;
+      if (strokes_[i].kind == StrokeKind::kCurvilinear) {
+        inner_[i] = curve_inner_points(starts_[i], strokes_[i], strokes_[i].curvature);
+      }
+    }
+  }
+
+ private:
+  // Splits linear stroke i at `via`, timing the pieces by their lengths.
+  bool split(std::size_t i, const Vec3d& via) {
+    const Vec3d a = starts_[i], b = strokes_[i].end_position;
+    const double la = (via - a).norm(), lb = (b - via).norm();
+    const double ts = i == 0 ? start_.time : strokes_[i - 1].end_time;
+    const double t = ts + (strokes_[i].end_time - ts) * la / std::max(la + lb, kTinyLength);
+    return split_at(i, via, t);
+  }
+
+  bool split_at(std::size_t i, const Vec3d& via, double t) {
+    const double ts = i == 0 ? start_.time : strokes_[i - 1].end_time;
+    if (t - ts < kMinStrokeDuration || strokes_[i].end_time - t < kMinStrokeDuration) return false;
+    if (pieces_before(i) >= (1 << p_.max_split_depth) - 1) return false;
+    if (static_cast<int>(strokes_.size()) >= capacity_) {
+      overflow_ = true;
+      return false;
+    }
+    // Insert the piece before stroke i, which then starts at the via point (inner points of curvilinear
+    // strokes, possibly moved by earlier checks, are kept).
+    const auto at = static_cast<std::ptrdiff_t>(i);
+    strokes_.insert(strokes_.begin() + at, GuidingStroke::linear(via, t, strokes_[i].gain));
+    origins_.insert(origins_.begin() + at, StrokeOrigin::kCircumvention);
+    starts_.insert(starts_.begin() + at, starts_[i]);
+    inner_.insert(inner_.begin() + at, inner_[i]);
+    starts_[i + 1] = via;
+    return true;
+  }
+
+  // How many circumventing strokes the given stroke that stroke i is (a piece of) already has: splitting
+  // one stroke ends at 2^max_split_depth pieces.
+  int pieces_before(std::size_t i) const {
+    std::size_t g = i;
+    while (g < origins_.size() && origins_[g] == StrokeOrigin::kCircumvention) ++g;
+    int n = 0;
+    for (std::size_t k = g; k-- > 0 && origins_[k] == StrokeOrigin::kCircumvention;) ++n;
+    return n;
+  }
+
+  const TrajectoryParams& p_;
+  std::vector<GuidingStroke>& strokes_;
+  std::vector<StrokeOrigin>& origins_;
+  std::vector<Vec3d>& starts_;
+  std::vector<std::array<Vec3d, 2>>& inner_;
+  int capacity_;
+  HandState start_;
+  bool overflow_ = false;
+};
+
+}  // namespace
+
+FormStatus form_trajectory(const TrajectoryParams& params, const HandState& start,
+                           std::span<const GuidingStroke> strokes, Trajectory& out) {
+  out.strokes_.clear();
+  out.origins_.clear();
+  out.positions_.clear();
+  out.velocities_.clear();
+  out.breakpoints_.clear();
+  out.collision_free_ = true;
+  out.start_ = start;
+  out.spline_.interpolate({}, {});  // empty until formed
+  if (strokes.empty() || !strokes_valid(start, strokes)) return FormStatus::kInvalidStrokes;
+  if (static_cast<int>(strokes.size()) > out.capacity_) return FormStatus::kTooManyStrokes;
+
+  // The strokes with their defaults made explicit.
+  for (const GuidingStroke& s : strokes) {
+    GuidingStroke g = s;
+    if (std::isnan(g.gain)) g.gain = params.velocity_gain;
+    if (std::isnan(g.curvature)) g.curvature = params.curvature;
+    out.strokes_.push_back(g);
+    out.origins_.push_back(StrokeOrigin::kGiven);
+  }
+
+  Former former(params, out.strokes_, out.origins_, out.stroke_start_, out.inner_, out.capacity_, start);
+  former.avoid_torso_polyline();
+
+  for (int pass = 0;; ++pass) {
+    // Step 3: position constraints; breakpoints.
+    const auto& s = out.strokes_;
+    out.positions_.clear();
+    out.breakpoints_.clear();
+    out.velocities_.clear();
+    out.positions_.push_back({start.time, start.position, true});
+    out.breakpoints_.push_back(start.time);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s[i].kind == StrokeKind::kCurvilinear) {
+        const double ts = i == 0 ? start.time : s[i - 1].end_time;
+        const auto t = inner_times(ts, s[i].end_time);
+        out.positions_.push_back({t[0], out.inner_[i][0], false});
+        out.positions_.push_back({t[1], out.inner_[i][1], false});
+      }
+      out.positions_.push_back({s[i].end_time, s[i].end_position, true});
+      out.breakpoints_.push_back(s[i].end_time);
+    }
+
+    // Step 4: velocities at the breakpoints. The neighbours d_{i-1}, d_{i+1} of Eqs. 2 and 3 are the
+    // neighbouring position constraints (the paper indexes their times u_0 .. u_{3c+g}): next to a
+    // curvilinear stroke, its inner point, so that the tangent follows the curve.
+    out.velocities_.push_back({start.time, start.velocity});
+    for (std::size_t i = 0, j = 0; i < s.size(); ++i) {
+      j += s[i].kind == StrokeKind::kCurvilinear ? 3 : 1;  // index of stroke i's end among the positions
+      Vec3d v = Vec3d::Zero();
+      if (s[i].has_end_velocity()) {
+        v = s[i].end_velocity;
+      } else if (i + 1 < s.size()) {
+        const auto& prev = out.positions_[j - 1];
+        const auto& next = out.positions_[j + 1];
+        v = segmentation_velocity(prev.position, prev.time, s[i].end_position, s[i].end_time, next.position,
+                                  next.time, 0.5 * (s[i].gain + s[i + 1].gain));
+      }
+      out.velocities_.push_back({s[i].end_time, v});
+    }
+
+    // Step 5: the knot vector and the constraint rows, in time order; then the banded solve.
+    out.knots_.clear();
+    out.rows_.clear();
+    for (int k = 0; k < 4; ++k) out.knots_.push_back(start.time);
+    out.rows_.push_back({start.time, 0, start.position});
+    out.rows_.push_back({start.time, 1, start.velocity});
+    std::size_t pi = 1;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s[i].kind == StrokeKind::kCurvilinear) {
+        for (int k = 0; k < 2; ++k, ++pi) {
+          out.knots_.push_back(out.positions_[pi].time);
+          out.rows_.push_back({out.positions_[pi].time, 0, out.positions_[pi].position});
+        }
+      }
+      const int multiplicity = i + 1 < s.size() ? 2 : 4;
+      for (int k = 0; k < multiplicity; ++k) out.knots_.push_back(s[i].end_time);
+      out.rows_.push_back({s[i].end_time, 0, s[i].end_position});
+      out.rows_.push_back({s[i].end_time, 1, out.velocities_[i + 1].velocity});
+      ++pi;
+    }
+    if (!out.spline_.interpolate(out.knots_, out.rows_)) return FormStatus::kSingular;
+
+    const auto check = former.avoid_torso_curve(out.spline_, pass < params.max_avoidance_passes);
+    if (check == Former::Check::kChanged) continue;
+    out.collision_free_ = check == Former::Check::kClear;
+    break;
+  }
+  if (former.overflow()) return FormStatus::kTooManyStrokes;
+  return FormStatus::kOk;
+}
+
+}  // namespace coverbal::motor
