@@ -25,20 +25,24 @@ std::vector<Phoneme> phonemes(std::initializer_list<std::pair<const char*, int>>
   return out;
 }
 
+// "photography now": f@t'0gr@fi n'aU, 100 samples a phoneme.
+std::vector<Phoneme> photography_now() {
+  return phonemes({{"f", 0},
+                   {"@", 0},
+                   {"t", 0},
+                   {"0", 0},
+                   {"g", 0},
+                   {"r", 0},
+                   {"@", 0},
+                   {"f", 0},
+                   {"i", 0},
+                   {"_:", -1},
+                   {"n", 1},
+                   {"aU", 1}});
+}
+
 TEST(AlignStress, TakesTheMarkBeforeEachVowel) {
-  // "photography now": f@t'0gr@fi n'aU
-  auto ph = phonemes({{"f", 0},
-                      {"@", 0},
-                      {"t", 0},
-                      {"0", 0},
-                      {"g", 0},
-                      {"r", 0},
-                      {"@", 0},
-                      {"f", 0},
-                      {"i", 0},
-                      {"_:", -1},
-                      {"n", 1},
-                      {"aU", 1}});
+  auto ph = photography_now();
   EXPECT_EQ(align_stress("f@t'0gr@fi_: n'aU ", ph), 0);
   EXPECT_EQ(ph[1].stress, Stress::kUnstressed);
   EXPECT_EQ(ph[3].stress, Stress::kPrimary);
@@ -59,18 +63,7 @@ TEST(AlignStress, SecondaryStressAndResync) {
 
 TEST(Syllabify, OneSyllablePerVowelSplittingConsonants) {
   // "photography": f @ | t 0 g | r @ | f i
-  auto ph = phonemes({{"f", 0},
-                      {"@", 0},
-                      {"t", 0},
-                      {"0", 0},
-                      {"g", 0},
-                      {"r", 0},
-                      {"@", 0},
-                      {"f", 0},
-                      {"i", 0},
-                      {"_:", -1},
-                      {"n", 1},
-                      {"aU", 1}});
+  auto ph = photography_now();
   ph[3].stress = Stress::kPrimary;
   const auto s = syllabify(ph);
   ASSERT_EQ(s.size(), 5u);
