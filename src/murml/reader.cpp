@@ -1,0 +1,1258 @@
+#include "murml/reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <pugixml.hpp>
+#include <span>
+#include <sstream>
+#include <utility>
+
+#include "murml/text.h"
+#include "murml/vocabulary.h"
+
+namespace coverbal::murml {
+namespace {
+
+using spec::SourceLocation;
+
+// Element and attribute names without a namespace prefix (murml:static is static).
+std::string_view local_name(const char* name) {
+  std::string_view n(name);
+  const std::size_t colon = n.rfind(':');
+  return colon == std::string_view::npos ? n : n.substr(colon + 1);
+}
+
+template <class T>
+struct EnumName {
+  std::string_view name;
+  T value;
+};
+
+constexpr EnumName<spec::Scope> kScopes[] = {
+    {"right_arm", spec::Scope::kRightArm}, {"left_arm", spec::Scope::kLeftArm}, {"hand", spec::Scope::kHand},
+    {"head", spec::Scope::kHead},          {"neck", spec::Scope::kNeck},        {"face", spec::Scope::kFace},
+    {"body", spec::Scope::kBody},          {"undef", spec::Scope::kUndef}};
+constexpr EnumName<spec::Slot> kSlots[] = {{"HandShape", spec::Slot::kHandShape},
+                                           {"HandLocation", spec::Slot::kHandLocation},
+                                           {"PalmOrientation", spec::Slot::kPalmOrientation},
+                                           {"ExtFingerOrientation", spec::Slot::kExtFingerOrientation},
+                                           {"GazeDirection", spec::Slot::kGazeDirection},
+                                           {"Neck", spec::Slot::kNeck}};
+constexpr EnumName<spec::Arm> kArms[] = {{"right_arm", spec::Arm::kRight}, {"left_arm", spec::Arm::kLeft}};
+constexpr EnumName<spec::Symmetry> kSymmetries[] = {
+    {"Sym", spec::Symmetry::kSym},       {"SymMS", spec::Symmetry::kSymMS},
+    {"SymMT", spec::Symmetry::kSymMT},   {"SymMF", spec::Symmetry::kSymMF},
+    {"SymMST", spec::Symmetry::kSymMST}, {"SymMSF", spec::Symmetry::kSymMSF},
+    {"SymMTF", spec::Symmetry::kSymMTF}, {"SymMSTF", spec::Symmetry::kSymMSTF}};
+constexpr EnumName<spec::ElementType> kElementTypes[] = {{"linear", spec::ElementType::kLinear},
+                                                         {"curve", spec::ElementType::kCurve},
+                                                         {"chop", spec::ElementType::kChop},
+                                                         {"via", spec::ElementType::kVia}};
+constexpr EnumName<spec::ValueType> kValueTypes[] = {{"start", spec::ValueType::kStart},
+                                                     {"end", spec::ValueType::kEnd},
+                                                     {"via", spec::ValueType::kVia},
+                                                     {"direction", spec::ValueType::kDirection},
+                                                     {"distance", spec::ValueType::kDistance},
+                                                     {"normal", spec::ValueType::kNormal},
+                                                     {"shape", spec::ValueType::kShape},
+                                                     {"extent", spec::ValueType::kExtent},
+                                                     {"roundness", spec::ValueType::kRoundness},
+                                                     {"skewedness", spec::ValueType::kSkewedness}};
+constexpr EnumName<spec::StaticMode> kModes[] = {{"pointTo", spec::StaticMode::kPointTo}};
+constexpr EnumName<spec::KeyframeMode> kKeyframeModes[] = {{"spline", spec::KeyframeMode::kSpline},
+                                                           {"linear", spec::KeyframeMode::kLinear}};
+constexpr EnumName<bool> kBooleans[] = {{"true", true}, {"false", false}};
+
+constexpr std::string_view kConstraintElements[] = {"parallel", "sequence", "symmetrical", "static",
+                                                    "dynamic"};
+
+template <class T, std::size_t N>
+std::vector<std::string_view> names_of(const EnumName<T> (&table)[N]) {
+  std::vector<std::string_view> out;
+  for (const auto& e : table) out.push_back(e.name);
+  return out;
+}
+
+std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
+std::string element(std::string_view s) { return "<" + std::string(s) + ">"; }
+
+std::string format_number(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// A word compared to a focus: case-insensitive, without surrounding punctuation.
+std::string normalized_word(std::string_view w) {
+  const auto punct = [](char c) { return std::ispunct(static_cast<unsigned char>(c)) != 0; };
+  while (!w.empty() && punct(w.front())) w.remove_prefix(1);
+  while (!w.empty() && punct(w.back())) w.remove_suffix(1);
+  std::string out(w);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+bool has_element_child(const pugi::xml_node& n) {
+  return static_cast<bool>(
+      n.find_child([](const pugi::xml_node& c) { return c.type() == pugi::node_element; }));
+}
+
+class Reader {
+ public:
+  Reader(std::string_view text, const LineIndex& lines, Diagnostics& diagnostics, const ReadOptions& options)
+      : text_(text),
+        lines_(lines),
+        diag_(diagnostics),
+        options_(options),
+        vocabulary_(Vocabulary::standard()) {}
+
+  void read(const pugi::xml_document& doc, spec::Utterance& out);
+
+ private:
+  // --- locations -------------------------------------------------------------------------------------------
+  SourceLocation at(const pugi::xml_node& n) const {
+    const std::ptrdiff_t offset = n.offset_debug();
+    if (offset < 0) return {lines_.file(), 0, 0};
+    // An element's offset is its name; point at its '<'.
+    const std::size_t o = static_cast<std::size_t>(offset);
+    return lines_.at(n.type() == pugi::node_element && o > 0 ? o - 1 : o);
+  }
+  // Offset of attribute `name` of element n in the text (its name, or the first character of its value).
+  std::size_t attribute_offset(const pugi::xml_node& n, std::string_view name, bool value) const;
+  SourceLocation attr_at(const pugi::xml_node& n, std::string_view name, bool value = true) const {
+    const std::size_t o = attribute_offset(n, name, value);
+    return o == std::string_view::npos ? at(n) : lines_.at(o);
+  }
+  // The first character of an attribute's value after leading white space: where its symbols start.
+  SourceLocation value_at(const pugi::xml_node& n, std::string_view name) const {
+    const std::size_t o = attribute_offset(n, name, true);
+    if (o == std::string_view::npos) return at(n);
+    const std::string_view raw = attribute(n, name).value();
+    const std::size_t lead = raw.find_first_not_of(" \t\r\n");
+    return lines_.at(o + (lead == std::string_view::npos ? 0 : lead));
+  }
+
+  // --- attributes ------------------------------------------------------------------------------------------
+  pugi::xml_attribute attribute(const pugi::xml_node& n, std::string_view name) const {
+    for (pugi::xml_attribute a : n.attributes()) {
+      if (local_name(a.name()) == name && std::string_view(a.name()).substr(0, 6) != "xmlns:") return a;
+    }
+    return {};
+  }
+  std::optional<std::string> attr(const pugi::xml_node& n, std::string_view name) {
+    const pugi::xml_attribute a = attribute(n, name);
+    if (!a) return std::nullopt;
+    std::string value(a.value());
+    check_entities(value, attr_at(n, name));
+    return value;
+  }
+  std::optional<std::string> required(const pugi::xml_node& n, std::string_view name,
+                                      std::string_view expected) {
+    auto v = attr(n, name);
+    if (!v) {
+      diag_.error(at(n), element(local_name(n.name())) + " needs the attribute " + std::string(name) + " (" +
+                             std::string(expected) + ")");
+      return std::nullopt;
+    }
+    if (trim(*v).empty()) {
+      diag_.error(attr_at(n, name), "empty " + std::string(name) + " on " + element(local_name(n.name())) +
+                                        ": expected " + std::string(expected));
+      return std::nullopt;
+    }
+    return std::string(trim(*v));
+  }
+  void check_attributes(const pugi::xml_node& n, std::initializer_list<std::string_view> allowed);
+  std::optional<double> number(const pugi::xml_node& n, std::string_view name, double lo, double hi,
+                               std::string_view unit, bool is_required);
+  template <class T, std::size_t N>
+  bool enumeration(const pugi::xml_node& n, std::string_view name, const EnumName<T> (&table)[N],
+                   std::string_view alias_kind, T& out, bool is_required);
+  void check_entities(std::string_view s, const SourceLocation& where);
+
+  // --- structure -------------------------------------------------------------------------------------------
+  void unexpected(const pugi::xml_node& child, const pugi::xml_node& parent,
+                  std::span<const std::string_view> expected);
+  void text_ignored(const pugi::xml_node& child, const pugi::xml_node& parent);
+  void read_utterance(const pugi::xml_node& n, spec::Utterance& out);
+  void read_specification(const pugi::xml_node& n, std::vector<spec::Token>& tokens);
+  void read_behaviorspec(const pugi::xml_node& n, spec::Utterance& out);
+  std::optional<spec::Gesture> read_gesture(const pugi::xml_node& n, spec::GestureForm form);
+  std::optional<spec::Gesture> read_description(const pugi::xml_node& n, spec::GestureForm form);
+  void read_bml(const pugi::xml_node& n, spec::Utterance& out);
+  // One constraint from the children of n (several are read as one parallel).
+  std::optional<spec::Constraint> read_constraint_children(const pugi::xml_node& n, int depth);
+  void read_constraints(const pugi::xml_node& n, std::vector<spec::Constraint>& out, int depth);
+  std::optional<spec::Constraint> read_constraint(const pugi::xml_node& n, int depth);
+  bool read_static(const pugi::xml_node& n, spec::Constraint& c);
+  bool read_dynamic(const pugi::xml_node& n, spec::Constraint& c);
+  std::optional<spec::DynamicElement> read_element(const pugi::xml_node& n);
+  std::optional<spec::Keyframing> read_keyframing(const pugi::xml_node& n);
+  std::optional<spec::Frame> read_frame(const pugi::xml_node& n);
+  bool read_posture(const pugi::xml_node& n, std::vector<spec::PostureEntry>& entries);
+  void check_affiliates(spec::Utterance& out);
+
+  std::string_view text_;
+  const LineIndex& lines_;
+  Diagnostics& diag_;
+  const ReadOptions& options_;
+  const Vocabulary& vocabulary_;
+  bool have_utterance_ = false;
+};
+
+std::size_t Reader::attribute_offset(const pugi::xml_node& n, std::string_view name, bool value) const {
+  const std::ptrdiff_t start = n.offset_debug();
+  if (start < 0 || n.type() != pugi::node_element) return std::string_view::npos;
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  std::size_t i = static_cast<std::size_t>(start);
+  while (i < text_.size() && !space(text_[i]) && text_[i] != '>' && text_[i] != '/') ++i;
+  while (i < text_.size()) {
+    while (i < text_.size() && space(text_[i])) ++i;
+    if (i >= text_.size() || text_[i] == '>' || text_[i] == '/') break;
+    const std::size_t name_start = i;
+    while (i < text_.size() && !space(text_[i]) && text_[i] != '=' && text_[i] != '>' && text_[i] != '/') ++i;
+    const std::string_view attr_name = text_.substr(name_start, i - name_start);
+    while (i < text_.size() && space(text_[i])) ++i;
+    if (i >= text_.size() || text_[i] != '=') break;
+    ++i;
+    while (i < text_.size() && space(text_[i])) ++i;
+    if (i >= text_.size() || (text_[i] != '"' && text_[i] != '\'')) break;
+    const std::size_t value_start = i + 1;
+    const std::size_t close = text_.find(text_[i], value_start);
+    if (close == std::string_view::npos) break;
+    const std::size_t colon = attr_name.rfind(':');
+    const std::string_view local = colon == std::string_view::npos ? attr_name : attr_name.substr(colon + 1);
+    if (local == name) return value ? value_start : name_start;
+    i = close + 1;
+  }
+  return std::string_view::npos;
+}
+
+void Reader::check_attributes(const pugi::xml_node& n, std::initializer_list<std::string_view> allowed) {
+  for (pugi::xml_attribute a : n.attributes()) {
+    const std::string_view full(a.name());
+    if (full == "xmlns" || full.substr(0, 6) == "xmlns:" || full.substr(0, 4) == "xml:" ||
+        full.substr(0, 4) == "xsi:") {
+      continue;
+    }
+    const std::string_view name = local_name(a.name());
+    if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
+    const std::vector<std::string_view> candidates(allowed.begin(), allowed.end());
+    diag_.warning(attr_at(n, name, false), "unknown attribute " + std::string(name) + " on " +
+                                               element(local_name(n.name())) + " is ignored" +
+                                               (candidates.empty() ? "" : suggest(name, candidates)));
+  }
+}
+
+std::optional<double> Reader::number(const pugi::xml_node& n, std::string_view name, double lo, double hi,
+                                     std::string_view unit, bool is_required) {
+  const auto v =
+      is_required ? required(n, name, std::string("a number of ") + std::string(unit)) : attr(n, name);
+  if (!v) return std::nullopt;
+  double d = 0.0;
+  if (!parse_number(*v, d)) {
+    diag_.error(attr_at(n, name), std::string(name) + " of " + element(local_name(n.name())) +
+                                      ": expected a number of " + std::string(unit) + ", found " +
+                                      in_quotes(*v));
+    return std::nullopt;
+  }
+  if (d < lo || d > hi) {
+    diag_.error(attr_at(n, name), std::string(name) + " of " + element(local_name(n.name())) + " is " + *v +
+                                      " " + std::string(unit) + ": expected " + format_number(lo) + " to " +
+                                      format_number(hi));
+    return std::nullopt;
+  }
+  return d;
+}
+
+template <class T, std::size_t N>
+bool Reader::enumeration(const pugi::xml_node& n, std::string_view name, const EnumName<T> (&table)[N],
+                         std::string_view alias_kind, T& out, bool is_required) {
+  const auto names = names_of(table);
+  const std::string expected = alternatives(names);
+  const auto v = is_required ? required(n, name, expected) : attr(n, name);
+  if (!v) return !is_required;
+  const std::string_view value = trim(*v);
+  for (const auto& e : table) {
+    if (e.name == value) {
+      out = e.value;
+      return true;
+    }
+  }
+  if (const Alias* a = alias_kind.empty() ? nullptr : vocabulary_.alias(alias_kind, value); a != nullptr) {
+    for (const auto& e : table) {
+      if (e.name == a->canonical) {
+        diag_.warning(attr_at(n, name), std::string(name) + "=\"" + a->alias + "\" is read as " +
+                                            std::string(name) + "=\"" + a->canonical + "\" (" + a->reason +
+                                            ")");
+        out = e.value;
+        return true;
+      }
+    }
+  }
+  diag_.error(attr_at(n, name), "unknown " + std::string(name) + " " + in_quotes(value) + " on " +
+                                    element(local_name(n.name())) + ": expected " + expected +
+                                    suggest(value, names));
+  return false;
+}
+
+void Reader::check_entities(std::string_view s, const SourceLocation& where) {
+  // pugixml expands the predefined and numeric entities only; any other reference is left in place.
+  for (std::size_t i = s.find('&'); i != std::string_view::npos; i = s.find('&', i + 1)) {
+    std::size_t j = i + 1;
+    while (j < s.size() &&
+           (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_' || s[j] == '-' || s[j] == '.')) {
+      ++j;
+    }
+    if (j > i + 1 && j < s.size() && s[j] == ';') {
+      diag_.error(where, "undefined entity " + std::string(s.substr(i, j - i + 1)) +
+                             ": coverbal does not expand entities declared in a DTD");
+      return;
+    }
+  }
+}
+
+void Reader::unexpected(const pugi::xml_node& child, const pugi::xml_node& parent,
+                        std::span<const std::string_view> expected) {
+  const std::string_view name = local_name(child.name());
+  diag_.error(at(child), "unexpected element " + element(name) + " in " + element(local_name(parent.name())) +
+                             (expected.empty() ? std::string(": it holds no elements")
+                                               : ": expected " + alternatives(expected)) +
+                             suggest(name, expected));
+}
+
+void Reader::text_ignored(const pugi::xml_node& child, const pugi::xml_node& parent) {
+  const std::string_view t = trim(child.value());
+  if (t.empty()) return;
+  diag_.warning(at(child), "text " + in_quotes(t.substr(0, 40)) + " inside " +
+                               element(local_name(parent.name())) + " is ignored");
+}
+
+void Reader::read(const pugi::xml_document& doc, spec::Utterance& out) {
+  bool first = true;
+  for (pugi::xml_node n : doc.children()) {
+    if (diag_.saturated()) return;
+    if (n.type() == pugi::node_pcdata || n.type() == pugi::node_cdata) {
+      text_ignored(n, doc);
+      continue;
+    }
+    if (n.type() != pugi::node_element) continue;
+    const std::string_view name = local_name(n.name());
+    const auto set_kind = [&](spec::DocumentKind kind) {
+      if (first) out.kind = kind;
+      first = false;
+    };
+    if (name == "definition") {
+      set_kind(spec::DocumentKind::kUtterance);
+      check_attributes(n, {});
+      for (pugi::xml_node c : n.children()) {
+        if (c.type() == pugi::node_element) {
+          if (local_name(c.name()) == "utterance") {
+            read_utterance(c, out);
+          } else {
+            constexpr std::string_view kExpected[] = {"utterance"};
+            unexpected(c, n, kExpected);
+          }
+        } else if (c.type() == pugi::node_pcdata) {
+          text_ignored(c, n);
+        }
+      }
+    } else if (name == "utterance") {
+      set_kind(spec::DocumentKind::kUtterance);
+      read_utterance(n, out);
+    } else if (name == "murml-description") {
+      set_kind(spec::DocumentKind::kDescription);
+      if (auto g = read_description(n, spec::GestureForm::kDescription))
+        out.gestures.push_back(std::move(*g));
+    } else if (name == "bml") {
+      set_kind(spec::DocumentKind::kBml);
+      read_bml(n, out);
+    } else if (name == "gestures" || name == "gesture") {
+      set_kind(spec::DocumentKind::kLexicon);
+      if (name == "gesture") {
+        if (auto g = read_gesture(n, spec::GestureForm::kLexicon)) out.gestures.push_back(std::move(*g));
+        continue;
+      }
+      check_attributes(n, {});
+      for (pugi::xml_node c : n.children()) {
+        if (c.type() == pugi::node_element) {
+          if (local_name(c.name()) == "gesture") {
+            if (auto g = read_gesture(c, spec::GestureForm::kLexicon)) out.gestures.push_back(std::move(*g));
+          } else {
+            constexpr std::string_view kExpected[] = {"gesture"};
+            unexpected(c, n, kExpected);
+          }
+        }
+      }
+    } else {
+      constexpr std::string_view kRoots[] = {"definition", "utterance", "murml-description", "bml",
+                                             "gestures"};
+      diag_.error(at(n), "unknown document element " + element(name) + ": expected " + alternatives(kRoots) +
+                             suggest(name, kRoots));
+    }
+  }
+  if (first && !diag_.saturated()) {
+    diag_.error(lines_.at(0),
+                "no MURML element found: expected <definition>, <murml-description>, <bml> or "
+                "<gestures>");
+  }
+  check_affiliates(out);
+}
+
+void Reader::read_utterance(const pugi::xml_node& n, spec::Utterance& out) {
+  if (have_utterance_) {
+    diag_.error(at(n), "a second <utterance>: coverbal reads one utterance per file (split the file)");
+    return;
+  }
+  have_utterance_ = true;
+  check_attributes(n, {"id"});
+  bool have_specification = false;
+  for (pugi::xml_node c : n.children()) {
+    if (diag_.saturated()) return;
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) text_ignored(c, n);
+    if (c.type() != pugi::node_element) continue;
+    const std::string_view name = local_name(c.name());
+    if (name == "specification") {
+      if (have_specification) {
+        diag_.error(at(c), "a second <specification> in <utterance>: expected one");
+        continue;
+      }
+      have_specification = true;
+      read_specification(c, out.tokens);
+    } else if (name == "behaviorspec") {
+      read_behaviorspec(c, out);
+    } else {
+      constexpr std::string_view kExpected[] = {"specification", "behaviorspec"};
+      unexpected(c, n, kExpected);
+    }
+  }
+}
+
+void Reader::read_specification(const pugi::xml_node& n, std::vector<spec::Token>& tokens) {
+  check_attributes(n, {});
+  std::map<std::string, SourceLocation, std::less<>> defined;
+  for (pugi::xml_node c : n.children()) {
+    if (diag_.saturated()) return;
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+      const std::string_view value = c.value();
+      const std::ptrdiff_t base = c.offset_debug();
+      // Positions come from the raw text when it splits into the same words (entities may shorten words).
+      const auto words = split_words(value);
+      std::vector<Word> raw;
+      if (base >= 0) {
+        const std::size_t b = static_cast<std::size_t>(base);
+        const std::size_t end = std::min(text_.find('<', b), text_.size());
+        raw = split_words(text_.substr(b, end - b));
+      }
+      check_entities(value, at(c));
+      for (std::size_t w = 0; w < words.size(); ++w) {
+        const SourceLocation where = (base >= 0 && raw.size() == words.size())
+                                         ? lines_.at(static_cast<std::size_t>(base) + raw[w].offset)
+                                         : at(c);
+        tokens.push_back({spec::Token::Kind::kWord, std::string(words[w].text), false, where});
+      }
+      continue;
+    }
+    if (c.type() != pugi::node_element) continue;
+    if (local_name(c.name()) != "time") {
+      constexpr std::string_view kExpected[] = {"time"};
+      unexpected(c, n, kExpected);
+      continue;
+    }
+    check_attributes(c, {"id", "chunkborder"});
+    for (pugi::xml_node k : c.children()) {
+      if (k.type() == pugi::node_element) unexpected(k, c, {});
+    }
+    const auto id = required(c, "id", "the time tag's name");
+    bool chunkborder = false;
+    enumeration(c, "chunkborder", kBooleans, "", chunkborder, false);
+    if (!id) continue;
+    if (const auto it = defined.find(*id); it != defined.end()) {
+      diag_.error(attr_at(c, "id"), "time tag " + in_quotes(*id) + " is defined twice (first at line " +
+                                        std::to_string(it->second.line) + ")");
+      continue;
+    }
+    defined.emplace(*id, at(c));
+    tokens.push_back({spec::Token::Kind::kTimeTag, *id, chunkborder, at(c)});
+  }
+}
+
+void Reader::read_behaviorspec(const pugi::xml_node& n, spec::Utterance& out) {
+  check_attributes(n, {"id"});
+  const std::string id = attr(n, "id").value_or("");
+  bool any = false;
+  for (pugi::xml_node c : n.children()) {
+    if (diag_.saturated()) return;
+    if (c.type() == pugi::node_pcdata) text_ignored(c, n);
+    if (c.type() != pugi::node_element) continue;
+    if (local_name(c.name()) != "gesture") {
+      constexpr std::string_view kExpected[] = {"gesture"};
+      unexpected(c, n, kExpected);
+      continue;
+    }
+    any = true;
+    if (auto g = read_gesture(c, spec::GestureForm::kUtterance)) {
+      g->behavior_id = id;
+      out.gestures.push_back(std::move(*g));
+    }
+  }
+  if (!any) diag_.error(at(n), "empty <behaviorspec>: expected a <gesture>");
+}
+
+std::optional<spec::Gesture> Reader::read_gesture(const pugi::xml_node& n, spec::GestureForm form) {
+  check_attributes(n, {"id", "scope"});
+  spec::Gesture g;
+  g.form = form;
+  g.where = at(n);
+  g.id = attr(n, "id").value_or("");
+  bool ok = enumeration(n, "scope", kScopes, "scope", g.scope, false);
+  bool have_constraints = false;
+  for (pugi::xml_node c : n.children()) {
+    if (diag_.saturated()) return std::nullopt;
+    if (c.type() == pugi::node_pcdata) text_ignored(c, n);
+    if (c.type() != pugi::node_element) continue;
+    const std::string_view name = local_name(c.name());
+    if (name == "affiliate" || name == "timing") {
+      if (g.affiliate || g.timing) {
+        diag_.error(at(c), "a gesture has one <affiliate> or one <timing>; this is a second");
+        ok = false;
+        continue;
+      }
+      for (pugi::xml_node k : c.children()) {
+        if (k.type() == pugi::node_element) unexpected(k, c, {});
+      }
+      if (name == "affiliate") {
+        check_attributes(c, {"onset", "end", "focus"});
+        const auto onset = required(c, "onset", "a time tag id");
+        const auto end = required(c, "end", "a time tag id");
+        if (!onset || !end) {
+          ok = false;
+          continue;
+        }
+        g.affiliate = spec::Affiliate{*onset, *end, std::string(trim(attr(c, "focus").value_or(""))), at(c)};
+      } else {
+        check_attributes(c, {"onset", "end"});
+        const double limit = vocabulary_.limits().seconds;
+        const auto onset = number(c, "onset", 0.0, limit, "seconds", true);
+        const auto end = number(c, "end", 0.0, limit, "seconds", true);
+        if (!onset || !end) {
+          ok = false;
+          continue;
+        }
+        if (*end < *onset) {
+          diag_.error(attr_at(c, "end"), "the timing ends (" + format_number(*end) +
+                                             " s) before it starts (" + format_number(*onset) + " s)");
+          ok = false;
+          continue;
+        }
+        g.timing = spec::Timing{*onset, *end, at(c)};
+      }
+    } else if (name == "constraints") {
+      if (have_constraints) {
+        diag_.error(at(c), "a second <constraints> in <gesture>: expected one");
+        ok = false;
+        continue;
+      }
+      have_constraints = true;
+      check_attributes(c, {"scope", "stroke"});
+      // Gesture lexicons mark pointing strokes on the constraints (a murml-description's pointStroke).
+      if (const auto stroke = attr(c, "stroke")) {
+        if (trim(*stroke) == "point") {
+          g.point_stroke = true;
+        } else {
+          diag_.warning(attr_at(c, "stroke"), "unknown stroke " + in_quotes(*stroke) +
+                                                  " on <constraints> is "
+                                                  "ignored (expected point)");
+        }
+      }
+      spec::Scope scope = spec::Scope::kNone;
+      ok = enumeration(c, "scope", kScopes, "scope", scope, false) && ok;
+      g.constraints = read_constraint_children(c, 1);
+      if (!g.constraints) {
+        ok = false;
+      } else if (g.constraints->scope == spec::Scope::kNone) {
+        g.constraints->scope = scope;
+      }
+    } else if (name == "function") {
+      check_attributes(c, {"name"});
+      if (auto f = required(c, "name", "the function's name")) g.functions.push_back(*f);
+    } else {
+      constexpr std::string_view kExpected[] = {"affiliate", "timing", "constraints", "function"};
+      unexpected(c, n, kExpected);
+      ok = false;
+    }
+  }
+  if (!have_constraints) {
+    diag_.error(at(n), "<gesture" + (g.id.empty() ? std::string() : " id=\"" + g.id + "\"") +
+                           "> has no <constraints>");
+    return std::nullopt;
+  }
+  if (!ok) return std::nullopt;
+  return g;
+}
+
+std::optional<spec::Gesture> Reader::read_description(const pugi::xml_node& n, spec::GestureForm form) {
+  check_attributes(n, {"scope", "pointStroke", "id", "priority"});
+  spec::Gesture g;
+  g.form = form;
+  g.where = at(n);
+  g.id = attr(n, "id").value_or("");
+  bool ok = enumeration(n, "scope", kScopes, "scope", g.scope, false);
+  ok = enumeration(n, "pointStroke", kBooleans, "", g.point_stroke, false) && ok;
+  g.constraints = read_constraint_children(n, 1);
+  if (!g.constraints || !ok) return std::nullopt;
+  return g;
+}
+
+void Reader::read_bml(const pugi::xml_node& n, spec::Utterance& out) {
+  check_attributes(n, {"id", "characterId", "composition"});
+  for (pugi::xml_node c : n.children()) {
+    if (diag_.saturated()) return;
+    if (c.type() != pugi::node_element) continue;
+    const std::string_view name = local_name(c.name());
+    if (name != "murmlgesture" && name != "murmlface") {
+      diag_.warning(at(c), "BML behaviour " + element(name) +
+                               " is not MURML and is ignored (coverbal reads the "
+                               "<murmlgesture> and <murmlface> of BML)");
+      continue;
+    }
+    check_attributes(c, {"id", "start", "end"});
+    const std::string id = attr(c, "id").value_or("");
+    const std::string start = std::string(trim(attr(c, "start").value_or("")));
+    int descriptions = 0;
+    for (pugi::xml_node d : c.children()) {
+      if (d.type() != pugi::node_element) continue;
+      if (local_name(d.name()) != "murml-description") {
+        constexpr std::string_view kExpected[] = {"murml-description"};
+        unexpected(d, c, kExpected);
+        continue;
+      }
+      if (++descriptions > 1) {
+        diag_.error(at(d), "a second <murml-description> in " + element(name) + ": expected one");
+        continue;
+      }
+      if (auto g = read_description(d, spec::GestureForm::kBml)) {
+        g->behavior_id = id;
+        if (g->id.empty()) g->id = id;
+        g->bml_start = start;
+        out.gestures.push_back(std::move(*g));
+      }
+    }
+    if (descriptions == 0) diag_.error(at(c), element(name) + " holds no <murml-description>");
+  }
+}
+
+std::optional<spec::Constraint> Reader::read_constraint_children(const pugi::xml_node& n, int depth) {
+  std::vector<spec::Constraint> list;
+  read_constraints(n, list, depth);
+  if (list.empty()) {
+    // Children that failed were reported already; a node with none at all is reported here.
+    if (!has_element_child(n)) {
+      diag_.error(at(n), element(local_name(n.name())) + " holds no constraint: expected " +
+                             alternatives(kConstraintElements));
+    }
+    return std::nullopt;
+  }
+  if (list.size() == 1) return std::move(list.front());
+  // Several constraints side by side hold at the same time.
+  spec::Constraint p;
+  p.kind = spec::NodeKind::kParallel;
+  p.where = list.front().where;
+  p.children = std::move(list);
+  return p;
+}
+
+void Reader::read_constraints(const pugi::xml_node& n, std::vector<spec::Constraint>& out, int depth) {
+  for (pugi::xml_node c : n.children()) {
+    if (diag_.saturated()) return;
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) text_ignored(c, n);
+    if (c.type() != pugi::node_element) continue;
+    if (auto k = read_constraint(c, depth)) out.push_back(std::move(*k));
+  }
+}
+
+std::optional<spec::Constraint> Reader::read_constraint(const pugi::xml_node& n, int depth) {
+  const std::string_view name = local_name(n.name());
+  spec::Constraint c;
+  c.where = at(n);
+  if (depth > options_.max_depth) {
+    diag_.error(c.where, "constraints nested deeper than " + std::to_string(options_.max_depth) + " levels");
+    return std::nullopt;
+  }
+  if (name == "parallel" || name == "sequence") {
+    c.kind = name == "parallel" ? spec::NodeKind::kParallel : spec::NodeKind::kSequence;
+    check_attributes(n, {"scope", "start", "end"});
+    bool ok = enumeration(n, "scope", kScopes, "scope", c.scope, false);
+    const double limit = vocabulary_.limits().seconds;
+    c.start = number(n, "start", 0.0, limit, "seconds", false);
+    c.end = number(n, "end", 0.0, limit, "seconds", false);
+    if (c.start && c.end && *c.end < *c.start) {
+      diag_.error(attr_at(n, "end"), element(name) + " ends (" + format_number(*c.end) +
+                                         " s) before it starts (" + format_number(*c.start) + " s)");
+      ok = false;
+    }
+    read_constraints(n, c.children, depth + 1);
+    if (c.children.empty()) {
+      if (!has_element_child(n))
+        diag_.error(c.where, "empty " + element(name) + ": expected " + alternatives(kConstraintElements));
+      return std::nullopt;
+    }
+    if (!ok) return std::nullopt;
+    return c;
+  }
+  if (name == "symmetrical") {
+    c.kind = spec::NodeKind::kSymmetrical;
+    check_attributes(n, {"dominant", "symmetry", "center", "scope"});
+    bool ok = enumeration(n, "scope", kScopes, "scope", c.scope, false);
+    ok = enumeration(n, "dominant", kArms, "", c.dominant, true) && ok;
+    ok = enumeration(n, "symmetry", kSymmetries, "", c.symmetry, true) && ok;
+    if (const auto center = attr(n, "center")) {
+      for (const Word& w : split_words(*center)) {
+        double v = 0.0;
+        const SourceLocation where = lines_.at(attribute_offset(n, "center", true) + w.offset);
+        if (!parse_number(w.text, v)) {
+          diag_.error(where, "center of <symmetrical>: expected numbers (cm), found " + in_quotes(w.text));
+          ok = false;
+        } else if (std::abs(v) > vocabulary_.limits().vector_cm) {
+          diag_.error(where, "center of <symmetrical>: " + std::string(w.text) +
+                                 " cm is out of range (at most " +
+                                 format_number(vocabulary_.limits().vector_cm) + " cm)");
+          ok = false;
+        }
+        c.center.push_back(v);
+      }
+      if (ok && c.center.size() != 3 && c.center.size() != 6) {
+        diag_.error(attr_at(n, "center"),
+                    "center of <symmetrical>: expected 3 numbers (x y z) or 6 (x y z dx dy "
+                    "dz), found " +
+                        std::to_string(c.center.size()));
+        ok = false;
+      }
+    }
+    read_constraints(n, c.children, depth + 1);
+    if (c.children.empty()) {
+      if (!has_element_child(n))
+        diag_.error(c.where, "empty <symmetrical>: expected the dominant arm's constraints");
+      return std::nullopt;
+    }
+    if (!ok) return std::nullopt;
+    return c;
+  }
+  if (name == "static") {
+    c.kind = spec::NodeKind::kStatic;
+    if (!read_static(n, c)) return std::nullopt;
+    return c;
+  }
+  if (name == "dynamic") {
+    c.kind = spec::NodeKind::kDynamic;
+    if (!read_dynamic(n, c)) return std::nullopt;
+    return c;
+  }
+  diag_.error(c.where, "unknown constraint " + element(name) + ": expected " +
+                           alternatives(kConstraintElements) + suggest(name, kConstraintElements));
+  return std::nullopt;
+}
+
+bool Reader::read_static(const pugi::xml_node& n, spec::Constraint& c) {
+  check_attributes(n, {"slot", "value", "scope", "mode"});
+  for (pugi::xml_node k : n.children()) {
+    if (k.type() == pugi::node_element) unexpected(k, n, {});
+  }
+  bool ok = enumeration(n, "scope", kScopes, "scope", c.scope, false);
+  ok = enumeration(n, "slot", kSlots, "slot", c.slot, true) && ok;
+  ok = enumeration(n, "mode", kModes, "", c.mode, false) && ok;
+  const auto value = required(n, "value", "the slot's value");
+  if (!value) return false;
+  c.value = *value;
+  c.value_where = value_at(n, "value");
+  return ok;
+}
+
+bool Reader::read_dynamic(const pugi::xml_node& n, spec::Constraint& c) {
+  check_attributes(n, {"slot", "scope", "value"});
+  bool ok = enumeration(n, "scope", kScopes, "scope", c.scope, false);
+  const bool has_slot = static_cast<bool>(attribute(n, "slot"));
+  if (has_slot) ok = enumeration(n, "slot", kSlots, "slot", c.slot, true) && ok;
+  for (pugi::xml_node k : n.children()) {
+    if (diag_.saturated()) return false;
+    if (k.type() == pugi::node_pcdata) text_ignored(k, n);
+    if (k.type() != pugi::node_element) continue;
+    const std::string_view name = local_name(k.name());
+    if (name == "dynamicElement") {
+      if (auto e = read_element(k)) {
+        c.elements.push_back(std::move(*e));
+      } else {
+        ok = false;
+      }
+    } else if (name == "keyframing") {
+      if (c.keyframing) {
+        diag_.error(at(k), "a second <keyframing> in <dynamic>: expected one");
+        ok = false;
+        continue;
+      }
+      c.keyframing = read_keyframing(k);
+      ok = c.keyframing.has_value() && ok;
+    } else {
+      constexpr std::string_view kExpected[] = {"dynamicElement", "keyframing"};
+      unexpected(k, n, kExpected);
+      ok = false;
+    }
+  }
+  if (!ok) return false;
+  if (c.keyframing && !c.elements.empty()) {
+    diag_.error(c.where, "<dynamic> holds either dynamicElements or one keyframing, not both");
+    return false;
+  }
+  if (!c.keyframing && c.elements.empty()) {
+    if (const auto value = attr(n, "value"); value && !trim(*value).empty() && has_slot) {
+      const Alias* a = vocabulary_.alias("form", "<dynamic value=...> without elements");
+      diag_.warning(c.where, "<dynamic value=\"" + std::string(trim(*value)) +
+                                 "\"> without dynamicElements is read as a <static> (" +
+                                 (a != nullptr ? a->reason : std::string("no movement given")) + ")");
+      c.kind = spec::NodeKind::kStatic;
+      c.value = std::string(trim(*value));
+      c.value_where = value_at(n, "value");
+      return true;
+    }
+    diag_.error(c.where, "empty <dynamic>: expected <dynamicElement> or <keyframing>");
+    return false;
+  }
+  if (!has_slot && !c.keyframing) {
+    diag_.error(c.where, "<dynamic> needs the attribute slot (" + alternatives(names_of(kSlots)) + ")");
+    return false;
+  }
+  return true;
+}
+
+std::optional<spec::DynamicElement> Reader::read_element(const pugi::xml_node& n) {
+  check_attributes(n, {"type", "scope"});
+  spec::DynamicElement e;
+  e.where = at(n);
+  bool ok = enumeration(n, "scope", kScopes, "scope", e.scope, false);
+  ok = enumeration(n, "type", kElementTypes, "element_type", e.type, false) && ok;
+  for (pugi::xml_node k : n.children()) {
+    if (diag_.saturated()) return std::nullopt;
+    if (k.type() == pugi::node_pcdata) text_ignored(k, n);
+    if (k.type() != pugi::node_element) continue;
+    if (local_name(k.name()) != "value") {
+      constexpr std::string_view kExpected[] = {"value"};
+      unexpected(k, n, kExpected);
+      ok = false;
+      continue;
+    }
+    check_attributes(k, {"type", "name"});
+    for (pugi::xml_node x : k.children()) {
+      if (x.type() == pugi::node_element) unexpected(x, k, {});
+    }
+    spec::Value v;
+    v.where = at(k);
+    const bool type_ok = enumeration(k, "type", kValueTypes, "value_type", v.type, true);
+    const auto name = required(k, "name", "the value: symbols or numbers");
+    if (!type_ok || !name) {
+      ok = false;
+      continue;
+    }
+    v.name = *name;
+    v.name_where = value_at(k, "name");
+    e.values.push_back(std::move(v));
+  }
+  if (!ok) return std::nullopt;
+  if (e.values.empty()) {
+    diag_.error(e.where, "<dynamicElement> without <value>: expected start, end, ... values");
+    return std::nullopt;
+  }
+  return e;
+}
+
+std::optional<spec::Keyframing> Reader::read_keyframing(const pugi::xml_node& n) {
+  check_attributes(n, {"mode", "applymode", "name", "scope", "priority", "easescale", "easeturningpoint"});
+  spec::Keyframing k;
+  k.where = at(n);
+  bool ok = enumeration(n, "mode", kKeyframeModes, "", k.mode, false);
+  ok = enumeration(n, "scope", kScopes, "scope", k.scope, false) && ok;
+  k.applymode = std::string(trim(attr(n, "applymode").value_or("")));
+  k.name = std::string(trim(attr(n, "name").value_or("")));
+  if (attribute(n, "easescale")) {
+    k.easescale = number(n, "easescale", 0.0, 1000.0, "(ease scale)", false);
+    ok = k.easescale.has_value() && ok;
+  }
+  if (attribute(n, "easeturningpoint")) {
+    k.easeturningpoint = number(n, "easeturningpoint", 0.0, 1.0, "(fraction of the movement)", false);
+    ok = k.easeturningpoint.has_value() && ok;
+  }
+  if (attribute(n, "priority")) {
+    const auto p = number(n, "priority", -1e6, 1e6, "(priority)", false);
+    if (p && *p != std::floor(*p)) {
+      diag_.error(attr_at(n, "priority"), "priority of <keyframing> must be a whole number");
+      ok = false;
+    } else if (p) {
+      k.priority = static_cast<int>(*p);
+    } else {
+      ok = false;
+    }
+  }
+  for (pugi::xml_node c : n.children()) {
+    if (diag_.saturated()) return std::nullopt;
+    if (c.type() == pugi::node_pcdata) text_ignored(c, n);
+    if (c.type() != pugi::node_element) continue;
+    if (local_name(c.name()) != "phase") {
+      constexpr std::string_view kExpected[] = {"phase"};
+      unexpected(c, n, kExpected);
+      ok = false;
+      continue;
+    }
+    check_attributes(c, {});
+    spec::Phase phase;
+    phase.where = at(c);
+    for (pugi::xml_node f : c.children()) {
+      if (diag_.saturated()) return std::nullopt;
+      if (f.type() == pugi::node_pcdata) text_ignored(f, c);
+      if (f.type() != pugi::node_element) continue;
+      if (local_name(f.name()) != "frame") {
+        constexpr std::string_view kExpected[] = {"frame"};
+        unexpected(f, c, kExpected);
+        ok = false;
+        continue;
+      }
+      auto frame = read_frame(f);
+      if (!frame) {
+        ok = false;
+        continue;
+      }
+      if (!phase.frames.empty() && frame->time <= phase.frames.back().time) {
+        diag_.error(attr_at(f, "ftime"), "frame at " + format_number(frame->time) +
+                                             " s is not after the previous frame of its phase (" +
+                                             format_number(phase.frames.back().time) + " s)");
+        ok = false;
+        continue;
+      }
+      phase.frames.push_back(std::move(*frame));
+    }
+    if (phase.frames.empty() && ok) {
+      diag_.error(phase.where, "empty <phase>: expected <frame> elements");
+      ok = false;
+    }
+    k.phases.push_back(std::move(phase));
+  }
+  if (!ok) return std::nullopt;
+  if (k.phases.empty()) {
+    diag_.error(k.where, "empty <keyframing>: expected <phase> elements");
+    return std::nullopt;
+  }
+  return k;
+}
+
+std::optional<spec::Frame> Reader::read_frame(const pugi::xml_node& n) {
+  check_attributes(n, {"ftime"});
+  spec::Frame f;
+  f.where = at(n);
+  const auto t = number(n, "ftime", 0.0, vocabulary_.limits().seconds, "seconds", true);
+  bool ok = t.has_value();
+  if (t) f.time = *t;
+  int postures = 0;
+  for (pugi::xml_node c : n.children()) {
+    if (c.type() == pugi::node_pcdata) text_ignored(c, n);
+    if (c.type() != pugi::node_element) continue;
+    if (local_name(c.name()) != "posture") {
+      constexpr std::string_view kExpected[] = {"posture"};
+      unexpected(c, n, kExpected);
+      ok = false;
+      continue;
+    }
+    if (++postures > 1) {
+      diag_.error(at(c), "a second <posture> in <frame>: expected one");
+      ok = false;
+      continue;
+    }
+    ok = read_posture(c, f.posture) && ok;
+  }
+  if (postures == 0 && ok) {
+    diag_.error(f.where, "<frame> without <posture>");
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return f;
+}
+
+bool Reader::read_posture(const pugi::xml_node& n, std::vector<spec::PostureEntry>& entries) {
+  check_attributes(n, {});
+  std::string text;
+  std::ptrdiff_t base = -1;
+  for (pugi::xml_node c : n.children()) {
+    if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+      if (base < 0) base = c.offset_debug();
+      text += c.value();
+    } else if (c.type() == pugi::node_element) {
+      unexpected(c, n, {});
+      return false;
+    }
+  }
+  check_entities(text, at(n));
+  // Offsets into `text` map to the file when the raw text is the same (no entities, one text node).
+  const bool exact = base >= 0 && text_.substr(static_cast<std::size_t>(base), text.size()) == text;
+  const auto where = [&](std::size_t i) {
+    return exact ? lines_.at(static_cast<std::size_t>(base) + i) : at(n);
+  };
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  std::size_t i = 0;
+  bool label_allowed = true;
+  const double limit = std::max(vocabulary_.limits().degrees, vocabulary_.limits().face_value);
+  while (true) {
+    while (i < text.size() && space(text[i])) ++i;
+    if (i >= text.size()) break;
+    if (text[i] != '(') {
+      // One leading word names the figure (Humanoid); nothing else may stand outside parentheses.
+      std::size_t j = i;
+      while (j < text.size() && !space(text[j]) && text[j] != '(') ++j;
+      if (!label_allowed) {
+        diag_.error(where(i),
+                    "posture: expected '(' starting an entry such as (r_shoulder 3 0 10 0), found " +
+                        in_quotes(std::string_view(text).substr(i, j - i)));
+        return false;
+      }
+      label_allowed = false;
+      i = j;
+      continue;
+    }
+    label_allowed = false;
+    const std::size_t close = text.find_first_of("()", i + 1);
+    if (close == std::string::npos || text[close] == '(') {
+      diag_.error(where(i), "posture: unclosed '('");
+      return false;
+    }
+    const std::string_view inner = std::string_view(text).substr(i + 1, close - i - 1);
+    const auto words = split_words(inner);
+    if (words.empty()) {
+      diag_.error(where(i), "posture: empty entry '()'");
+      return false;
+    }
+    spec::PostureEntry e;
+    e.name = std::string(words[0].text);
+    e.where = where(i);
+    std::vector<double> numbers;
+    for (std::size_t w = 1; w < words.size(); ++w) {
+      double v = 0.0;
+      if (!parse_number(words[w].text, v)) {
+        diag_.error(where(i + 1 + words[w].offset),
+                    "posture entry " + e.name + ": expected a number, found " + in_quotes(words[w].text));
+        return false;
+      }
+      if (std::abs(v) > limit) {
+        diag_.error(where(i + 1 + words[w].offset),
+                    "posture entry " + e.name + ": " + std::string(words[w].text) +
+                        " is out of range (at most " + format_number(limit) + ")");
+        return false;
+      }
+      numbers.push_back(v);
+    }
+    if (numbers.empty()) {
+      diag_.error(e.where, "posture entry " + e.name + " has no values");
+      return false;
+    }
+    if (numbers.size() == 1) {
+      e.values = numbers;  // (control value)
+    } else {
+      // (joint n v1 .. vn): a count of values, then the values.
+      const double count = numbers[0];
+      if (count != std::floor(count) || count < 1 || count > 3) {
+        diag_.error(e.where, "posture entry " + e.name + ": expected a count of 1 to 3 values first, found " +
+                                 format_number(count));
+        return false;
+      }
+      if (numbers.size() - 1 != static_cast<std::size_t>(count)) {
+        diag_.error(e.where, "posture entry " + e.name + " declares " + format_number(count) +
+                                 " values but gives " + std::to_string(numbers.size() - 1));
+        return false;
+      }
+      e.values.assign(numbers.begin() + 1, numbers.end());
+    }
+    entries.push_back(std::move(e));
+    i = close + 1;
+  }
+  if (entries.empty()) {
+    diag_.error(at(n), "empty <posture>: expected entries such as (r_shoulder 3 0 10 0)");
+    return false;
+  }
+  return true;
+}
+
+void Reader::check_affiliates(spec::Utterance& out) {
+  std::map<std::string, std::size_t, std::less<>> tag_index;
+  std::vector<std::string_view> tag_names;
+  for (std::size_t i = 0; i < out.tokens.size(); ++i) {
+    if (out.tokens[i].kind == spec::Token::Kind::kTimeTag) {
+      tag_index.emplace(out.tokens[i].text, i);
+      tag_names.push_back(out.tokens[i].text);
+    }
+  }
+  std::vector<spec::Gesture> kept;
+  for (auto& g : out.gestures) {
+    if (!g.affiliate) {
+      kept.push_back(std::move(g));
+      continue;
+    }
+    const spec::Affiliate& a = *g.affiliate;
+    bool ok = true;
+    std::size_t onset = 0;
+    std::size_t end = 0;
+    for (const auto& [id, index] : {std::pair<const std::string&, std::size_t*>{a.onset, &onset},
+                                    std::pair<const std::string&, std::size_t*>{a.end, &end}}) {
+      const auto it = tag_index.find(id);
+      if (it == tag_index.end()) {
+        diag_.error(a.where,
+                    "time tag " + in_quotes(id) + " is referenced by the affiliate but not defined" +
+                        (tag_names.empty() ? std::string(" (the utterance has no <time> tags)")
+                                           : " (defined: " + join(tag_names) + ")" + suggest(id, tag_names)));
+        ok = false;
+      } else {
+        *index = it->second;
+      }
+    }
+    if (ok && end < onset) {
+      diag_.error(a.where, "the affiliate ends (" + a.end + ") before it starts (" + a.onset + ")");
+      ok = false;
+    }
+    std::vector<std::string> words;
+    for (std::size_t i = onset + 1; ok && i < end; ++i) {
+      if (out.tokens[i].kind == spec::Token::Kind::kWord)
+        words.push_back(normalized_word(out.tokens[i].text));
+    }
+    if (ok && words.empty()) {
+      diag_.error(a.where, "the affiliate " + a.onset + ".." + a.end + " spans no words");
+      ok = false;
+    }
+    if (ok && !a.focus.empty() &&
+        std::find(words.begin(), words.end(), normalized_word(a.focus)) == words.end()) {
+      diag_.error(a.where, "the focus word " + in_quotes(a.focus) + " is not among the affiliate's words (" +
+                               join(std::vector<std::string_view>(words.begin(), words.end())) + ")");
+      ok = false;
+    }
+    if (ok) kept.push_back(std::move(g));
+  }
+  out.gestures = std::move(kept);
+}
+
+std::string xml_error(const pugi::xml_parse_result& r, std::string_view text,
+                      const std::string& open_element) {
+  const std::size_t at = static_cast<std::size_t>(std::max<std::ptrdiff_t>(r.offset, 0));
+  const auto tag_name = [&](std::size_t from) {
+    std::size_t i = from;
+    while (i < text.size() && (text[i] == '<' || text[i] == '/')) ++i;
+    std::size_t j = i;
+    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) && text[j] != '>' &&
+           text[j] != '/' && j - i < 60) {
+      ++j;
+    }
+    return std::string(text.substr(i, j - i));
+  };
+  switch (r.status) {
+    case pugi::status_end_element_mismatch:
+      if (at >= 2 && text.substr(at - 2, 2) == "</") {
+        return "malformed XML: closing tag </" + tag_name(at) + "> does not match the open element" +
+               (open_element.empty() ? std::string() : " <" + open_element + ">");
+      }
+      return "malformed XML: the file ends before all elements are closed" +
+             (open_element.empty() ? std::string() : " (<" + open_element + "> is open)");
+    case pugi::status_unrecognized_tag:
+      return "malformed XML: '<' does not start a tag, comment or declaration (write &lt; for a literal '<')";
+    case pugi::status_bad_start_element:
+      return "malformed XML: bad start tag" + (at < text.size() ? " <" + tag_name(at) + ">" : std::string());
+    case pugi::status_bad_attribute:
+      return "malformed XML: bad attribute (expected name=\"value\")";
+    case pugi::status_bad_end_element:
+      return "malformed XML: bad closing tag";
+    case pugi::status_bad_comment:
+      return "malformed XML: unterminated or bad comment (expected -->)";
+    case pugi::status_bad_cdata:
+      return "malformed XML: unterminated CDATA section (expected ]]>)";
+    case pugi::status_bad_doctype:
+      return "malformed XML: bad DOCTYPE declaration";
+    case pugi::status_bad_pi:
+      return "malformed XML: bad processing instruction or XML declaration (expected ?>)";
+    case pugi::status_bad_pcdata:
+      return "malformed XML: bad text";
+    case pugi::status_no_document_element:
+      return "no XML element found: expected a MURML document";
+    case pugi::status_out_of_memory:
+      return "out of memory while reading the XML";
+    default:
+      return std::string("malformed XML: ") + r.description();
+  }
+}
+
+}  // namespace
+
+ReadResult parse(std::string_view text, std::string_view file_name, const ReadOptions& options) {
+  ReadResult result;
+  const std::string file(file_name);
+  result.utterance.file = file;
+  Diagnostics diag(result.diagnostics);
+  if (text.size() > options.max_bytes) {
+    diag.error({file, 1, 1}, "the input is " + std::to_string(text.size()) +
+                                 " bytes, more than the limit of " + std::to_string(options.max_bytes) +
+                                 " bytes");
+    return result;
+  }
+  const Decoded decoded = decode(text, file, diag);
+  if (!decoded.ok) return result;
+  const LineIndex lines(decoded.utf8, file);
+  pugi::xml_document doc;
+  // No parse_eol: offsets into the text stay offsets into the file. DOCTYPEs are skipped, entities other than
+  // the predefined and numeric ones are never expanded (no entity expansion attacks).
+  const unsigned flags = pugi::parse_cdata | pugi::parse_escapes | pugi::parse_wconv_attribute;
+  const pugi::xml_parse_result r =
+      doc.load_buffer(decoded.utf8.data(), decoded.utf8.size(), flags, pugi::encoding_utf8);
+  if (!r) {
+    std::size_t at = static_cast<std::size_t>(std::max<std::ptrdiff_t>(r.offset, 0));
+    // A mismatched closing tag is reported at its '<' (pugixml points at its name).
+    if (r.status == pugi::status_end_element_mismatch && at >= 2 &&
+        std::string_view(decoded.utf8).substr(at - 2, 2) == "</") {
+      at -= 2;
+    }
+    // The element left open: the innermost element pugixml had started when it stopped.
+    std::string open;
+    for (pugi::xml_node n = doc.last_child(); n; n = n.last_child()) {
+      if (n.type() == pugi::node_element) open = std::string(local_name(n.name()));
+    }
+    diag.error(lines.at(at), xml_error(r, decoded.utf8, open));
+    return result;
+  }
+  Reader reader(decoded.utf8, lines, diag, options);
+  reader.read(doc, result.utterance);
+  return result;
+}
+
+ReadResult parse_file(const std::filesystem::path& path, const ReadOptions& options) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    ReadResult result;
+    result.utterance.file = name;
+    result.diagnostics.push_back({spec::Severity::kError, {name, 0, 0}, "is a directory, not a MURML file"});
+    return result;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    ReadResult result;
+    result.utterance.file = name;
+    result.diagnostics.push_back({spec::Severity::kError, {name, 0, 0}, "cannot open the file"});
+    return result;
+  }
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > options.max_bytes) {
+    ReadResult result;
+    result.utterance.file = name;
+    result.diagnostics.push_back({spec::Severity::kError,
+                                  {name, 1, 1},
+                                  "the input is " + std::to_string(size) + " bytes, more than the limit of " +
+                                      std::to_string(options.max_bytes) + " bytes"});
+    return result;
+  }
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse(bytes, name, options);
+}
+
+}  // namespace coverbal::murml

@@ -1,0 +1,305 @@
+// One test per kind of bad input: each is a clear error at the right line and column, never a crash, a hang,
+// unbounded memory or a silent misreading.
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "test_util.h"
+
+namespace coverbal::murml {
+namespace {
+
+using test::check;
+using test::description;
+using test::find;
+
+// Line and column (1-based, in characters) of the `occurrence`th `needle` in `text`.
+std::pair<int, int> where_of(const std::string& text, const std::string& needle, int occurrence = 1) {
+  std::size_t i = std::string::npos;
+  for (int k = 0; k < occurrence; ++k) i = text.find(needle, i == std::string::npos ? 0 : i + 1);
+  EXPECT_NE(i, std::string::npos) << needle;
+  int line = 1, column = 1;
+  for (std::size_t k = 0; k < i; ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      column = 1;
+    } else if ((static_cast<unsigned char>(text[k]) & 0xC0) != 0x80) {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+// Expects an error containing `message` at the position of `needle` in `text`.
+void expect_error_at(const std::vector<spec::Diagnostic>& ds, const std::string& message,
+                     const std::string& text, const std::string& needle, int occurrence = 1) {
+  const spec::Diagnostic* d = find(ds, message);
+  ASSERT_NE(d, nullptr) << "no error '" << message << "' among:\n" << test::dump(ds);
+  const auto [line, column] = where_of(text, needle, occurrence);
+  EXPECT_EQ(d->where.line, line) << spec::to_string(*d);
+  EXPECT_EQ(d->where.column, column) << spec::to_string(*d);
+  EXPECT_EQ(spec::to_string(*d).rfind(
+                d->where.file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: ", 0),
+            0u);
+}
+
+TEST(Errors, MalformedXmlNamesTheTag) {
+  const std::string text =
+      "<murml-description>\n  <parallel>\n    <static slot=\"HandShape\" value=\"ASL5\"/>\n"
+      "  </sequence>\n</murml-description>\n";
+  const auto c = check(text, "bad.xml");
+  expect_error_at(c.all, "closing tag </sequence> does not match", text, "</sequence>");
+  const std::string unclosed = "<murml-description>\n<parallel>\n";
+  EXPECT_NE(find(check(unclosed).all, "ends before all elements are closed"), nullptr);
+  const std::string attribute =
+      "<murml-description>\n<static slot=HandShape value=\"ASL5\"/>\n</murml-description>";
+  EXPECT_NE(find(check(attribute).all, "bad attribute"), nullptr);
+}
+
+TEST(Errors, UnknownElementListsTheExpectedOnes) {
+  const std::string text =
+      description("<parallel>\n  <statik slot=\"HandShape\" value=\"ASL5\"/>\n</parallel>");
+  const auto c = check(text);
+  expect_error_at(c.all,
+                  "unknown constraint <statik>: expected parallel, sequence, symmetrical, static or dynamic; "
+                  "did you mean static?",
+                  text, "<statik");
+}
+
+TEST(Errors, UnknownSymbolListsTheClosest) {
+  const std::string text = description(
+      "<static slot=\"HandLocation\" value=\"LocChest LocCentreRight LocNorm\" scope=\"right_arm\"/>");
+  const auto c = check(text);
+  expect_error_at(c.all, "unknown location symbol 'LocCentreRight'; did you mean LocCenterRight", text,
+                  "LocCentreRight");
+  const std::string shape = description("<static slot=\"HandShape\" value=\"BSflat (FBrund all o)\"/>");
+  expect_error_at(check(shape).all, "unknown hand shape modifier 'FBrund'; did you mean FBround", shape,
+                  "FBrund");
+  const std::string base = description("<static slot=\"HandShape\" value=\"ASLcsmal\"/>");
+  expect_error_at(check(base).all, "unknown hand shape 'ASLcsmal'; did you mean ASLcsmall", base, "ASLcsmal");
+  const std::string dir = description("<static slot=\"PalmOrientation\" value=\"DirAX\"/>");
+  expect_error_at(check(dir).all, "unknown direction letter 'X' in DirAX", dir, "DirAX");
+  const std::string slot = description("<static slot=\"HandLocaton\" value=\"DirA\"/>");
+  expect_error_at(check(slot).all,
+                  "unknown slot 'HandLocaton' on <static>: expected HandShape, HandLocation, ", slot,
+                  "HandLocaton");
+  EXPECT_NE(find(check(slot).all, "did you mean HandLocation?"), nullptr);
+}
+
+TEST(Errors, TimeTagReferencedButNotDefined) {
+  const std::string text = R"(<definition><utterance>
+<specification>now <time id="t1"/> this big <time id="t2"/></specification>
+<behaviorspec><gesture><affiliate onset="t1" end="t3"/>
+<constraints><static slot="HandShape" value="ASL5"/></constraints></gesture></behaviorspec>
+</utterance></definition>)";
+  const auto c = check(text);
+  expect_error_at(c.all, "time tag 't3' is referenced by the affiliate but not defined (defined: t1, t2)",
+                  text, "<affiliate");
+  EXPECT_TRUE(c.read.utterance.gestures.empty());
+}
+
+TEST(Errors, AffiliateEndingBeforeItStarts) {
+  const std::string text = R"(<definition><utterance>
+<specification>now <time id="t1"/> this big <time id="t2"/></specification>
+<behaviorspec><gesture>
+  <affiliate onset="t2" end="t1"/>
+<constraints><static slot="HandShape" value="ASL5"/></constraints></gesture></behaviorspec>
+</utterance></definition>)";
+  expect_error_at(check(text).all, "the affiliate ends (t1) before it starts (t2)", text, "<affiliate");
+  const std::string empty = R"(<definition><utterance>
+<specification>now <time id="t1"/><time id="t2"/> big</specification>
+<behaviorspec><gesture><affiliate onset="t1" end="t2"/>
+<constraints><static slot="HandShape" value="ASL5"/></constraints></gesture></behaviorspec>
+</utterance></definition>)";
+  expect_error_at(check(empty).all, "spans no words", empty, "<affiliate");
+  const std::string focus = R"(<definition><utterance>
+<specification>now <time id="t1"/> this big <time id="t2"/></specification>
+<behaviorspec><gesture><affiliate onset="t1" end="t2" focus="now"/>
+<constraints><static slot="HandShape" value="ASL5"/></constraints></gesture></behaviorspec>
+</utterance></definition>)";
+  expect_error_at(check(focus).all, "the focus word 'now' is not among the affiliate's words (this, big)",
+                  focus, "<affiliate");
+  const std::string timing = R"(<definition><utterance><behaviorspec><gesture>
+<timing onset="3.0" end="1.0"/><constraints><static slot="HandShape" value="ASL5"/></constraints>
+</gesture></behaviorspec></utterance></definition>)";
+  expect_error_at(check(timing).all, "the timing ends (1 s) before it starts (3 s)", timing, "1.0");
+}
+
+TEST(Errors, AbsurdNumbers) {
+  const std::string text = description(R"(<dynamic slot="HandLocation"><dynamicElement type="linear">
+<value type="start" name="LocChest LocCCenter LocNear"/><value type="direction" name="DirU"/>
+<value type="distance" name="1e308"/></dynamicElement></dynamic>)");
+  expect_error_at(check(text).all, "distance: distance 1e308 cm is out of range: expected 0 to 300 cm", text,
+                  "1e308");
+  const std::string vector = description(R"(<static slot="HandLocation" value="0 1e308 20"/>)");
+  expect_error_at(check(vector).all, "1e308 cm is out of range (at most 100000 cm)", vector, "1e308");
+  const std::string overflow = description(R"(<static slot="GazeDirection" value="1e999 0 0"/>)");
+  expect_error_at(check(overflow).all, "expected a number, found '1e999'", overflow, "1e999");
+  const std::string seconds = R"(<definition><utterance><behaviorspec><gesture>
+<timing onset="0" end="1e308"/><constraints><static slot="HandShape" value="ASL5"/></constraints>
+</gesture></behaviorspec></utterance></definition>)";
+  expect_error_at(check(seconds).all, "end of <timing> is 1e308 seconds: expected 0 to 3600", seconds,
+                  "1e308");
+  const std::string nan = description(R"(<static slot="HandLocation" value="nan 0 0"/>)");
+  EXPECT_NE(find(check(nan).all, "unknown location symbol 'nan'"), nullptr);
+  const std::string angle = description(R"(<dynamic><keyframing><phase><frame ftime="0">
+<posture>(r_elbow 3 0 1e9 0)</posture></frame></phase></keyframing></dynamic>)");
+  expect_error_at(check(angle).all, "posture entry r_elbow: 1e9 is out of range", angle, "1e9");
+}
+
+TEST(Errors, EmptyAndBinaryFiles) {
+  const auto empty = parse("", "empty.xml");
+  ASSERT_FALSE(empty.ok());
+  EXPECT_EQ(spec::to_string(empty.diagnostics[0]),
+            "empty.xml:1:1: error: empty file: expected a MURML document");
+  EXPECT_NE(find(parse(" \n\t\n", "ws.xml").diagnostics, "only white space"), nullptr);
+  const std::string binary("<murml-description>\n<static\0slot/>", 34);
+  const auto b = parse(binary, "bin.xml");
+  const spec::Diagnostic* d = find(b.diagnostics, "binary data (byte 0x00)");
+  ASSERT_NE(d, nullptr) << test::dump(b.diagnostics);
+  EXPECT_EQ(d->where.line, 2);
+  EXPECT_EQ(d->where.column, 8);
+  EXPECT_NE(find(parse("\xff\xfe<\0m\0", "utf16.xml").diagnostics, "UTF-16"), nullptr);
+  EXPECT_NE(find(parse("\x89PNG\r\n\x1a\n", "png.xml").diagnostics, "binary data"), nullptr);
+  const auto bad_utf8 = parse("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a>\xe4</a>", "u.xml");
+  d = find(bad_utf8.diagnostics, "is not valid UTF-8");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->where.line, 2);
+  EXPECT_EQ(d->where.column, 4);
+  EXPECT_NE(find(parse("<?xml version='1.0' encoding='Shift_JIS'?><a/>", "sj.xml").diagnostics,
+                 "unsupported encoding 'shift_jis'"),
+            nullptr);
+  EXPECT_NE(find(parse("<html><body/></html>", "h.xml").diagnostics, "unknown document element <html>"),
+            nullptr);
+  EXPECT_NE(find(parse_file(test::test_dir() / "no_such_file.xml").diagnostics, "cannot open"), nullptr);
+  EXPECT_NE(find(parse_file(test::test_dir()).diagnostics, "is a directory"), nullptr);
+}
+
+TEST(Errors, DeepNestingIsRejectedWithoutRecursingAway) {
+  constexpr int kDepth = 100000;
+  std::string text = "<murml-description>";
+  for (int i = 0; i < kDepth; ++i) text += "<parallel>";
+  for (int i = 0; i < kDepth; ++i) text += "</parallel>";
+  text += "</murml-description>";
+  const auto c = check(text, "deep.xml");
+  const spec::Diagnostic* d = find(c.all, "constraints nested deeper than 64 levels");
+  ASSERT_NE(d, nullptr) << test::dump(c.all);
+  EXPECT_EQ(d->where.column, static_cast<int>(std::string("<murml-description>").size() + 64 * 10 + 1));
+  // Deep nesting of elements that are not constraints is harmless too.
+  std::string other = "<murml-description><static slot=\"HandShape\" value=\"ASL5\">";
+  for (int i = 0; i < kDepth; ++i) other += "<x>";
+  for (int i = 0; i < kDepth; ++i) other += "</x>";
+  other += "</static></murml-description>";
+  EXPECT_NE(find(check(other).all, "unexpected element <x> in <static>: it holds no elements"), nullptr);
+}
+
+TEST(Errors, EntityTricksAreNotExpanded) {
+  const std::string laughs = R"(<?xml version="1.0"?>
+<!DOCTYPE lolz [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;">
+<!ENTITY lol3 "&lol2;&lol2;&lol2;&lol2;&lol2;&lol2;&lol2;&lol2;&lol2;&lol2;">]>
+<murml-description><static slot="HandShape" value="&lol3;"/></murml-description>)";
+  const auto c = check(laughs, "lol.xml");
+  expect_error_at(c.all, "undefined entity &lol3;: coverbal does not expand entities declared in a DTD",
+                  laughs, "&lol3;");
+  const std::string external = R"(<?xml version="1.0"?>
+<!DOCTYPE d [<!ENTITY xxe SYSTEM "file:///etc/passwd">]>
+<definition><utterance><specification>&xxe; <time id="a"/> x <time id="b"/></specification></utterance></definition>)";
+  const auto e = check(external, "xxe.xml");
+  EXPECT_NE(find(e.all, "undefined entity &xxe;"), nullptr) << test::dump(e.all);
+  for (const auto& t : e.read.utterance.tokens) EXPECT_EQ(t.text.find("root:"), std::string::npos);
+  // Predefined and numeric entities are text, not tricks.
+  const auto ok = check(description("<static slot=\"HandShape\" value=\"&#65;SL5\"/>"));
+  EXPECT_TRUE(spec::has_errors(ok.all) == false) << test::dump(ok.all);
+}
+
+TEST(Errors, BoundedInputAndDiagnostics) {
+  ReadOptions small;
+  small.max_bytes = 1000;
+  const auto big = parse(std::string(2000, ' ') + "<murml-description/>", "big.xml", small);
+  EXPECT_NE(find(big.diagnostics, "more than the limit of 1000 bytes"), nullptr);
+  // Thousands of bad constraints: the list of problems stays bounded and says it stopped.
+  std::string many = "<murml-description><parallel>";
+  for (int i = 0; i < 5000; ++i) many += "<static slot=\"Bad\" value=\"x\"/>\n";
+  many += "</parallel></murml-description>";
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = parse(many, "many.xml");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LE(r.diagnostics.size(), 401u);
+  EXPECT_NE(find(r.diagnostics, "too many problems; stopping here"), nullptr);
+  EXPECT_LT(seconds, 30.0);  // a hang guard only (it takes milliseconds)
+}
+
+TEST(Errors, StructuralProblems) {
+  const std::string dup = R"(<definition><utterance>
+<specification>a <time id="t1"/> b <time id="t1"/></specification></utterance></definition>)";
+  expect_error_at(check(dup).all, "time tag 't1' is defined twice (first at line 2)", dup, "t1", 2);
+  const std::string no_constraints =
+      "<definition><utterance><behaviorspec>\n<gesture id=\"g\"><timing onset=\"0\" "
+      "end=\"1\"/></gesture></behaviorspec></utterance></definition>";
+  expect_error_at(check(no_constraints).all, "<gesture id=\"g\"> has no <constraints>", no_constraints,
+                  "<gesture");
+  const std::string empty_dynamic = description("<dynamic slot=\"HandLocation\"/>");
+  expect_error_at(check(empty_dynamic).all, "empty <dynamic>: expected <dynamicElement> or <keyframing>",
+                  empty_dynamic, "<dynamic");
+  const std::string no_value = description("<static slot=\"HandShape\"/>");
+  expect_error_at(check(no_value).all, "<static> needs the attribute value", no_value, "<static");
+  const std::string symmetry = description(
+      "<symmetrical dominant=\"right_arm\" symmetry=\"SymMX\">"
+      "<static slot=\"HandShape\" value=\"ASL5\"/></symmetrical>");
+  expect_error_at(check(symmetry).all, "unknown symmetry 'SymMX'", symmetry, "SymMX");
+  const std::string center = description(
+      "<symmetrical dominant=\"right_arm\" symmetry=\"SymMS\" center=\"0 0\">"
+      "<static slot=\"HandShape\" value=\"ASL5\"/></symmetrical>");
+  expect_error_at(check(center).all, "expected 3 numbers (x y z) or 6", center, "0 0");
+  const std::string frames =
+      description(R"(<dynamic><keyframing><phase><frame ftime="0.5"><posture>(vc4 3 0 1 0)</posture>
+</frame><frame ftime="0.2"><posture>(vc4 3 0 0 0)</posture></frame></phase></keyframing></dynamic>)");
+  expect_error_at(check(frames).all, "frame at 0.2 s is not after the previous frame of its phase (0.5 s)",
+                  frames, "0.2");
+  const std::string count = description(R"(<dynamic><keyframing><phase><frame ftime="0">
+<posture>Humanoid (r_shoulder 3 10 20)</posture></frame></phase></keyframing></dynamic>)");
+  expect_error_at(check(count).all, "posture entry r_shoulder declares 3 values but gives 2", count,
+                  "(r_shoulder");
+  const std::string joint = description(R"(<dynamic><keyframing><phase><frame ftime="0">
+<posture>(r_sholder 3 10 20 0)</posture></frame></phase></keyframing></dynamic>)");
+  expect_error_at(check(joint).all,
+                  "unknown joint or face control 'r_sholder' in the posture; did you mean r_shoulder", joint,
+                  "(r_sholder");
+  const std::string hand_on_head = description("<static slot=\"HandShape\" value=\"ASL5\" scope=\"head\"/>");
+  expect_error_at(check(hand_on_head).all, "HandShape is a slot of an arm", hand_on_head, "<static");
+}
+
+TEST(Errors, MovementProblems) {
+  const std::string both = description(R"(<dynamic slot="HandLocation"><dynamicElement>
+<value type="start" name="LocChest LocCCenter LocNear"/><value type="end" name="LocChest LocCCenter LocFar"/>
+<value type="direction" name="DirU"/><value type="distance" name="10"/></dynamicElement></dynamic>)");
+  expect_error_at(check(both).all, "give either an end or a direction with a distance, not both", both,
+                  "<value type=\"direction\"");
+  const std::string no_distance = description(R"(<dynamic slot="HandLocation"><dynamicElement>
+<value type="start" name="LocChest LocCCenter LocNear"/><value type="direction" name="DirU"/></dynamicElement></dynamic>)");
+  expect_error_at(check(no_distance).all, "a direction needs a distance value", no_distance,
+                  "<value type=\"direction\"");
+  const std::string no_shape = description(R"(<dynamic slot="HandLocation"><dynamicElement type="curve">
+<value type="start" name="LocChest LocCCenter LocNear"/><value type="end" name="LocChest LocCCenter LocFar"/>
+</dynamicElement></dynamic>)");
+  expect_error_at(check(no_shape).all, "a curve element needs a shape value", no_shape, "<dynamicElement");
+  const std::string parallel = description(R"(<dynamic slot="HandLocation"><dynamicElement type="curve">
+<value type="start" name="LocChest LocCCenter LocNear"/><value type="end" name="LocChest LocCCenter LocFar"/>
+<value type="shape" name="LeftC"/><value type="normal" name="DirA"/></dynamicElement></dynamic>)");
+  expect_error_at(check(parallel).all, "the curve's normal is parallel to its chord", parallel, "DirA");
+  const std::string extent = description(R"(<dynamic slot="HandLocation"><dynamicElement type="curve">
+<value type="start" name="LocChest LocCCenter LocNear"/><value type="end" name="LocChest LocCCenter LocFar"/>
+<value type="shape" name="LeftC"/><value type="extent" name="2.5"/></dynamicElement></dynamic>)");
+  expect_error_at(check(extent).all, "curve extent 2.5 is out of range: expected 0 to 1", extent, "2.5");
+  const std::string cancel = description(R"(<static slot="PalmOrientation" value="DirLR"/>)");
+  expect_error_at(check(cancel).all, "the letters of DirLR cancel out", cancel, "DirLR");
+  const std::string missing = description(R"(<static slot="HandLocation" value="LocChest LocNorm"/>)");
+  expect_error_at(check(missing).all, "the location lacks a lateral position (LocLeft, ", missing,
+                  "LocChest");
+  const std::string twice =
+      description(R"(<static slot="HandLocation" value="LocChest LocHip LocCCenter LocNorm"/>)");
+  expect_error_at(check(twice).all, "two heights: LocChest and LocHip", twice, "LocHip");
+}
+
+}  // namespace
+}  // namespace coverbal::murml

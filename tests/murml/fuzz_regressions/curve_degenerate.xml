@@ -1,0 +1,1 @@
+<murml-description><dynamic slot="HandLocation"><dynamicElement type="curve"><value type="start" name="LocChest LocCCenter LocNorm"/><value type="end" name="LocChest LocCCenter LocNorm"/><value type="shape" name="LeftS"/><value type="normal" name="0 0 0"/></dynamicElement></dynamic></murml-description>

@@ -1,0 +1,1 @@
+<murml-description><dynamic><keyframing><phase><frame ftime="0"><posture>Humanoid Humanoid ((( ) (r_elbow 3 nan inf 1e400) (x</posture></frame></phase></keyframing></dynamic></murml-description>

@@ -1,0 +1,1 @@
+<definition><utterance><specification>and now <time id="t1"/> this <time id=

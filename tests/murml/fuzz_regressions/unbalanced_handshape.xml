@@ -1,0 +1,1 @@
+<murml-description><static slot="HandShape" value="BSflat ((FBround all o)) (ThCpart o"/></murml-description>
