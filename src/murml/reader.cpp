@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <map>
 #include <pugixml.hpp>
@@ -150,17 +151,20 @@ class Reader {
     check_entities(value, attr_at(n, name));
     return value;
   }
+  // A required attribute's trimmed value; `expected` describes it for the error (or `describe` builds that).
   std::optional<std::string> required(const pugi::xml_node& n, std::string_view name,
-                                      std::string_view expected) {
+                                      std::string_view expected,
+                                      const std::function<std::string()>& describe = {}) {
     auto v = attr(n, name);
-    if (!v) {
-      diag_.error(at(n), element(local_name(n.name())) + " needs the attribute " + std::string(name) + " (" +
-                             std::string(expected) + ")");
-      return std::nullopt;
-    }
-    if (trim(*v).empty()) {
-      diag_.error(attr_at(n, name), "empty " + std::string(name) + " on " + element(local_name(n.name())) +
-                                        ": expected " + std::string(expected));
+    if (!v || trim(*v).empty()) {
+      const std::string what = describe ? describe() : std::string(expected);
+      if (!v) {
+        diag_.error(at(n), element(local_name(n.name())) + " needs the attribute " + std::string(name) +
+                               " (" + what + ")");
+      } else {
+        diag_.error(attr_at(n, name), "empty " + std::string(name) + " on " + element(local_name(n.name())) +
+                                          ": expected " + what);
+      }
       return std::nullopt;
     }
     return std::string(trim(*v));
@@ -271,9 +275,9 @@ std::optional<double> Reader::number(const pugi::xml_node& n, std::string_view n
 template <class T, std::size_t N>
 bool Reader::enumeration(const pugi::xml_node& n, std::string_view name, const EnumName<T> (&table)[N],
                          std::string_view alias_kind, T& out, bool is_required) {
-  const auto names = names_of(table);
-  const std::string expected = alternatives(names);
-  const auto v = is_required ? required(n, name, expected) : attr(n, name);
+  // The list of choices is only built for a message.
+  const auto expected = [&] { return alternatives(names_of(table)); };
+  const auto v = is_required ? required(n, name, std::string_view(), expected) : attr(n, name);
   if (!v) return !is_required;
   const std::string_view value = trim(*v);
   for (const auto& e : table) {
@@ -294,8 +298,8 @@ bool Reader::enumeration(const pugi::xml_node& n, std::string_view name, const E
     }
   }
   diag_.error(attr_at(n, name), "unknown " + std::string(name) + " " + in_quotes(value) + " on " +
-                                    element(local_name(n.name())) + ": expected " + expected +
-                                    suggest(value, names));
+                                    element(local_name(n.name())) + ": expected " + expected() +
+                                    suggest(value, names_of(table)));
   return false;
 }
 

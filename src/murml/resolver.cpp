@@ -178,7 +178,9 @@ class GestureResolver {
     return clean;
   }
 
+  static constexpr int kMaxDepth = 256;
   int walk(const spec::Constraint& c, int parent, Context ctx);
+  int walk_node(const spec::Constraint& c, int parent, Context ctx);
   int walk_symmetrical(const spec::Constraint& c, int parent, Context ctx);
   int leaf(const spec::Constraint& c, int parent, Context ctx);
   int clone_mirrored(int node, int parent, const std::map<int, int>& mirrored);
@@ -202,9 +204,22 @@ class GestureResolver {
   ResolvedGesture& out_;
   spec::Scope gesture_scope_ = spec::Scope::kNone;
   bool ok_ = true;
+  int depth_ = 0;
 };
 
 int GestureResolver::walk(const spec::Constraint& c, int parent, Context ctx) {
+  // Specs built in code are not depth-checked by the reader: keep the recursion bounded here too.
+  if (++depth_ > kMaxDepth) {
+    --depth_;
+    error(c.where, "constraints nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    return -1;
+  }
+  const int index = walk_node(c, parent, ctx);
+  --depth_;
+  return index;
+}
+
+int GestureResolver::walk_node(const spec::Constraint& c, int parent, Context ctx) {
   if (c.scope != spec::Scope::kNone) ctx.scope = c.scope;
   if (c.kind == spec::NodeKind::kSymmetrical) return walk_symmetrical(c, parent, ctx);
   if (c.kind == spec::NodeKind::kStatic || c.kind == spec::NodeKind::kDynamic) return leaf(c, parent, ctx);
@@ -1043,9 +1058,10 @@ int ResolvedGesture::stroke_count(Part arm) const {
   return n;
 }
 
-std::optional<ResolvedGesture> resolve_gesture(const spec::Gesture& gesture, const BodyVocabulary& vocabulary,
-                                               std::vector<spec::Diagnostic>& diagnostics,
-                                               const ResolveOptions& options) {
+namespace {
+
+std::optional<ResolvedGesture> resolve_one(const spec::Gesture& gesture, const BodyVocabulary& vocabulary,
+                                           Diagnostics& diag, const ResolveOptions& options) {
   ResolvedGesture out;
   out.id = gesture.id;
   out.behavior_id = gesture.behavior_id;
@@ -1055,18 +1071,28 @@ std::optional<ResolvedGesture> resolve_gesture(const spec::Gesture& gesture, con
   out.bml_start = gesture.bml_start;
   out.point_stroke = gesture.point_stroke;
   out.where = gesture.where;
-  Diagnostics diag(diagnostics);
   GestureResolver resolver(vocabulary, options, diag, out);
   if (!resolver.run(gesture)) return std::nullopt;
   return out;
 }
 
+}  // namespace
+
+std::optional<ResolvedGesture> resolve_gesture(const spec::Gesture& gesture, const BodyVocabulary& vocabulary,
+                                               std::vector<spec::Diagnostic>& diagnostics,
+                                               const ResolveOptions& options) {
+  Diagnostics diag(diagnostics);
+  return resolve_one(gesture, vocabulary, diag, options);
+}
+
 ResolveResult resolve(const spec::Utterance& utterance, const BodyVocabulary& vocabulary,
                       const ResolveOptions& options) {
   ResolveResult result;
+  // One bounded list of problems for the whole utterance.
+  Diagnostics diag(result.diagnostics);
   for (const auto& g : utterance.gestures) {
-    if (auto r = resolve_gesture(g, vocabulary, result.diagnostics, options))
-      result.gestures.push_back(std::move(*r));
+    if (diag.saturated()) break;
+    if (auto r = resolve_one(g, vocabulary, diag, options)) result.gestures.push_back(std::move(*r));
   }
   return result;
 }

@@ -361,3 +361,58 @@ TEST(Resolver, ScopesAndDefaults) {
 
 }  // namespace
 }  // namespace coverbal::murml
+
+namespace coverbal::murml {
+namespace {
+
+spec::Constraint make_static(spec::Slot slot, const std::string& value,
+                             spec::Scope scope = spec::Scope::kNone) {
+  spec::Constraint c;
+  c.kind = spec::NodeKind::kStatic;
+  c.slot = slot;
+  c.value = value;
+  c.scope = scope;
+  return c;
+}
+
+spec::Constraint make_node(spec::NodeKind kind, std::vector<spec::Constraint> children) {
+  spec::Constraint c;
+  c.kind = kind;
+  c.children = std::move(children);
+  return c;
+}
+
+TEST(Resolver, SpecsBuiltInCode) {
+  // The spec types are plain data: a gesture written in code resolves like one read from MURML.
+  spec::Gesture g;
+  g.id = "wave";
+  g.constraints = make_node(
+      spec::NodeKind::kParallel,
+      {make_static(spec::Slot::kHandShape, "ASL5"),
+       make_static(spec::Slot::kHandLocation, "LocChest LocCenterLeft LocNorm", spec::Scope::kLeftArm)});
+  std::vector<spec::Diagnostic> ds;
+  const auto r = resolve_gesture(g, bv(), ds);
+  ASSERT_TRUE(r.has_value()) << test::dump(ds);
+  EXPECT_EQ(r->count(Part::kRightArm, spec::Slot::kHandShape), 1);
+  EXPECT_EQ(r->count(Part::kLeftArm, spec::Slot::kHandLocation), 1);
+  // An unknown symbol in code is reported without a line (0 = unknown) rather than thrown.
+  spec::Gesture bad;
+  bad.constraints = make_static(spec::Slot::kHandShape, "NoSuchShape");
+  ds.clear();
+  EXPECT_FALSE(resolve_gesture(bad, bv(), ds).has_value());
+  ASSERT_EQ(ds.size(), 1u);
+  EXPECT_EQ(spec::to_string(ds[0]).rfind("<input>: error: HandShape: unknown hand shape 'NoSuchShape'", 0),
+            0u)
+      << spec::to_string(ds[0]);
+  // A spec nested deeper than any file may be is an error, not a stack overflow.
+  spec::Constraint deep = make_static(spec::Slot::kHandShape, "ASL5");
+  for (int i = 0; i < 2000; ++i) deep = make_node(spec::NodeKind::kSequence, {deep});
+  spec::Gesture nested;
+  nested.constraints = deep;
+  ds.clear();
+  EXPECT_FALSE(resolve_gesture(nested, bv(), ds).has_value());
+  EXPECT_NE(find(ds, "nested deeper than 256 levels"), nullptr);
+}
+
+}  // namespace
+}  // namespace coverbal::murml
