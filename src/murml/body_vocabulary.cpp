@@ -103,6 +103,11 @@ BodyVocabulary BodyVocabulary::build(const body::Skeleton& skeleton, const Vocab
     if (b.arm_length_[a] <= 0.0f) throw Error("murml vocabulary: " + arm.name + " has no length");
     const std::string prefix = arm.side < 0 ? "r_" : "l_";
     const HandShapeTable& hands = vocabulary.hand_shapes();
+    // At rest the fingers hang towards the middle finger's knuckle and the palm faces the body's midline.
+    const Vec3 fingers = (rest[skeleton.require(prefix + hands.fingers()[1].joints[0])] - w).normalized();
+    const Vec3 palm = -static_cast<float>(arm.side) * Vec3::UnitX();
+    b.rest_fingers_[a] = fingers;
+    b.rest_palm_[a] = (palm - fingers * palm.dot(fingers)).normalized();
     int k = 0;
     for (const auto& t : hands.thumb_joints()) b.hand_joints_[a][k++] = skeleton.require(prefix + t);
     for (const auto& f : hands.fingers()) {
@@ -437,6 +442,20 @@ HandPosture BodyVocabulary::hand_posture(const HandConfig& config, spec::Arm arm
     }
   }
   return out;
+}
+
+std::optional<Quat> BodyVocabulary::hand_orientation(spec::Arm arm, const Vec3& fingers,
+                                                     const Vec3& palm) const {
+  if (fingers.norm() < 1e-6f || palm.norm() < 1e-6f) return std::nullopt;
+  const Vec3 f = fingers.normalized();
+  Vec3 p = palm.normalized();
+  if (std::abs(f.dot(p)) > 0.995f) return std::nullopt;  // within about 6 degrees of parallel
+  p = (p - f * p.dot(f)).normalized();
+  // The rotation taking the rest frame (fingers, palm, fingers x palm) onto the wanted one.
+  body::Mat3 rest, goal;
+  rest << rest_fingers(arm), rest_palm(arm), rest_fingers(arm).cross(rest_palm(arm));
+  goal << f, p, f.cross(p);
+  return Quat(goal * rest.transpose()).normalized();
 }
 
 Vec3 BodyVocabulary::within_reach(const Vec3& p, spec::Arm arm, bool* clamped) const {

@@ -71,6 +71,16 @@ class BodyVocabulary {
     return hand_joints_[index(arm)];
   }
 
+  // The body-frame rotation that turns the hand at rest (fingers hanging down, the palm towards the thigh) so
+  // that its extended fingers point along `fingers` and its palm faces `palm` (made perpendicular to the
+  // fingers): what PalmOrientation and ExtFingerOrientation ask of the wrist together. Null when the two
+  // directions are (nearly) parallel.
+  std::optional<body::Quat> hand_orientation(spec::Arm arm, const body::Vec3& fingers,
+                                             const body::Vec3& palm) const;
+  // The hand's rest directions in the body frame: extended fingers and palm normal.
+  const body::Vec3& rest_fingers(spec::Arm arm) const { return rest_fingers_[index(arm)]; }
+  const body::Vec3& rest_palm(spec::Arm arm) const { return rest_palm_[index(arm)]; }
+
   // Pulls a wrist position farther than reach() arm lengths from the arm's shoulder onto that sphere.
   body::Vec3 within_reach(const body::Vec3& p, spec::Arm arm, bool* clamped) const;
 
@@ -94,6 +104,8 @@ class BodyVocabulary {
   float half_shoulder_width_ = 0.0f;
   std::array<body::Vec3, 2> shoulder_{body::Vec3::Zero(), body::Vec3::Zero()};
   std::array<float, 2> arm_length_{};
+  std::array<body::Vec3, 2> rest_fingers_{body::Vec3::Zero(), body::Vec3::Zero()};
+  std::array<body::Vec3, 2> rest_palm_{body::Vec3::Zero(), body::Vec3::Zero()};
   std::array<std::array<int, kHandJointCount>, 2> hand_joints_{};
   std::vector<std::pair<std::string, int>> posture_joints_;
   std::vector<std::string> posture_names_;

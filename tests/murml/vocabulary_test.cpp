@@ -216,3 +216,30 @@ TEST(Vocabulary, SkeletonWithoutALandmarkJointIsAnError) {
 
 }  // namespace
 }  // namespace coverbal::murml
+
+namespace coverbal::murml {
+namespace {
+
+TEST(Vocabulary, HandOrientationFromPalmAndFingers) {
+  const BodyVocabulary& b = BodyVocabulary::standard();
+  // At rest the right hand's fingers hang down and its palm faces +x (the thigh); the left palm faces -x.
+  EXPECT_GT(b.rest_fingers(spec::Arm::kRight).dot(-body::Vec3::UnitY()), 0.99f);
+  EXPECT_GT(b.rest_palm(spec::Arm::kRight).dot(body::Vec3::UnitX()), 0.99f);
+  EXPECT_GT(b.rest_palm(spec::Arm::kLeft).dot(-body::Vec3::UnitX()), 0.99f);
+  // Figure 2's right hand: fingers away from the body, palm to the left.
+  for (const spec::Arm arm : {spec::Arm::kRight, spec::Arm::kLeft}) {
+    const body::Vec3 fingers = body::Vec3::UnitZ();
+    const body::Vec3 palm = arm == spec::Arm::kRight ? body::Vec3(1, 0.3f, 0) : body::Vec3(-1, 0, 0);
+    const auto q = b.hand_orientation(arm, fingers, palm);
+    ASSERT_TRUE(q.has_value());
+    EXPECT_TRUE((*q * b.rest_fingers(arm)).isApprox(fingers, 1e-5f));
+    // The palm is made perpendicular to the fingers.
+    const body::Vec3 expected = (palm - fingers * palm.dot(fingers)).normalized();
+    EXPECT_TRUE((*q * b.rest_palm(arm)).isApprox(expected, 1e-5f));
+    EXPECT_NEAR(q->norm(), 1.0f, 1e-6f);
+  }
+  EXPECT_FALSE(b.hand_orientation(spec::Arm::kRight, body::Vec3::UnitZ(), body::Vec3::UnitZ()).has_value());
+}
+
+}  // namespace
+}  // namespace coverbal::murml
