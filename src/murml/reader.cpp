@@ -147,9 +147,9 @@ class Reader {
   std::optional<std::string> attr(const pugi::xml_node& n, std::string_view name) {
     const pugi::xml_attribute a = attribute(n, name);
     if (!a) return std::nullopt;
-    std::string value(a.value());
-    check_entities(value, attr_at(n, name));
-    return value;
+    const std::size_t o = attribute_offset(n, name, true);
+    if (o != std::string_view::npos && o > 0) check_entities(o, text_.find(text_[o - 1], o));
+    return std::string(a.value());
   }
   // A required attribute's trimmed value; `expected` describes it for the error (or `describe` builds that).
   std::optional<std::string> required(const pugi::xml_node& n, std::string_view name,
@@ -175,7 +175,14 @@ class Reader {
   template <class T, std::size_t N>
   bool enumeration(const pugi::xml_node& n, std::string_view name, const EnumName<T> (&table)[N],
                    std::string_view alias_kind, T& out, bool is_required);
-  void check_entities(std::string_view s, const SourceLocation& where);
+  // Reports entity references other than the predefined and numeric ones in the raw text [begin, end).
+  void check_entities(std::size_t begin, std::size_t end);
+  // The same for a text node (CDATA holds no references).
+  void check_entities(const pugi::xml_node& text) {
+    const std::ptrdiff_t o = text.offset_debug();
+    if (text.type() != pugi::node_pcdata || o < 0) return;
+    check_entities(static_cast<std::size_t>(o), text_.find('<', static_cast<std::size_t>(o)));
+  }
 
   // --- structure -------------------------------------------------------------------------------------------
   void unexpected(const pugi::xml_node& child, const pugi::xml_node& parent,
@@ -303,19 +310,24 @@ bool Reader::enumeration(const pugi::xml_node& n, std::string_view name, const E
   return false;
 }
 
-void Reader::check_entities(std::string_view s, const SourceLocation& where) {
-  // pugixml expands the predefined and numeric entities only; any other reference is left in place.
-  for (std::size_t i = s.find('&'); i != std::string_view::npos; i = s.find('&', i + 1)) {
+void Reader::check_entities(std::size_t begin, std::size_t end) {
+  // pugixml expands the predefined and numeric entities only and leaves any other reference in place, so a
+  // reference to an entity declared in a DTD would be read as its literal name.
+  end = std::min(end, text_.size());
+  for (std::size_t i = text_.find('&', begin); i < end; i = text_.find('&', i + 1)) {
     std::size_t j = i + 1;
-    while (j < s.size() &&
-           (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_' || s[j] == '-' || s[j] == '.')) {
+    while (j < end && (std::isalnum(static_cast<unsigned char>(text_[j])) || text_[j] == '_' ||
+                       text_[j] == '-' || text_[j] == '.' || text_[j] == '#')) {
       ++j;
     }
-    if (j > i + 1 && j < s.size() && s[j] == ';') {
-      diag_.error(where, "undefined entity " + std::string(s.substr(i, j - i + 1)) +
-                             ": coverbal does not expand entities declared in a DTD");
-      return;
+    if (j == i + 1 || j >= end || text_[j] != ';') continue;
+    const std::string_view name = text_.substr(i + 1, j - i - 1);
+    if (name[0] == '#' || name == "amp" || name == "lt" || name == "gt" || name == "quot" || name == "apos") {
+      continue;
     }
+    diag_.error(lines_.at(i), "undefined entity &" + std::string(name) +
+                                  ";: coverbal does not expand entities declared in a DTD");
+    return;
   }
 }
 
@@ -451,7 +463,7 @@ void Reader::read_specification(const pugi::xml_node& n, std::vector<spec::Token
         const std::size_t end = std::min(text_.find('<', b), text_.size());
         raw = split_words(text_.substr(b, end - b));
       }
-      check_entities(value, at(c));
+      check_entities(c);
       for (std::size_t w = 0; w < words.size(); ++w) {
         const SourceLocation where = (base >= 0 && raw.size() == words.size())
                                          ? lines_.at(static_cast<std::size_t>(base) + raw[w].offset)
@@ -989,12 +1001,12 @@ bool Reader::read_posture(const pugi::xml_node& n, std::vector<spec::PostureEntr
     if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
       if (base < 0) base = c.offset_debug();
       text += c.value();
+      check_entities(c);
     } else if (c.type() == pugi::node_element) {
       unexpected(c, n, {});
       return false;
     }
   }
-  check_entities(text, at(n));
   // Offsets into `text` map to the file when the raw text is the same (no entities, one text node).
   const bool exact = base >= 0 && text_.substr(static_cast<std::size_t>(base), text.size()) == text;
   const auto where = [&](std::size_t i) {

@@ -303,3 +303,24 @@ TEST(Errors, MovementProblems) {
 
 }  // namespace
 }  // namespace coverbal::murml
+
+namespace coverbal::murml {
+namespace {
+
+TEST(Errors, EscapedAmpersandsAreText) {
+  // "&amp;lol;" is the text "&lol;", not a reference; a reference in text is reported at its '&'.
+  const std::string text =
+      "<definition><utterance><specification>a &amp;lol; b</specification></utterance></definition>";
+  const auto c = test::check(text);
+  EXPECT_TRUE(c.read.ok()) << test::dump(c.all);
+  EXPECT_EQ(c.read.utterance.tokens.at(1).text, "&lol;");
+  const std::string bad =
+      "<definition><utterance><specification>\n  a &lol; b</specification></utterance></definition>";
+  const spec::Diagnostic* d = test::find(test::check(bad).all, "undefined entity &lol;");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->where.line, 2);
+  EXPECT_EQ(d->where.column, 5);
+}
+
+}  // namespace
+}  // namespace coverbal::murml
