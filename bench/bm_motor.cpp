@@ -3,8 +3,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
+#include <string>
 #include <vector>
 
+#include "motor/agent.h"
 #include "motor/trajectory.h"
 
 namespace coverbal::motor {
@@ -42,6 +45,108 @@ void BM_FormTrajectory(benchmark::State& state) {
   state.counters["circumventions"] = t.circumventions();
 }
 BENCHMARK(BM_FormTrajectory)->Arg(10)->Arg(100)->Unit(benchmark::kMicrosecond);
+
+// One agent gesturing with both arms, hands and head at once: each arm draws circles (curvilinear strokes)
+// for the whole scene with its hand orientation, hand shape (and, on the left, swivel) keyed all along, the
+// head shifts its gaze; every LMP is interpolating in nearly every frame.
+struct Scene {
+  static constexpr double kLength = 6.0;  // seconds of gesturing
+  std::vector<GuidingStroke> strokes[2];
+  std::vector<OrientationKey> orientation[2];
+  std::vector<HandShapeKey> hand[2];
+  std::vector<SwivelKey> swivel;
+  std::vector<HeadKey> head;
+
+  explicit Scene(const body::Skeleton& s) {
+    for (int a = 0; a < 2; ++a) {
+      const double side = a == 0 ? -1.0 : 1.0;  // right arm on -x
+      const Vec3d center(0.14 * side, 1.22, 0.33);
+      const double r = 0.1;
+      for (int k = 1; k <= 30; ++k) {
+        const double angle = (90.0 + 120.0 * k) * 3.14159265358979 / 180.0;
+        strokes[a].push_back(
+            GuidingStroke::curve(center + Vec3d(r * std::cos(angle), r * std::sin(angle), 0.0),
+                                 1.0 + 0.16 * k, Vec3d::UnitZ(), CurveForm::kRightC, 0.6667));
+      }
+      const ik::Side arm = a == 0 ? ik::Side::kRight : ik::Side::kLeft;
+      for (int k = 0; k < kMaxKeys; ++k) {
+        const double t = 1.0 + 0.3 * k;
+        const float w = 0.3f * std::sin(0.7f * k);
+        orientation[a].push_back({t, hand_orientation(arm, body::Vec3(static_cast<float>(-side), 0, w),
+                                                      body::Vec3(0, 0.3f + w, 1))});
+        HandShapeKey h{t, {}};
+        for (int j = 0; j < kHandJoints; ++j) {
+          const int joint = s.require(std::string(a == 0 ? "r_" : "l_") + std::string(kHandJointNames[j]));
+          const float f = 0.25f + 0.2f * std::sin(0.9f * k + j);
+          if (s.limit(joint).kind == body::LimitKind::kHinge) {
+            h.shape[j] = s.hinge(joint).rotation(f * s.hinge(joint).range.max);
+          } else {
+            const float angle[1] = {f * s.euler(joint).range[0].max};
+            h.shape[j] = s.euler(joint).rotation(angle);
+          }
+        }
+        hand[a].push_back(h);
+        if (a == 1) swivel.push_back({t, 0.3f + 0.2f * std::sin(0.5f * k)});
+      }
+    }
+    for (int k = 0; k < kMaxKeys; ++k) {
+      head.push_back(
+          {0.8 + 0.33 * k, body::Vec3(0.3f * std::sin(0.8f * k), 0.1f * std::cos(0.6f * k), 1.0f)});
+    }
+  }
+
+  void add_to(Agent& agent) const {
+    for (int a = 0; a < 2; ++a) {
+      ArmGesture g;
+      g.id = a + 1;
+      g.start_position = Vec3d(0.14 * (a == 0 ? -1 : 1), 1.32, 0.33);  // the top of its circle
+      g.start_time = 1.0;
+      g.strokes = strokes[a];
+      g.retraction = Retraction::kRest;
+      g.hold_until = kLength;
+      g.orientation = orientation[a];
+      g.hand_shape = hand[a];
+      if (a == 1) g.swivel = swivel;
+      agent.arm(a == 0 ? ik::Side::kRight : ik::Side::kLeft).add(g);
+    }
+    agent.head().add(HeadGesture{3, 0.5, head});
+  }
+};
+
+void BM_AgentFrame(benchmark::State& state) {
+  const body::Skeleton& s = body::Skeleton::standard();
+  const Scene scene(s);
+  auto agent = std::make_unique<Agent>(s);
+  scene.add_to(*agent);
+  // Start in the middle of the gesture: from here on every LMP is running.
+  double t = 0.0;
+  for (; t < 1.2; t += 1.0 / 60.0) agent->update(t);
+  const double start = t;
+  long frames = 0, reached = 0;
+  for (auto _ : state) {
+    agent->update(t);
+    benchmark::DoNotOptimize(agent->model().data());
+    reached += agent->arm(ik::Side::kRight).last_solution().reached() +
+               agent->arm(ik::Side::kLeft).last_solution().reached();
+    ++frames;
+    t += 1.0 / 240.0;
+    if (t > Scene::kLength - 0.2) {  // replay the stroke phase
+      state.PauseTiming();
+      agent = std::make_unique<Agent>(s);
+      scene.add_to(*agent);
+      for (t = 0.0; t < start; t += 1.0 / 60.0) agent->update(t);
+      state.ResumeTiming();
+    }
+    MotorEvent e;
+    while (agent->events().pop(&e)) benchmark::DoNotOptimize(e);
+  }
+  state.counters["joints"] = s.size();
+  state.counters["ik_reached_pct"] =
+      frames ? 50.0 * static_cast<double>(reached) / static_cast<double>(frames) : 0.0;
+  state.counters["agents_at_60fps"] =
+      benchmark::Counter(1.0 / 60.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_AgentFrame);
 
 }  // namespace
 }  // namespace coverbal::motor

@@ -169,17 +169,19 @@ void figure5(const std::vector<const motor::StrokeSequence*>& seqs, const std::s
 void figure7(const motor::StrokeSequence& seq, const std::string& path) {
   Formed f;
   form(seq, f);
-  SvgDocument doc(900, 640);
+  SvgDocument doc(900, 650);
   doc.text(20, 22, seq.title, 13);
-  doc.text(
-      20, 40,
-      "Three curvilinear strokes form a circle (Fig. 7); the speed drops at each breakpoint (Fig. 8). The "
-      "retraction would cross the torso box: a circumventing linear stroke (red triangle) adds the small "
-      "final peak.",
-      10);
-  draw_path(doc, f, 80, 80, 260, "front view", false);
-  draw_path(doc, f, 470, 80, 260, "top view (torso box shaded)", true);
-  draw_speed(doc, f, 80, 420, 760, 160, "wrist speed");
+  doc.text(20, 40,
+           "Three curvilinear strokes form a circle (Fig. 7); the speed drops at each breakpoint (Fig. 8).",
+           10);
+  doc.text(20, 54,
+           "The retraction would cross the torso box: a circumventing linear stroke (red triangle) takes it "
+           "round, "
+           "with the small final peak.",
+           10);
+  draw_path(doc, f, 80, 90, 260, "front view", false);
+  draw_path(doc, f, 470, 90, 260, "top view (torso box shaded)", true);
+  draw_speed(doc, f, 80, 430, 760, 160, "wrist speed");
   doc.save(path);
 }
 

@@ -34,6 +34,14 @@ TrajectoryParams TrajectoryParams::from_json(std::string_view text, const body::
   p.velocity_gain = r.number(r.root(), "velocity_gain", 1e-3, 100.0);
   p.curvature = r.number(r.root(), "curvature", 1e-3, 1.0);
   p.clearance = r.number(r.root(), "clearance", 0.0, 1.0);
+  const std::string tangent = r.string(r.root(), "tangent");
+  if (tangent == "bisector") {
+    p.tangent = Tangent::kBisector;
+  } else if (tangent == "chord") {
+    p.tangent = Tangent::kChord;
+  } else {
+    r.fail("tangent", "must be \"bisector\" or \"chord\", not \"" + tangent + "\"");
+  }
 
   const auto& torso = r.object(r.root(), "torso");
   const auto& joints = r.array(torso, "joints");
@@ -79,14 +87,19 @@ GuidingStroke preparatory_stroke(const TrajectoryParams& params, const Vec3d& x_
 // ---------------------------------------------------------------------------------------------- step 4
 
 Vec3d segmentation_velocity(const Vec3d& d_prev, double u_prev, const Vec3d& d, double u, const Vec3d& d_next,
-                            double u_next, double k) {
+                            double u_next, double k, Tangent tangent) {
   const Vec3d in = d - d_prev, out = d_next - d, chord = d_next - d_prev;
   // A stroke of no length is a rest at its end point, and a full reversal (alpha = pi) stops the hand too.
   if (in.norm() < kTinyLength || out.norm() < kTinyLength || chord.norm() < kTinyLength) return Vec3d::Zero();
   const double nu = 0.5 * (in.norm() / (u - u_prev) + out.norm() / (u_next - u));  // Eq. 2
   const double alpha = std::atan2(in.cross(out).norm(), in.dot(out));
-  const double r = std::max(0.0, 1.0 - alpha / kPi);    // Eq. 3
-  return chord.normalized() * (k * nu * std::cbrt(r));  // Eq. 4
+  const double r = std::max(0.0, 1.0 - alpha / kPi);  // Eq. 3
+  // The paper's tangent is parallel to the chord d_{i+1} - d_{i-1}; the bisector is the chord through the
+  // neighbours' directions at equal distance from d_i (the same where both spans are equally long).
+  const Vec3d bisector = in.normalized() + out.normalized();
+  if (tangent == Tangent::kBisector && bisector.norm() < kTinyLength) return Vec3d::Zero();
+  const Vec3d direction = tangent == Tangent::kChord ? chord.normalized() : bisector.normalized();
+  return direction * (k * nu * std::cbrt(r));  // Eq. 4
 }
 
 // ---------------------------------------------------------------------------------------------- Trajectory
@@ -166,15 +179,15 @@ class Former {
       }
       double enter = 0.0, leave = 0.0;
       const Vec3d a = starts_[i], b = strokes_[i].end_position;
-      const bool crosses =
-          !box.contains(a, p_.clearance) && box.intersects(a, b, p_.clearance, &enter, &leave);
-      // After a split, stroke i is the first piece: it is checked again.
+      // Strokes that would enter the torso box itself are split; the via point keeps the clearance. After a
+      // split, stroke i is the first piece: it is checked again.
+      const bool crosses = !box.contains(a, p_.clearance) && box.intersects(a, b, 0.0, &enter, &leave);
       if (!crosses) {
         ++i;
         continue;
       }
       const Vec3d via =
-          box.detour(a, b, a + 0.5 * (enter + leave) * (b - a), p_.clearance, 1.5 * p_.clearance);
+          box.detour(a, b, a + 0.5 * (enter + leave) * (b - a), 0.5 * p_.clearance, 1.5 * p_.clearance);
       if (!split(i, via)) ++i;
     }
   }
@@ -349,7 +362,7 @@ FormStatus form_trajectory(const TrajectoryParams& params, const HandState& star
         const auto& prev = out.positions_[j - 1];
         const auto& next = out.positions_[j + 1];
         v = segmentation_velocity(prev.position, prev.time, s[i].end_position, s[i].end_time, next.position,
-                                  next.time, 0.5 * (s[i].gain + s[i + 1].gain));
+                                  next.time, 0.5 * (s[i].gain + s[i + 1].gain), params.tangent);
       }
       out.velocities_.push_back({s[i].end_time, v});
     }

@@ -6,8 +6,9 @@
 //   3. position constraints: the start point and every breakpoint, plus two inner points at
 //      t_s + 2(t_e - t_s)/5 and t_s + 3(t_e - t_s)/5 for each curvilinear stroke (3c + g + 1 in all, c + g +
 //      1 of them breakpoints);
-//   4. velocities at the interior breakpoints, parallel to the chord d_{i+1} - d_{i-1} between the
-//      neighbouring position constraints, of speed k nu r^(1/3) (Eqs. 2-4), zero (or the hand's current
+//   4. velocities at the interior breakpoints, of speed k nu r^(1/3) (Eqs. 2-4) from the neighbouring
+//      position constraints d_{i-1}, d_{i+1}, parallel to their chord d_{i+1} - d_{i-1} or (by default) to
+//      the bisector of the incoming and outgoing directions (see Tangent); zero (or the hand's current
 //      velocity) at the start and zero at the end;
 //   5. a non-uniform cubic B-spline on a clamped knot vector with double knots at the interior breakpoints
 //      and single knots at the inner points, its control points solved directly from the constraints.
@@ -34,12 +35,20 @@
 
 namespace coverbal::motor {
 
+// The direction of the velocity at an interior breakpoint (step 4): the paper's chord d_{i+1} - d_{i-1},
+// or the bisector of the incoming and outgoing directions (the chord through the neighbours' directions at
+// equal distance from d_i). The chord leans towards the longer neighbour, so the curve overshoots into the
+// shorter stroke and its speed dips after the breakpoint (docs/motor.md measures it); the default is the
+// bisector.
+enum class Tangent : std::uint8_t { kBisector, kChord };
+
 // The constants of trajectory formation (data/motor/trajectory.json).
 struct TrajectoryParams {
-  double log_law_c = 2.0;          // seconds: T = c ln(|x - x_s| + 1), distance in metres
-  double min_preparation = 0.12;   // seconds: the shortest preparatory stroke
-  double velocity_gain = 1.0;      // the default k of a stroke
-  double curvature = 0.6;          // the default degree of curvature of a curvilinear stroke
+  double log_law_c = 2.0;         // seconds: T = c ln(|x - x_s| + 1), distance in metres
+  double min_preparation = 0.12;  // seconds: the shortest preparatory stroke
+  double velocity_gain = 1.0;     // the default k of a stroke
+  double curvature = 0.6;         // the default degree of curvature of a curvilinear stroke
+  Tangent tangent = Tangent::kBisector;
   TorsoBox torso;                  // body frame, metres
   double clearance = 0.03;         // metres a circumventing stroke keeps from the torso box
   int samples_per_component = 12;  // samples per linear component when checking the formed curve
@@ -142,9 +151,10 @@ FormStatus form_trajectory(const TrajectoryParams& params, const HandState& star
                            std::span<const GuidingStroke> strokes, Trajectory& out);
 
 // Eqs. 2-4: the velocity at breakpoint d_i (reached at u_i) between the neighbouring position constraints
-// d_{i-1} (at u_{i-1}) and d_{i+1} (at u_{i+1}), with k the mean of the adjacent strokes' gains. Zero where
-// a neighbour coincides with d_i (a rest) or the movement reverses (alpha = pi).
+// d_{i-1} (at u_{i-1}) and d_{i+1} (at u_{i+1}), with k the mean of the adjacent strokes' gains, in the
+// direction `tangent` chooses. Zero where a neighbour coincides with d_i (a rest) or the movement reverses
+// (alpha = pi).
 Vec3d segmentation_velocity(const Vec3d& d_prev, double u_prev, const Vec3d& d, double u, const Vec3d& d_next,
-                            double u_next, double k);
+                            double u_next, double k, Tangent tangent = Tangent::kBisector);
 
 }  // namespace coverbal::motor

@@ -248,13 +248,21 @@ TEST(Trajectory, MeetsEveryConstraintAndIsC1) {
 }
 
 TEST(Trajectory, InteriorVelocitiesFollowEquations2To4) {
-  // A right-angle corner: nu from Eq. 2, r = 1 - (pi/2)/pi = 1/2 (Eq. 3), speed k nu r^(1/3) (Eq. 4) along
-  // the chord from the previous to the next breakpoint.
+  // A right-angle corner: nu from Eq. 2, r = 1 - (pi/2)/pi = 1/2 (Eq. 3), speed k nu r^(1/3) (Eq. 4), along
+  // the chord from the previous to the next point (the paper) or the bisector of the two directions.
   const Vec3d a(0, 0, 0), b(0.2, 0, 0), c(0.2, 0.1, 0);
-  const Vec3d v = segmentation_velocity(a, 0.0, b, 0.5, c, 1.0, 1.5);
   const double nu = 0.5 * (0.2 / 0.5 + 0.1 / 0.5);
-  EXPECT_NEAR(v.norm(), 1.5 * nu * std::cbrt(0.5), 1e-12);
-  EXPECT_LT((v.normalized() - (c - a).normalized()).norm(), 1e-12);
+  const Vec3d chord = segmentation_velocity(a, 0.0, b, 0.5, c, 1.0, 1.5, Tangent::kChord);
+  const Vec3d bisector = segmentation_velocity(a, 0.0, b, 0.5, c, 1.0, 1.5, Tangent::kBisector);
+  for (const Vec3d& v : {chord, bisector}) EXPECT_NEAR(v.norm(), 1.5 * nu * std::cbrt(0.5), 1e-12);
+  EXPECT_LT((chord.normalized() - (c - a).normalized()).norm(), 1e-12);
+  EXPECT_LT((bisector.normalized() - Vec3d(1, 1, 0).normalized()).norm(), 1e-12);
+  // Equally long neighbours: chord and bisector agree.
+  const Vec3d c2(0.2, 0.2, 0);
+  EXPECT_LT((segmentation_velocity(a, 0, b, 0.5, c2, 1, 1, Tangent::kChord) -
+             segmentation_velocity(a, 0, b, 0.5, c2, 1, 1, Tangent::kBisector))
+                .norm(),
+            1e-12);
   // Straight on: r = 1; a reversal or a rest: zero.
   EXPECT_NEAR(segmentation_velocity(a, 0.0, b, 0.5, 2 * b, 1.0, 1.0).norm(), 0.4, 1e-12);
   EXPECT_EQ(segmentation_velocity(a, 0.0, b, 0.5, a, 1.0, 1.0), Vec3d::Zero());
@@ -275,6 +283,31 @@ TEST(Trajectory, InteriorVelocitiesFollowEquations2To4) {
   given[0].end_velocity = Vec3d(0.1, 0.2, 0.0);
   const Trajectory g = form(start, given);
   EXPECT_LT((g.velocity(0.5) - Vec3d(0.1, 0.2, 0.0)).norm(), 1e-9);
+}
+
+TEST(Trajectory, BisectorTangentKeepsPreparationIntoACircleSmooth) {
+  // A preparation from the hanging hand into Figure 7's circle: a sharp turn at the stroke onset between a
+  // long stroke and a short curve. The chord leans towards the long preparation, the curve overshoots and
+  // its speed dips after the onset; the bisector keeps every segment's speed profile smooth.
+  const auto circle = testing::figure7_circle(Vec3d(-0.12, 1.25, 0.35), 0.12, 1.0);
+  std::vector<GuidingStroke> strokes = {GuidingStroke::linear(circle.start.position, 1.0)};
+  strokes.insert(strokes.end(), circle.strokes.begin(), circle.strokes.end());
+  const HandState rest{0.04, Vec3d(-0.19, 0.87, -0.005), Vec3d::Zero()};
+  auto worst = [&](Tangent tangent) {
+    TrajectoryParams p = params();
+    p.tangent = tangent;
+    Trajectory t;
+    EXPECT_EQ(form_trajectory(p, rest, strokes, t), FormStatus::kOk);
+    const Sampled s = sampled(t);
+    double w = 0.0;
+    for (std::size_t i = 0; i + 1 < t.breakpoints().size(); ++i) {
+      w = std::min(w, testing::log_dimensionless_jerk(s, s.index(t.breakpoints()[i]),
+                                                      s.index(t.breakpoints()[i + 1])));
+    }
+    return w;
+  };
+  EXPECT_GE(worst(Tangent::kBisector), -6.0);
+  EXPECT_LT(worst(Tangent::kChord), worst(Tangent::kBisector) - 0.5);
 }
 
 TEST(Trajectory, HigherGainsGiveSmootherFasterBreakpoints) {
@@ -416,6 +449,11 @@ TEST(TrajectoryParams, ReadsAndChecksItsFile) {
   EXPECT_THROW(TrajectoryParams::from_json(broken("\"c\": 2.0", "\"c\": -1"), s), Error);
   EXPECT_THROW(TrajectoryParams::from_json(broken("\"c\": 2.0", "\"k\": 2.0"), s), Error);
   EXPECT_THROW(TrajectoryParams::from_json(broken("\"vc4\"", "\"nose\""), s), Error);
+  EXPECT_THROW(TrajectoryParams::from_json(broken("\"tangent\": \"bisector\"", "\"tangent\": \"curve\""), s),
+               Error);
+  EXPECT_EQ(
+      TrajectoryParams::from_json(broken("\"tangent\": \"bisector\"", "\"tangent\": \"chord\""), s).tangent,
+      Tangent::kChord);
   EXPECT_THROW(TrajectoryParams::from_json(broken("[0.125, 0.0, 0.07]", "[0.125, 0.0]"), s), Error);
   EXPECT_THROW(TrajectoryParams::from_json(broken("[0.125, 0.0, 0.07]", "[-0.2, 0.0, 0.07]"), s), Error);
   try {

@@ -1,0 +1,34 @@
+#include "motor/agent.h"
+
+#include <algorithm>
+
+namespace coverbal::motor {
+
+Agent::Agent(const body::Skeleton& skeleton, const MotorParams& params, const TrajectoryParams& trajectory,
+             const ik::ArmParameters& ik)
+    : skeleton_(skeleton),
+      pose_(skeleton),
+      model_(static_cast<std::size_t>(skeleton.size())),
+      right_(skeleton, ik::Side::kRight, params, trajectory, ik),
+      left_(skeleton, ik::Side::kLeft, params, trajectory, ik),
+      head_(skeleton, params) {
+  // The torso must be posed before the arms' IK: the first arm or head joint bounds it (depth-first order).
+  torso_end_ = std::min({right_.arm().clavicle, left_.arm().clavicle, skeleton.require("vc4")});
+  if (right_.arm().torso >= torso_end_ || left_.arm().torso >= torso_end_) torso_end_ = skeleton.size();
+  body::local_to_model(skeleton_, pose_, model_);
+}
+
+void Agent::update(double t) {
+  body::local_to_model_range(skeleton_, pose_.local, pose_.root_translation, model_, 0, torso_end_);
+  right_.update(t, model_[right_.arm().torso], pose_.local, events_);
+  left_.update(t, model_[left_.arm().torso], pose_.local, events_);
+  head_.update(t, pose_.local, events_);
+  body::local_to_model_range(skeleton_, pose_.local, pose_.root_translation, model_, torso_end_,
+                             skeleton_.size());
+}
+
+Vec3d Agent::wrist_position(ik::Side side) const {
+  return model_[arm(side).arm().wrist].translation.cast<double>();
+}
+
+}  // namespace coverbal::motor

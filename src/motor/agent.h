@@ -1,0 +1,48 @@
+// One agent's motor layer: the MCPs of both arms and of the head over one pose, and the frame that runs them
+// (Kopp & Wachsmuth 2004, Figure 4): forward kinematics of the torso, each arm's external LMPs and IK, the
+// joint-angle LMPs, the head, forward kinematics of the rest of the 57 joints. Per-agent data; the skeleton
+// and parameters are shared. Nothing is allocated per frame.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "body/pose.h"
+#include "motor/arm_mcp.h"
+#include "motor/events.h"
+#include "motor/head_mcp.h"
+
+namespace coverbal::motor {
+
+class Agent {
+ public:
+  explicit Agent(const body::Skeleton& skeleton = body::Skeleton::standard(),
+                 const MotorParams& params = MotorParams::standard(),
+                 const TrajectoryParams& trajectory = TrajectoryParams::standard(),
+                 const ik::ArmParameters& ik = ik::ArmParameters::standard());
+
+  ArmMcp& arm(ik::Side side) { return side == ik::Side::kRight ? right_ : left_; }
+  const ArmMcp& arm(ik::Side side) const { return side == ik::Side::kRight ? right_ : left_; }
+  HeadMcp& head() { return head_; }
+
+  // The frame at time t (seconds, non-decreasing): every MCP, then the model transforms of all joints.
+  void update(double t);
+
+  const body::Skeleton& skeleton() const { return skeleton_; }
+  const body::Pose& pose() const { return pose_; }
+  std::span<const body::Transform> model() const { return model_; }
+  // The model-space position of an arm's wrist joint after the last frame.
+  Vec3d wrist_position(ik::Side side) const;
+  EventQueue& events() { return events_; }
+
+ private:
+  const body::Skeleton& skeleton_;
+  body::Pose pose_;
+  std::vector<body::Transform> model_;
+  ArmMcp right_, left_;
+  HeadMcp head_;
+  EventQueue events_;
+  int torso_end_ = 0;  // joints [0, torso_end_) hold both arms' torso joints and none of the arms or neck
+};
+
+}  // namespace coverbal::motor

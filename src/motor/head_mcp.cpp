@@ -1,0 +1,120 @@
+#include "motor/head_mcp.h"
+
+#include <algorithm>
+#include <string>
+
+#include "common/error.h"
+
+namespace coverbal::motor {
+
+using body::Quat;
+using body::Vec3;
+
+namespace {
+constexpr std::array<std::string_view, 4> kHeadJoints = {"vc4", "skullbase", "l_eyeball_joint",
+                                                         "r_eyeball_joint"};
+}
+
+HeadMcp::HeadMcp(const body::Skeleton& skeleton, const MotorParams& params)
+    : skeleton_(skeleton), params_(params), channels_(skeleton, kHeadJoints) {
+  for (Slot& s : slots_) s.track.reset(channels_.channels());
+}
+
+void HeadMcp::key_angles(const HeadKey& key, std::span<float> out) const {
+  const Vec3 gaze = key.gaze.norm() > 1e-6f ? Vec3(key.gaze.normalized()) : Vec3::UnitZ();
+  const Quat follow = Quat::Identity().slerp(static_cast<float>(params_.head_share),
+                                             body::shortest_rotation(Vec3::UnitZ(), gaze));
+  const Quat head = (key.head.normalized() * follow).normalized();
+  const Quat neck = Quat::Identity().slerp(static_cast<float>(params_.neck_share), head);
+  const Quat skull = neck.conjugate() * head;
+  // The eyes, children of the skull base, turn from straight ahead to the gaze seen from the head.
+  const Quat eyes = body::shortest_rotation(Vec3::UnitZ(), (head.conjugate() * gaze).normalized());
+  channels_.angles(0, neck, out);
+  channels_.angles(1, skull, out);
+  channels_.angles(2, eyes, out);
+  channels_.angles(3, eyes, out);
+}
+
+void HeadMcp::add(const HeadGesture& g) {
+  const std::string where = "head gesture " + std::to_string(g.id) + ": ";
+  if (g.keys.empty()) throw Error(where + "no keys");
+  if (g.keys.size() > static_cast<std::size_t>(kMaxKeys))
+    throw Error(where + "more than " + std::to_string(kMaxKeys) + " keys");
+  if (!std::isfinite(g.start_time) || g.start_time > g.keys.front().time) {
+    throw Error(where + "the start time must be finite and not after the first key");
+  }
+  for (const Slot& s : slots_) {
+    if (s.used && s.start >= g.start_time) throw Error(where + "starts before a head gesture added earlier");
+  }
+  auto free = std::find_if(slots_.begin(), slots_.end(), [](const Slot& s) { return !s.used; });
+  if (free == slots_.end())
+    throw Error(where + "all " + std::to_string(kMaxGestures) + " head gesture slots are in use");
+  free->track.reset(channels_.channels());
+  std::array<float, kMaxChannels> a{};
+  for (const HeadKey& k : g.keys) {
+    if (!k.gaze.allFinite() || !k.head.coeffs().allFinite() || k.head.norm() < 1e-6f)
+      throw Error(where + "invalid key");
+    key_angles(k, a);
+    if (!free->track.add_key(k.time, std::span<const float>(a.data(), channels_.channels()))) {
+      throw Error(where + "key times must increase");
+    }
+  }
+  free->used = true;
+  free->started = free->stroke_started = free->ended = false;
+  free->id = g.id;
+  free->start = g.start_time;
+}
+
+void HeadMcp::update(double t, std::span<Quat> local, EventQueue& events) {
+  if (static_cast<int>(local.size()) != skeleton_.size()) return;
+  const int n = channels_.channels();
+  if (!initialized_) {
+    channels_.angles(local, angles_);
+    time_ = t;
+    initialized_ = true;
+  }
+  if (!(t >= time_)) t = time_;
+  // The next gesture due activates itself and cuts off the current one.
+  Slot* next = nullptr;
+  for (Slot& s : slots_) {
+    if (s.used && !s.started && t >= s.start && (!next || s.start < next->start)) next = &s;
+  }
+  if (next) {
+    if (current_ >= 0) {
+      Slot& c = slots_[current_];
+      if (!c.ended)
+        events.push(motor_event(t, c.id, Limb::kHead, c.stroke_started ? Phase::kStroke : Phase::kPreparation,
+                                false, true));
+      c.used = false;
+    }
+    next->track.start(t, std::span<const float>(angles_.data(), n), std::span<const float>(rates_.data(), n));
+    next->started = true;
+    events.push(motor_event(t, next->id, Limb::kHead, Phase::kPreparation, true));
+    current_ = static_cast<int>(next - slots_.data());
+  }
+  if (current_ < 0) {
+    time_ = t;
+    return;
+  }
+  Slot& c = slots_[current_];
+  const double first = c.track.key_time(0), last = c.track.end_time();
+  if (!c.stroke_started && t >= first) {
+    events.push(motor_event(std::max(first, c.start), c.id, Limb::kHead, Phase::kPreparation, false));
+    events.push(motor_event(std::max(first, c.start), c.id, Limb::kHead, Phase::kStroke, true));
+    c.stroke_started = true;
+  }
+  if (!c.ended && t >= last) {
+    events.push(motor_event(last, c.id, Limb::kHead, Phase::kStroke, false));
+    c.ended = true;
+  }
+  std::array<float, kMaxChannels> a, r;
+  if (c.track.evaluate(t, std::span(a).first(n), std::span(r).first(n))) {
+    channels_.clamp(std::span(a).first(n));
+    channels_.write(std::span<const float>(a).first(n), local);
+    angles_ = a;
+    rates_ = r;
+  }
+  time_ = t;
+}
+
+}  // namespace coverbal::motor

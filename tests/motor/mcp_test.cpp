@@ -1,0 +1,506 @@
+// The motor control programs run in a whole agent, sampled at 240 Hz: the wrist as forward kinematics puts
+// it after IK, the events, the joints' limits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "alloc_counter.h"
+#include "common/error.h"
+#include "kinematics.h"
+#include "motor/agent.h"
+#include "scenes.h"
+
+namespace coverbal::motor {
+namespace {
+
+using body::Quat;
+using body::Vec3;
+using ik::Side;
+using testing::Sampled;
+
+constexpr double kDt = 1.0 / testing::kRate;
+
+// What a run of an agent shows.
+struct Recording {
+  Sampled right, left;  // wrist positions by forward kinematics
+  std::vector<MotorEvent> events;
+  double max_acceleration = 0.0;  // over every trajectory that drove a wrist
+  float worst_violation = 0.0f;
+  float worst_ik_error = 0.0f;  // metres between the commanded and the reached wrist
+  bool always_reached = true;
+  int outside_box = 0, frames = 0;
+};
+
+// Steps the agent from t0 to t1 at 240 Hz, and at the extra times given (sorted in).
+void record(Agent& agent, double t0, double t1, Recording& r, std::vector<double> extra = {}) {
+  std::vector<double> times;
+  for (int k = 0; t0 + k * kDt <= t1 + 1e-9; ++k) times.push_back(t0 + k * kDt);
+  r.right.t0 = r.left.t0 = t0;
+  const auto& box = TrajectoryParams::standard().torso;
+  std::sort(extra.begin(), extra.end());
+  std::size_t e = 0;
+  for (double t : times) {
+    for (; e < extra.size() && extra[e] < t; ++e) agent.update(extra[e]);
+    agent.update(t);
+    r.right.x.push_back(agent.wrist_position(Side::kRight));
+    r.left.x.push_back(agent.wrist_position(Side::kLeft));
+    for (Side side : {Side::kRight, Side::kLeft}) {
+      const ArmMcp& arm = agent.arm(side);
+      if (const Trajectory* tr = arm.active_trajectory()) {
+        r.max_acceleration = std::max(r.max_acceleration, tr->spline().max_acceleration());
+        r.always_reached &= arm.last_solution().reached();
+        r.worst_ik_error =
+            std::max(r.worst_ik_error,
+                     static_cast<float>((agent.wrist_position(side) - arm.hand_state().position).norm()));
+      }
+      r.outside_box += !box.contains(agent.wrist_position(side));
+    }
+    r.worst_violation =
+        std::max(r.worst_violation, body::worst_violation(agent.skeleton(), agent.pose().local).radians);
+    ++r.frames;
+  }
+  MotorEvent ev;
+  while (agent.events().pop(&ev)) r.events.push_back(ev);
+}
+
+// The events of a gesture and limb in order, as "phase+" / "phase-".
+std::vector<std::string> trace(const Recording& r, int gesture, Limb limb = Limb::kRightArm) {
+  std::vector<std::string> out;
+  for (const auto& e : r.events) {
+    if (e.gesture == gesture && e.limb == limb)
+      out.push_back(std::string(to_string(e.phase)) + (e.start ? "+" : "-"));
+  }
+  return out;
+}
+
+const MotorEvent* find(const Recording& r, int gesture, Phase phase, bool start,
+                       Limb limb = Limb::kRightArm) {
+  for (const auto& e : r.events) {
+    if (e.gesture == gesture && e.phase == phase && e.start == start && e.limb == limb) return &e;
+  }
+  return nullptr;
+}
+
+// Figure 7's circle for the right hand, stroke onset at t_s, held until `hold`.
+struct CircleGesture {
+  testing::Circle circle;
+  ArmGesture gesture;
+};
+CircleGesture circle_gesture(int id, double t_s, double hold, Retraction retraction = Retraction::kRest,
+                             Vec3d center = Vec3d(-0.12, 1.25, 0.35)) {
+  CircleGesture c{testing::figure7_circle(center, 0.12, t_s), {}};
+  c.gesture.id = id;
+  c.gesture.start_position = c.circle.start.position;
+  c.gesture.start_time = t_s;
+  c.gesture.strokes = c.circle.strokes;
+  c.gesture.hold_until = hold;
+  c.gesture.retraction = retraction;
+  return c;
+}
+
+// A static gesture (Figure 2's kind): the hand held at x.
+ArmGesture static_gesture(int id, const Vec3d& x, double t_s, double hold, Retraction retraction) {
+  ArmGesture g;
+  g.id = id;
+  g.start_position = x;
+  g.start_time = t_s;
+  g.hold_until = hold;
+  g.retraction = retraction;
+  return g;
+}
+
+TEST(ArmMcp, RefusesInvalidGestures) {
+  ArmMcp mcp(body::Skeleton::standard(), Side::kRight);
+  auto c = circle_gesture(1, 1.0, 2.8);
+  ArmGesture g = c.gesture;
+  g.start_position.x() = NAN;
+  EXPECT_THROW(mcp.add(g), Error);
+  g = c.gesture;
+  g.start_time = 2.0;  // after its strokes' ends
+  EXPECT_THROW(mcp.add(g), Error);
+  g = c.gesture;
+  g.hold_until = NAN;
+  EXPECT_THROW(mcp.add(g), Error);
+  std::vector<GuidingStroke> many(ArmMcp::kMaxStrokes + 1, GuidingStroke::linear(Vec3d(0, 1.2, 0.3), 2.0));
+  for (std::size_t i = 0; i < many.size(); ++i) many[i].end_time = 2.0 + 0.1 * i;
+  g = c.gesture;
+  g.strokes = many;
+  EXPECT_THROW(mcp.add(g), Error);
+  const std::vector<OrientationKey> backwards = {{1.2, Quat::Identity()}, {1.1, Quat::Identity()}};
+  g = c.gesture;
+  g.orientation = backwards;
+  EXPECT_THROW(mcp.add(g), Error);
+  HandShapeKey bad{1.0, {}};
+  bad.shape.fill(Quat::Identity());
+  bad.shape[4] = Quat(0, 0, 0, 0);
+  const std::vector<HandShapeKey> hands = {bad};
+  g = c.gesture;
+  g.hand_shape = hands;
+  EXPECT_THROW(mcp.add(g), Error);
+  try {
+    g = c.gesture;
+    g.id = 7;
+    g.strokes = std::span(c.circle.strokes).first(1);
+    std::vector<GuidingStroke> curve = {c.circle.strokes[0]};
+    curve[0].normal = curve[0].end_position - c.gesture.start_position;  // parallel to the chord
+    g.strokes = curve;
+    mcp.add(g);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("gesture 7: stroke 1: movement plane normal"), std::string::npos)
+        << e.what();
+  }
+  // Valid ones fill the slots in order; then no more.
+  for (int i = 0; i < ArmMcp::kMaxGestures; ++i) {
+    mcp.add(static_gesture(10 + i, Vec3d(-0.1, 1.2, 0.3), 1.0 + i, 1.5 + i, Retraction::kNone));
+  }
+  EXPECT_EQ(mcp.pending_count(), ArmMcp::kMaxGestures);
+  EXPECT_THROW(mcp.add(static_gesture(20, Vec3d(-0.1, 1.2, 0.3), 9.0, 9.5, Retraction::kRest)), Error);
+  mcp.clear_pending();
+  EXPECT_EQ(mcp.pending_count(), 0);
+  // Out of order: a gesture must start after those added before it.
+  mcp.add(static_gesture(30, Vec3d(-0.1, 1.2, 0.3), 3.0, 3.5, Retraction::kRest));
+  EXPECT_THROW(mcp.add(static_gesture(31, Vec3d(-0.1, 1.2, 0.3), 2.0, 2.5, Retraction::kRest)), Error);
+}
+
+TEST(ArmMcp, GestureRunsThroughItsPhasesFromRest) {
+  Agent agent;
+  auto c = circle_gesture(1, 1.0, 2.8);
+  const std::vector<OrientationKey> orientation = {
+      {1.0, hand_orientation(Side::kRight, Vec3(1, 0, 0), Vec3(0, 0.3f, 1))},
+      {2.5, hand_orientation(Side::kRight, Vec3(1, 0, 0.3f), Vec3(0, 1, 0.6f))}};
+  c.gesture.orientation = orientation;
+  agent.arm(Side::kRight).add(c.gesture);
+  EXPECT_EQ(agent.arm(Side::kRight).state(1), GestureState::kPending);
+  Recording r;
+  record(agent, 0.0, 4.5, r);
+  EXPECT_EQ(trace(r, 1), (std::vector<std::string>{"preparation+", "preparation-", "stroke+", "stroke-",
+                                                   "hold+", "hold-", "retraction+", "retraction-"}));
+  // Stroke onset and end at their planned times (exactly: they are the trajectory's breakpoints).
+  EXPECT_DOUBLE_EQ(find(r, 1, Phase::kStroke, true)->time, 1.0);
+  EXPECT_DOUBLE_EQ(find(r, 1, Phase::kStroke, false)->time, 2.5);
+  EXPECT_DOUBLE_EQ(find(r, 1, Phase::kRetraction, true)->time, r.right.time(r.right.index(2.8)));
+  EXPECT_EQ(find(r, 1, Phase::kPreparation, true)->delay, 0.0);
+  EXPECT_EQ(agent.arm(Side::kRight).state(1), GestureState::kDone);
+  // The wrist where the strokes put it, at their times (frames fall on them).
+  EXPECT_LT((r.right.x[r.right.index(1.0)] - c.circle.start.position).norm(), 1e-4);
+  for (const auto& s : c.circle.strokes)
+    EXPECT_LT((r.right.x[r.right.index(s.end_time)] - s.end_position).norm(), 1e-4);
+  // Back at rest.
+  const Vec3d rest =
+      MotorParams::standard().retraction_target(Side::kRight, Retraction::kRest, Vec3d::Zero());
+  EXPECT_LT((r.right.x.back() - rest).norm(), 1e-4);
+  // The hand orientation keys are met (the wrist admits them).
+  EXPECT_TRUE(r.always_reached);
+  EXPECT_LT(r.worst_ik_error, 1e-4f);
+  EXPECT_LE(r.worst_violation, 1e-3f);
+  EXPECT_EQ(r.outside_box, 2 * r.frames);
+  // Velocity continuous everywhere, the activation included: no frame-to-frame change beyond what the
+  // trajectories' largest acceleration allows.
+  EXPECT_LE(testing::max_velocity_step(r.right), r.max_acceleration * kDt * 1.02 + 1e-3);
+  // The left arm never moved.
+  for (const auto& x : r.left.x) EXPECT_LT((x - r.left.x.front()).norm(), 1e-6);
+}
+
+TEST(ArmMcp, PositionConstraintsMetAtTheirTimesThroughIkAndFk) {
+  Agent agent;
+  auto c = circle_gesture(1, 1.0, 2.8);
+  agent.arm(Side::kRight).add(c.gesture);
+  // First find the constraint times (the preparation's activation depends on the log law), then run again
+  // stepping exactly onto each.
+  Agent probe;
+  probe.arm(Side::kRight).add(c.gesture);
+  std::vector<PositionConstraint> constraints;
+  for (double t = 0.0; t < 2.7; t += kDt) {
+    probe.update(t);
+    if (const Trajectory* tr = probe.arm(Side::kRight).active_trajectory(); tr && constraints.empty()) {
+      constraints.assign(tr->position_constraints().begin(), tr->position_constraints().end());
+    }
+  }
+  // Start, preparation end (and any circumventing via point), three curves: 3c + g + 1.
+  ASSERT_GE(constraints.size(), 1u + 1u + 3u * 3u);
+  for (const auto& p : constraints) {
+    while (agent.arm(Side::kRight).hand_state().time < p.time - 1e-12) {
+      agent.update(std::min(p.time, agent.arm(Side::kRight).hand_state().time + kDt));
+    }
+    EXPECT_LT((agent.wrist_position(Side::kRight) - p.position).norm(), 1e-4) << p.time;
+  }
+}
+
+TEST(ArmMcp, PreparationActivatesItselfByTheLogarithmicLaw) {
+  Agent agent;
+  const Vec3d x_s(-0.05, 1.3, 0.4);
+  agent.arm(Side::kRight).add(static_gesture(3, x_s, 2.0, 2.5, Retraction::kRest));
+  const Vec3d x0 = agent.wrist_position(Side::kRight);  // FK of the rest pose
+  Recording r;
+  record(agent, 0.0, 2.2, r);
+  const MotorEvent* start = find(r, 3, Phase::kPreparation, true);
+  ASSERT_NE(start, nullptr);
+  const double T = preparation_duration(TrajectoryParams::standard(), x0, x_s);
+  // The first frame at which now + T reaches the stroke onset.
+  EXPECT_GE(start->time + T, 2.0 - 1e-9);
+  EXPECT_LT(start->time + T, 2.0 + kDt);
+  EXPECT_DOUBLE_EQ(find(r, 3, Phase::kPreparation, false)->time, 2.0);
+  EXPECT_LT((r.right.x[r.right.index(2.0)] - x_s).norm(), 1e-4);
+  // The static gesture holds at x_s.
+  EXPECT_LT((r.right.x.back() - x_s).norm(), 1e-4);
+  EXPECT_EQ(agent.arm(Side::kRight).state(3), GestureState::kHold);
+}
+
+TEST(ArmMcp, NextPreparationCutsOffTheRetractionC1) {
+  // Co-articulation: the second gesture's preparation takes over the retraction of the first in mid-flight.
+  Agent agent;
+  auto first = circle_gesture(1, 1.0, 2.6);
+  agent.arm(Side::kRight).add(first.gesture);
+  Recording r;
+  record(agent, 0.0, 2.75, r);  // the retraction runs
+  EXPECT_EQ(agent.arm(Side::kRight).state(1), GestureState::kRetraction);
+  const Vec3d moving = agent.arm(Side::kRight).hand_state().velocity;
+  EXPECT_GT(moving.norm(), 0.05);
+  // Planned while the first one executes: onset soon enough that it must take over the retraction.
+  auto second = circle_gesture(2, 3.2, 4.9, Retraction::kRest, Vec3d(-0.08, 1.18, 0.32));
+  agent.arm(Side::kRight).add(second.gesture);
+  Recording r2;
+  record(agent, 2.75 + kDt, 6.5, r2);
+  EXPECT_EQ(trace(r2, 1), (std::vector<std::string>{"retraction-"}));
+  const MotorEvent* cut = find(r2, 1, Phase::kRetraction, false);
+  ASSERT_NE(cut, nullptr);
+  EXPECT_TRUE(cut->interrupted);
+  const MotorEvent* takeover = find(r2, 2, Phase::kPreparation, true);
+  ASSERT_NE(takeover, nullptr);
+  EXPECT_DOUBLE_EQ(takeover->time, cut->time);
+  EXPECT_EQ(trace(r2, 2), (std::vector<std::string>{"preparation+", "preparation-", "stroke+", "stroke-",
+                                                    "hold+", "hold-", "retraction+", "retraction-"}));
+  // C1 through the takeover: both runs joined, no velocity step beyond the accelerations.
+  Sampled all = r.right;
+  all.x.insert(all.x.end(), r2.right.x.begin(), r2.right.x.end());
+  const double amax = std::max(r.max_acceleration, r2.max_acceleration);
+  EXPECT_LE(testing::max_velocity_step(all), amax * kDt * 1.02 + 1e-3);
+  // And the hand was moving at the takeover (a real test of C1, not of a start from rest).
+  const int k = all.index(takeover->time);
+  EXPECT_GT(all.velocity(k).norm(), 0.05);
+  EXPECT_TRUE(r2.always_reached);
+  EXPECT_LE(r2.worst_violation, 1e-3f);
+  EXPECT_EQ(r2.outside_box, 2 * r2.frames);
+}
+
+TEST(ArmMcp, DirectTransitionFromAHoldAndLateGestures) {
+  Agent agent;
+  ArmMcp& arm = agent.arm(Side::kRight);
+  arm.add(static_gesture(1, Vec3d(-0.15, 1.25, 0.35), 1.0, 1.6, Retraction::kNone));
+  arm.add(static_gesture(2, Vec3d(-0.05, 1.1, 0.35), 2.2, 2.6, Retraction::kInterimRest));
+  Recording r;
+  record(agent, 0.0, 1.7, r);
+  // No retraction: the hold lasts until the next preparation takes over.
+  EXPECT_EQ(arm.state(1), GestureState::kHold);
+  EXPECT_EQ(arm.state(2), GestureState::kPending);
+  const Vec3d far(-0.25, 1.35, 0.3);
+  Recording r2;
+  record(agent, 1.7 + kDt, 4.5, r2);
+  EXPECT_EQ(trace(r2, 1), (std::vector<std::string>{"hold-"}));
+  // Not interrupted: without a retraction the hold is planned to last until the next gesture takes over.
+  EXPECT_FALSE(r2.events.front().interrupted);
+  EXPECT_DOUBLE_EQ(r2.events.front().time, find(r2, 2, Phase::kPreparation, true)->time);
+  EXPECT_EQ(trace(r2, 2).back(), "retraction-");
+  const Vec3d interim =
+      MotorParams::standard().retraction_target(Side::kRight, Retraction::kInterimRest, Vec3d::Zero());
+  EXPECT_LT((r2.right.x.back() - interim).norm(), 1e-4);
+  arm.add(static_gesture(3, far, 4.5 + 0.05, 5.0, Retraction::kRest));
+  Recording r3;
+  record(agent, 4.5 + kDt, 6.0, r3);
+  const MotorEvent* late = find(r3, 3, Phase::kPreparation, true);
+  ASSERT_NE(late, nullptr);
+  EXPECT_GT(late->delay, 0.0);
+  const MotorEvent* onset = find(r3, 3, Phase::kStroke, true);
+  EXPECT_NEAR(onset->time - late->time, TrajectoryParams::standard().min_preparation, 1e-9);
+  EXPECT_LT((r3.right.x[r3.right.index(onset->time)] - far).norm(), 2e-3);  // onset between frames
+  Sampled all = r.right;
+  for (const Recording* x : {&r2, &r3}) all.x.insert(all.x.end(), x->right.x.begin(), x->right.x.end());
+  EXPECT_LE(testing::max_velocity_step(all),
+            std::max({r.max_acceleration, r2.max_acceleration, r3.max_acceleration}) * kDt * 1.02 + 1e-3);
+}
+
+TEST(ArmMcp, RetractionAroundTheTorsoAddsTheFinalPeak) {
+  // Figure 8: a circle on the left of the chest for the right hand; its retraction to the right hip would
+  // cross the torso, a circumventing stroke takes it round, with a small final speed peak.
+  Agent agent;
+  auto c = circle_gesture(1, 1.2, 2.7, Retraction::kRest, Vec3d(0.0, 1.25, 0.25));
+  agent.arm(Side::kRight).add(c.gesture);
+  Recording r;
+  int circumventions = 0;
+  double t_retraction = 0.0;
+  for (double t = 0.0; t <= 4.5; t += kDt) {
+    agent.update(t);
+    r.right.x.push_back(agent.wrist_position(Side::kRight));
+    const Trajectory* tr = agent.arm(Side::kRight).active_trajectory();
+    if (tr && agent.arm(Side::kRight).state(1) == GestureState::kRetraction) {
+      circumventions = tr->circumventions();
+      if (t_retraction == 0.0) t_retraction = t;
+    }
+    EXPECT_FALSE(TrajectoryParams::standard().torso.contains(agent.wrist_position(Side::kRight))) << t;
+  }
+  EXPECT_GE(circumventions, 1);
+  const auto v = r.right.speed();
+  const auto peaks = testing::speed_peaks(v, r.right.index(t_retraction), r.right.size() - 1);
+  EXPECT_EQ(static_cast<int>(peaks.size()), circumventions + 1);
+}
+
+TEST(ArmMcp, HandShapeAndSwivelLmps) {
+  const auto& s = body::Skeleton::standard();
+  Agent agent;
+  ArmGesture g = static_gesture(1, Vec3d(-0.15, 1.2, 0.35), 1.0, 2.0, Retraction::kRest);
+  // A fist-like shape: every finger flexed half its range.
+  HandShapeKey fist{1.0, {}};
+  for (int j = 0; j < kHandJoints; ++j) {
+    const int joint = s.require("r_" + std::string(kHandJointNames[j]));
+    if (s.limit(joint).kind == body::LimitKind::kHinge) {
+      fist.shape[j] = s.hinge(joint).rotation(0.5f * s.hinge(joint).range.max);
+    } else {
+      const auto& e = s.euler(joint);
+      const float a[1] = {0.5f * e.range[0].max};
+      fist.shape[j] = e.rotation(a);
+    }
+  }
+  const std::vector<HandShapeKey> hand = {fist};
+  const std::vector<SwivelKey> swivel = {{1.0, 0.5f}, {1.8, 0.2f}};
+  g.hand_shape = hand;
+  g.swivel = swivel;
+  agent.arm(Side::kRight).add(g);
+  float swivel_at_1 = 0.0f, swivel_at_18 = 0.0f;
+  float worst = 0.0f;
+  for (double t = 0.0; t <= 3.5 + 1e-9; t += kDt) {
+    agent.update(t);
+    if (std::abs(t - 1.0) < 1e-9) {
+      swivel_at_1 = agent.arm(Side::kRight).last_solution().swivel;
+      for (int j = 0; j < kHandJoints; ++j) {
+        const int joint = s.require("r_" + std::string(kHandJointNames[j]));
+        EXPECT_LT(body::rotation_distance(agent.pose().local[joint], fist.shape[j]), 1e-3f)
+            << kHandJointNames[j];
+      }
+    }
+    if (std::abs(t - 1.8) < 1e-9) swivel_at_18 = agent.arm(Side::kRight).last_solution().swivel;
+    worst = std::max(worst, body::worst_violation(s, agent.pose().local).radians);
+  }
+  EXPECT_NEAR(swivel_at_1, 0.5f, 1e-3f);
+  EXPECT_NEAR(swivel_at_18, 0.2f, 1e-3f);
+  // The retraction relaxed the fingers and the wrist to rest.
+  for (int j = 0; j < kHandJoints; ++j) {
+    const int joint = s.require("r_" + std::string(kHandJointNames[j]));
+    EXPECT_LT(body::rotation_distance(agent.pose().local[joint], Quat::Identity()), 1e-4f);
+  }
+  EXPECT_LE(worst, 1e-3f);
+}
+
+TEST(ArmMcp, OrientationLmpReachesItsKeysAndStaysContinuous) {
+  Agent agent;
+  auto c = circle_gesture(1, 1.0, 2.8);
+  const Quat k0 = hand_orientation(Side::kRight, Vec3(1, 0, 0), Vec3(0, 0.3f, 1));
+  const Quat k1 = hand_orientation(Side::kRight, Vec3(1, 0, 0.3f), Vec3(0, 1, 0.6f));
+  const std::vector<OrientationKey> orientation = {{1.0, k0}, {2.5, k1}};
+  c.gesture.orientation = orientation;
+  agent.arm(Side::kRight).add(c.gesture);
+  const int wrist = agent.arm(Side::kRight).arm().wrist;
+  Quat previous = Quat::Identity();
+  float worst_step = 0.0f;
+  for (double t = 0.0; t <= 4.5; t += kDt) {
+    agent.update(t);
+    const Quat hand = agent.model()[wrist].rotation;
+    if (t > 0.0) worst_step = std::max(worst_step, body::rotation_distance(previous, hand));
+    previous = hand;
+    if (std::abs(t - 1.0) < 1e-9) {
+      EXPECT_LT(body::rotation_distance(hand, k0), 2e-3f);
+    }
+    if (std::abs(t - 2.5) < 1e-9) {
+      EXPECT_LT(body::rotation_distance(hand, k1), 2e-3f);
+    }
+  }
+  // No jump of the hand's orientation between frames (about 3 degrees at most at 240 Hz).
+  EXPECT_LT(worst_step, 0.05f);
+  EXPECT_LT(body::rotation_distance(agent.pose().local[wrist], Quat::Identity()), 1e-4f);  // retracted
+}
+
+TEST(HeadMcp, GazeKeysWithinLimits) {
+  const auto& s = body::Skeleton::standard();
+  Agent agent;
+  const std::vector<HeadKey> keys = {{1.0, Vec3(0.3f, 0.1f, 1.0f)},
+                                     {1.6, Vec3(-0.4f, -0.1f, 1.0f)},
+                                     {2.2, Vec3(0, 0, 1), body::axis_angle(Vec3::UnitX(), 0.25f)}};
+  HeadGesture g{5, 0.6, keys};
+  agent.head().add(g);
+  EXPECT_THROW(agent.head().add(HeadGesture{6, 0.5, keys}), Error);  // not after the one before
+  EXPECT_THROW(agent.head().add(HeadGesture{6, 1.5, keys}), Error);  // after its first key
+  EXPECT_THROW(agent.head().add(HeadGesture{6, 3.0, {}}), Error);
+  const int l_eye = s.require("l_eyeball_joint");
+  float worst = 0.0f;
+  for (double t = 0.0; t <= 3.0; t += kDt) {
+    agent.update(t);
+    worst = std::max(worst, body::worst_violation(s, agent.pose().local).radians);
+    if (std::abs(t - 1.0) < 1e-9 || std::abs(t - 1.6) < 1e-9) {
+      // The eye looks along the gaze (these gazes are within the joints' reach).
+      const Vec3 gaze = keys[std::abs(t - 1.0) < 1e-9 ? 0 : 1].gaze.normalized();
+      const Vec3 eye = agent.model()[l_eye].rotation * Vec3::UnitZ();
+      EXPECT_LT(body::angle_between(eye, gaze), 0.02f) << t;
+    }
+  }
+  EXPECT_LE(worst, 1e-3f);
+  std::vector<std::string> phases;
+  MotorEvent e;
+  while (agent.events().pop(&e)) {
+    if (e.limb == Limb::kHead) phases.push_back(std::string(to_string(e.phase)) + (e.start ? "+" : "-"));
+  }
+  EXPECT_EQ(phases, (std::vector<std::string>{"preparation+", "preparation-", "stroke+", "stroke-"}));
+}
+
+TEST(Agent, FramesAllocateNothing) {
+  Agent agent;
+  auto a = circle_gesture(1, 1.0, 2.6);
+  auto b = circle_gesture(2, 3.2, 4.9, Retraction::kRest, Vec3d(-0.08, 1.18, 0.32));
+  ArmGesture left = static_gesture(3, Vec3d(0.15, 1.2, 0.35), 1.5, 3.0, Retraction::kInterimRest);
+  const std::vector<HeadKey> keys = {{1.0, Vec3(0.3f, 0.1f, 1.0f)}, {2.0, Vec3(0, 0, 1)}};
+  agent.arm(Side::kRight).add(a.gesture);
+  agent.arm(Side::kLeft).add(left);
+  agent.head().add(HeadGesture{4, 0.5, keys});
+  agent.update(0.0);
+  testing::AllocationCounter counter;
+  for (double t = kDt; t < 2.75; t += kDt) agent.update(t);
+  const auto during_first = counter.count();
+  agent.arm(Side::kRight).add(b.gesture);  // set-up: may allocate (it does not need to)
+  testing::AllocationCounter second;
+  for (double t = 2.75; t < 6.5; t += kDt) agent.update(t);
+  EXPECT_EQ(during_first, 0u);
+  EXPECT_EQ(second.count(), 0u);
+  EXPECT_EQ(agent.arm(Side::kRight).state(2), GestureState::kDone);
+}
+
+TEST(Agent, LogDimensionlessJerkOfEveryBallisticSegmentThroughIk) {
+  Agent agent;
+  auto c = circle_gesture(1, 1.0, 2.8);
+  agent.arm(Side::kRight).add(c.gesture);
+  std::vector<double> breakpoints;
+  const Trajectory* last = nullptr;
+  Recording r;
+  for (double t = 0.0; t <= 4.5; t += kDt) {
+    agent.update(t);
+    r.right.x.push_back(agent.wrist_position(Side::kRight));
+    const Trajectory* tr = agent.arm(Side::kRight).active_trajectory();
+    if (tr && tr != last)
+      breakpoints.insert(breakpoints.end(), tr->breakpoints().begin(), tr->breakpoints().end());
+    last = tr;
+  }
+  std::sort(breakpoints.begin(), breakpoints.end());
+  int segments = 0;
+  for (std::size_t i = 0; i + 1 < breakpoints.size(); ++i) {
+    const int from = r.right.index(breakpoints[i]), to = r.right.index(breakpoints[i + 1]);
+    double mean = 0.0;
+    for (int k = from; k <= to; ++k) mean += r.right.velocity(k).norm() / (to - from + 1);
+    if (to - from < 8 || mean < 0.01) continue;  // a hold is no movement
+    ++segments;
+    EXPECT_GE(testing::log_dimensionless_jerk(r.right, from, to), -6.0) << breakpoints[i];
+  }
+  EXPECT_GE(segments, 5);  // preparation, three curves, retraction
+}
+
+}  // namespace
+}  // namespace coverbal::motor
