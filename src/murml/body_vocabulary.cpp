@@ -95,9 +95,9 @@ BodyVocabulary BodyVocabulary::build(const body::Skeleton& skeleton, const Vocab
   }
   for (int a = 0; a < 2; ++a) {
     const ArmJoints& arm = vocabulary.arms()[a];
-    const Vec3 s = rest[skeleton.require(arm.shoulder)];
-    const Vec3 e = rest[skeleton.require(arm.elbow)];
-    const Vec3 w = rest[skeleton.require(arm.wrist)];
+    const Vec3& s = rest[skeleton.require(arm.shoulder)];
+    const Vec3& e = rest[skeleton.require(arm.elbow)];
+    const Vec3& w = rest[skeleton.require(arm.wrist)];
     b.shoulder_[a] = s;
     b.arm_length_[a] = (e - s).norm() + (w - e).norm();
     if (b.arm_length_[a] <= 0.0f) throw Error("murml vocabulary: " + arm.name + " has no length");

@@ -336,11 +336,11 @@ std::optional<Vec3> GestureResolver::direction_value(std::string_view text, cons
                                                      bool point_to, spec::Arm arm) {
   SymbolProblems problems;
   if (point_to && !bv_.is_direction_symbol(text)) {
-    const auto p = bv_.location(text, arm, problems);
+    auto p = bv_.location(text, arm, problems);
     if (!report(problems, where, text, "point")) return std::nullopt;
     return p;
   }
-  const auto d = bv_.direction(text, problems);
+  auto d = bv_.direction(text, problems);
   if (!report(problems, where, text, "direction")) return std::nullopt;
   return d;
 }

@@ -29,7 +29,7 @@ inline std::string string_of(const json& j, std::string_view table, const std::s
   return v.get<std::string>();
 }
 
-inline std::string optional_string(const json& j, const char* key, std::string fallback = "") {
+inline std::string optional_string(const json& j, const char* key, const std::string& fallback = "") {
   return j.is_object() && j.contains(key) && j.at(key).is_string() ? j.at(key).get<std::string>() : fallback;
 }
 
