@@ -68,12 +68,12 @@ struct Scene {
             GuidingStroke::curve(center + Vec3d(r * std::cos(angle), r * std::sin(angle), 0.0),
                                  1.0 + 0.16 * k, Vec3d::UnitZ(), CurveForm::kRightC, 0.6667));
       }
-      const ik::Side arm = a == 0 ? ik::Side::kRight : ik::Side::kLeft;
       for (int k = 0; k < kMaxKeys; ++k) {
         const double t = 1.0 + 0.3 * k;
         const float w = 0.3f * std::sin(0.7f * k);
-        orientation[a].push_back({t, hand_orientation(arm, body::Vec3(static_cast<float>(-side), 0, w),
-                                                      body::Vec3(0, 0.3f + w, 1))});
+        // Fingers ahead, turning a little from key to key (body-frame rotations from the rest orientation).
+        orientation[a].push_back(
+            {t, body::axis_angle(body::Vec3::UnitY(), w) * body::axis_angle(body::Vec3::UnitX(), -1.8f + w)});
         HandShapeKey h{t, {}};
         for (int j = 0; j < kHandJoints; ++j) {
           const int joint = s.require(std::string(a == 0 ? "r_" : "l_") + std::string(kHandJointNames[j]));

@@ -1,12 +1,12 @@
-// The hand as the motor layer drives it: the finger joints of a hand shape, and the hand's orientation from
-// the MURML features that give it (Kopp & Wachsmuth 2004: palm and extended-finger orientation).
+// The hand as the motor layer drives it: the finger joints of a hand shape (in the order of the MURML
+// vocabulary's hand postures). The hand's orientation arrives as a body-frame quaternion; the one that
+// PalmOrientation and ExtFingerOrientation describe is murml::BodyVocabulary::hand_orientation.
 #pragma once
 
 #include <array>
 #include <string_view>
 
 #include "body/math.h"
-#include "ik/arm_ik.h"
 
 namespace coverbal::motor {
 
@@ -18,12 +18,5 @@ inline constexpr std::array<std::string_view, kHandJoints> kHandJointNames = {
 
 // Local rotations of a hand's finger joints (identity: the rest pose, fingers straight).
 using HandShape = std::array<body::Quat, kHandJoints>;
-
-// The body-frame rotation of a hand from its rest orientation (palm towards the thigh: +x for the right
-// hand, -x for the left; fingers down) to the one whose palm faces `palm_normal` and whose extended fingers
-// point along `finger_direction` (the part of it perpendicular to the palm normal). Both need not be unit;
-// a finger direction parallel to the palm normal keeps the rest finger direction's perpendicular part, or
-// when that fails, any.
-body::Quat hand_orientation(ik::Side side, const body::Vec3& palm_normal, const body::Vec3& finger_direction);
 
 }  // namespace coverbal::motor

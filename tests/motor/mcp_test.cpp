@@ -83,6 +83,12 @@ const MotorEvent* find(const Recording& r, int gesture, Phase phase, bool start,
   return nullptr;
 }
 
+// Hand orientations (body frame, from the rest orientation: palm towards the thigh, fingers down): the palm
+// still facing left (+x), the fingers turned about x to point ahead and slightly up, or up and ahead with
+// the hand a little turned.
+const Quat kFingersAhead = body::axis_angle(Vec3::UnitX(), -1.86f);
+const Quat kFingersUp = body::axis_angle(Vec3::UnitY(), 0.3f) * body::axis_angle(Vec3::UnitX(), -2.6f);
+
 // Figure 7's circle for the right hand, stroke onset at t_s, held until `hold`.
 struct CircleGesture {
   testing::Circle circle;
@@ -168,9 +174,7 @@ TEST(ArmMcp, RefusesInvalidGestures) {
 TEST(ArmMcp, GestureRunsThroughItsPhasesFromRest) {
   Agent agent;
   auto c = circle_gesture(1, 1.0, 2.8);
-  const std::vector<OrientationKey> orientation = {
-      {1.0, hand_orientation(Side::kRight, Vec3(1, 0, 0), Vec3(0, 0.3f, 1))},
-      {2.5, hand_orientation(Side::kRight, Vec3(1, 0, 0.3f), Vec3(0, 1, 0.6f))}};
+  const std::vector<OrientationKey> orientation = {{1.0, kFingersAhead}, {2.5, kFingersUp}};
   c.gesture.orientation = orientation;
   agent.arm(Side::kRight).add(c.gesture);
   EXPECT_EQ(agent.arm(Side::kRight).state(1), GestureState::kPending);
@@ -396,8 +400,7 @@ TEST(ArmMcp, HandShapeAndSwivelLmps) {
 TEST(ArmMcp, OrientationLmpReachesItsKeysAndStaysContinuous) {
   Agent agent;
   auto c = circle_gesture(1, 1.0, 2.8);
-  const Quat k0 = hand_orientation(Side::kRight, Vec3(1, 0, 0), Vec3(0, 0.3f, 1));
-  const Quat k1 = hand_orientation(Side::kRight, Vec3(1, 0, 0.3f), Vec3(0, 1, 0.6f));
+  const Quat k0 = kFingersAhead, k1 = kFingersUp;
   const std::vector<OrientationKey> orientation = {{1.0, k0}, {2.5, k1}};
   c.gesture.orientation = orientation;
   agent.arm(Side::kRight).add(c.gesture);

@@ -8,7 +8,6 @@
 
 #include "body/skeleton.h"
 #include "common/error.h"
-#include "motor/hand.h"
 #include "motor/joint_channels.h"
 
 namespace coverbal::motor {
@@ -170,25 +169,6 @@ TEST(JointChannels, AnglesWithinLimitsRoundTrip) {
     c.angles(local, back);
     for (int k = 0; k < c.channels(); ++k) EXPECT_NEAR(back[k], a[k], 1e-4f) << k;
   }
-}
-
-TEST(Hand, OrientationFromPalmAndFingers) {
-  using ik::Side;
-  // The rest orientation: no rotation.
-  EXPECT_LT(body::rotation_distance(hand_orientation(Side::kRight, Vec3::UnitX(), -Vec3::UnitY()),
-                                    Quat::Identity()),
-            1e-6f);
-  EXPECT_LT(body::rotation_distance(hand_orientation(Side::kLeft, -Vec3::UnitX(), -Vec3::UnitY()),
-                                    Quat::Identity()),
-            1e-6f);
-  // Palm left, fingers ahead (Figure 2's DirL / DirA): the rest palm and fingers map onto them.
-  const Quat q = hand_orientation(Side::kRight, Vec3(1, 0, 0), Vec3(0, 0.2f, 1));
-  EXPECT_LT((q * Vec3::UnitX() - Vec3::UnitX()).norm(), 1e-5f);
-  EXPECT_LT((q * -Vec3::UnitY() - Vec3(0, 0.2f, 1).normalized()).norm(), 1e-5f);
-  // A finger direction along the palm normal still gives a rotation.
-  const Quat d = hand_orientation(Side::kRight, Vec3::UnitZ(), Vec3::UnitZ());
-  EXPECT_NEAR(d.norm(), 1.0f, 1e-5f);
-  EXPECT_LT((d * Vec3::UnitX() - Vec3::UnitZ()).norm(), 1e-5f);
 }
 
 }  // namespace
