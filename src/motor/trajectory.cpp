@@ -167,13 +167,20 @@ class Former {
   void avoid_torso_polyline() {
     const TorsoBox& box = p_.torso;
     for (auto& s : strokes_) {
-      if (box.contains(s.end_position)) s.end_position = box.push_out(s.end_position, p_.clearance);
+      if (box.contains(s.end_position)) {
+        s.end_position = box.push_out(s.end_position, p_.clearance);
+        ++displaced_;
+      }
     }
     update_geometry();
     std::size_t i = 0;
     while (i < strokes_.size()) {
       if (strokes_[i].kind == StrokeKind::kCurvilinear) {
-        for (auto& q : inner_[i]) q = box.push_out(q, 1.5 * p_.clearance);
+        for (auto& q : inner_[i]) {
+          if (!box.contains(q, 1.5 * p_.clearance)) continue;
+          q = box.push_out(q, 1.5 * p_.clearance);
+          ++displaced_;
+        }
         ++i;
         continue;
       }
@@ -181,7 +188,7 @@ class Former {
       const Vec3d a = starts_[i], b = strokes_[i].end_position;
       // Strokes that would enter the torso box itself are split; the via point keeps the clearance. After a
       // split, stroke i is the first piece: it is checked again.
-      const bool crosses = !box.contains(a, p_.clearance) && box.intersects(a, b, 0.0, &enter, &leave);
+      const bool crosses = !box.contains(a) && box.intersects(a, b, 0.0, &enter, &leave);
       if (!crosses) {
         ++i;
         continue;
@@ -221,7 +228,7 @@ class Former {
           t_deep = t;
         }
       }
-      if (deepest <= 0.0 || (i == 0 && box.contains(start_.position, p_.clearance))) continue;
+      if (deepest <= 0.0 || (i == 0 && box.contains(start_.position))) continue;
       if (!fix) return Check::kStuck;
       const Vec3d q = curve.evaluate(t_deep);
       if (curved) {
@@ -241,6 +248,7 @@ class Former {
   }
 
   bool overflow() const { return overflow_; }
+  int displaced() const { return displaced_; }
 
   // Stroke starts and curvilinear inner points from the current strokes.
   void update_geometry() {
@@ -301,6 +309,7 @@ class Former {
   int capacity_;
   HandState start_;
   bool overflow_ = false;
+  int displaced_ = 0;
 };
 
 }  // namespace
@@ -313,6 +322,7 @@ FormStatus form_trajectory(const TrajectoryParams& params, const HandState& star
   out.velocities_.clear();
   out.breakpoints_.clear();
   out.collision_free_ = true;
+  out.displaced_ = 0;
   out.start_ = start;
   out.spline_.interpolate({}, {});  // empty until formed
   if (strokes.empty() || !strokes_valid(start, strokes)) return FormStatus::kInvalidStrokes;
@@ -394,6 +404,7 @@ FormStatus form_trajectory(const TrajectoryParams& params, const HandState& star
     out.collision_free_ = check == Former::Check::kClear;
     break;
   }
+  out.displaced_ = former.displaced();
   if (former.overflow()) return FormStatus::kTooManyStrokes;
   return FormStatus::kOk;
 }

@@ -123,7 +123,9 @@ class Trajectory {
   // The breakpoint times u_0 < u_1 < ... (the ends of the ballistic segments).
   std::span<const double> breakpoints() const { return breakpoints_; }
   const CubicBSpline& spline() const { return spline_; }
-  int circumventions() const;                              // strokes inserted by step 2
+  int circumventions() const;  // strokes inserted by step 2
+  // Targets (stroke ends, inner points) step 2 moved out of the torso box: the wrist cannot reach them.
+  int displaced_points() const { return displaced_; }
   bool collision_free() const { return collision_free_; }  // false: step 2 gave up (see max_avoidance_passes)
 
  private:
@@ -142,6 +144,7 @@ class Trajectory {
   std::vector<SplineConstraint> rows_;
   CubicBSpline spline_;
   bool collision_free_ = true;
+  int displaced_ = 0;
 };
 
 // Steps 2-5 for strokes that start from `start` (the hand's state when the phase begins; its velocity is

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "alloc_counter.h"
@@ -454,6 +455,101 @@ TEST(HeadMcp, GazeKeysWithinLimits) {
     if (e.limb == Limb::kHead) phases.push_back(std::string(to_string(e.phase)) + (e.start ? "+" : "-"));
   }
   EXPECT_EQ(phases, (std::vector<std::string>{"preparation+", "preparation-", "stroke+", "stroke-"}));
+}
+
+TEST(Agent, RandomGesturesStayWithinLimitsAndOutOfTheTorso) {
+  // Random gestures on both arms, some aimed into the torso, at irregular frame times: nothing breaks, no
+  // joint leaves its limits, the wrist never enters the torso box, and every gesture's events come in the
+  // order of its phases.
+  const auto& box = TrajectoryParams::standard().torso;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const CurveForm forms[] = {CurveForm::kLeftC, CurveForm::kRightC, CurveForm::kLeftS, CurveForm::kRightS};
+  for (int trial = 0; trial < 6; ++trial) {
+    Agent agent;
+    double t = 0.0, next = 0.5;
+    int id = 0;
+    std::vector<MotorEvent> events;
+    float worst = 0.0f;
+    bool finite = true;
+    int inside = 0, commanded_inside = 0, unreached = 0, frames = 0;
+    while (t < 12.0) {
+      if (t >= next) {
+        for (Side side : {Side::kRight, Side::kLeft}) {
+          ArmMcp& arm = agent.arm(side);
+          if (arm.pending_count() > 0) continue;
+          const double sx = side == Side::kRight ? -1.0 : 1.0;
+          // The gesture space in front of the body, one target in ten aimed into the torso.
+          auto point = [&] {
+            if (u(rng) < 0.1) return Vec3d(0.2 * u(rng) - 0.1, 1.0 + 0.4 * u(rng), 0.1 * u(rng));
+            return Vec3d(sx * (0.35 * u(rng) - 0.1), 0.95 + 0.5 * u(rng), 0.12 + 0.3 * u(rng));
+          };
+          std::vector<GuidingStroke> strokes;
+          const Vec3d x_s = point();
+          double ts = next + 0.3 + u(rng);
+          const double t_s = ts;
+          Vec3d from = x_s;
+          const int n = static_cast<int>(4 * u(rng));
+          for (int k = 0; k < n; ++k) {
+            ts += 0.15 + 0.5 * u(rng);
+            const Vec3d p = point();
+            if (u(rng) < 0.5 && (p - from).norm() > 0.02) {
+              strokes.push_back(GuidingStroke::curve(p, ts, Vec3d(u(rng) - 0.5, u(rng) - 0.5, 1.0),
+                                                     forms[rng() % 4], 0.1 + 0.9 * u(rng), 2 * u(rng) - 1,
+                                                     2 * u(rng) - 1));
+            } else {
+              strokes.push_back(GuidingStroke::linear(p, ts, 0.5 + u(rng)));
+            }
+            from = p;
+          }
+          ArmGesture g = static_gesture(++id, x_s, t_s, ts + u(rng), static_cast<Retraction>(rng() % 3));
+          g.strokes = strokes;
+          if (!validate_strokes({t_s, x_s, Vec3d::Zero()}, strokes).empty()) continue;
+          arm.add(g);
+        }
+        next += 1.0 + 2.0 * u(rng);
+      }
+      t += (0.5 + u(rng)) / 60.0;
+      agent.update(t);
+      for (const auto& q : agent.pose().local) finite &= q.coeffs().allFinite();
+      worst = std::max(worst, body::worst_violation(agent.skeleton(), agent.pose().local).radians);
+      for (Side side : {Side::kRight, Side::kLeft}) {
+        const bool reached = agent.arm(side).last_solution().reached();
+        ++frames;
+        unreached += !reached;
+        // Where the IK reaches its goal the wrist is where the trajectory puts it: never in the torso.
+        inside += reached && box.contains(agent.wrist_position(side));
+        commanded_inside += box.contains(agent.arm(side).hand_state().position);
+      }
+      MotorEvent e;
+      while (agent.events().pop(&e)) events.push_back(e);
+    }
+    EXPECT_TRUE(finite) << trial;
+    EXPECT_LE(worst, 1e-3f) << trial;
+    EXPECT_EQ(inside, 0) << trial;
+    EXPECT_EQ(commanded_inside, 0) << trial;
+    EXPECT_LT(unreached, frames / 8) << trial;  // only targets at the edge of the arm's reach
+    // Per gesture: starts and ends alternate and follow the order of the phases.
+    for (int g = 1; g <= id; ++g) {
+      for (Limb limb : {Limb::kRightArm, Limb::kLeftArm}) {
+        int phase = -1;
+        bool open = false;
+        for (const auto& e : events) {
+          if (e.gesture != g || e.limb != limb) continue;
+          if (e.start) {
+            EXPECT_FALSE(open) << g;
+            EXPECT_GT(static_cast<int>(e.phase), phase) << g;
+            phase = static_cast<int>(e.phase);
+            open = true;
+          } else {
+            EXPECT_TRUE(open) << g;
+            EXPECT_EQ(static_cast<int>(e.phase), phase) << g;
+            open = false;
+          }
+        }
+      }
+    }
+  }
 }
 
 TEST(Agent, FramesAllocateNothing) {

@@ -385,6 +385,8 @@ TEST(Trajectory, CircumventsTheTorso) {
   for (const auto& x : sampled(c).x) EXPECT_FALSE(box.contains(x));
   const Trajectory inside = form(start, {GuidingStroke::linear(Vec3d(0.0, 1.2, 0.0), 0.6)});
   for (const auto& x : sampled(inside).x) EXPECT_FALSE(box.contains(x));
+  EXPECT_EQ(inside.displaced_points(), 1);
+  EXPECT_EQ(t.displaced_points(), 0);
   EXPECT_GT(inside.position(0.6).z(), box.max.z());
 }
 
