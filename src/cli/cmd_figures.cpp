@@ -148,7 +148,7 @@ void draw_speed(SvgDocument& doc, const Formed& f, double left, double top, doub
   doc.polyline(a, f.t, f.speed, SvgStyle::line(kPathColor, 2.0));
 }
 
-void figure5(const std::vector<const motor::StrokeSequence*>& seqs, const std::string& path) {
+SvgDocument figure5(const std::vector<const motor::StrokeSequence*>& seqs) {
   const double column = 260, size = 200;
   SvgDocument doc(std::max(1.0, column * seqs.size()) + 40, 560);
   doc.text(
@@ -163,10 +163,10 @@ void figure5(const std::vector<const motor::StrokeSequence*>& seqs, const std::s
     draw_path(doc, formed[i], left, 60, size, seqs[i]->title.empty() ? seqs[i]->name : seqs[i]->title, false);
     draw_speed(doc, formed[i], left, 340, size, 160, "");
   }
-  doc.save(path);
+  return doc;
 }
 
-void figure7(const motor::StrokeSequence& seq, const std::string& path) {
+SvgDocument figure7(const motor::StrokeSequence& seq) {
   Formed f;
   form(seq, f);
   SvgDocument doc(900, 650);
@@ -182,7 +182,7 @@ void figure7(const motor::StrokeSequence& seq, const std::string& path) {
   draw_path(doc, f, 80, 90, 260, "front view", false);
   draw_path(doc, f, 470, 90, 260, "top view (torso box shaded)", true);
   draw_speed(doc, f, 80, 430, 760, 160, "wrist speed");
-  doc.save(path);
+  return doc;
 }
 
 std::string out_dir, data_file;
@@ -225,31 +225,20 @@ int run() {
       singles.push_back(&s);
     }
   }
-  // Write to temporary names and rename, so that a failed run leaves no partial figure behind.
-  std::vector<std::pair<std::string, std::string>> written;
+  // Every figure is formed before any is written; each file is written atomically.
   try {
     const auto out = std::filesystem::path(out_dir);
-    if (!singles.empty()) {
-      figure5(singles, (out / "figure5.svg.tmp").string());
-      written.emplace_back((out / "figure5.svg.tmp").string(), (out / "figure5.svg").string());
-    }
-    if (circle) {
-      figure7(*circle, (out / "figure7.svg.tmp").string());
-      written.emplace_back((out / "figure7.svg.tmp").string(), (out / "figure7.svg").string());
+    std::vector<std::pair<SvgDocument, std::string>> figures;
+    if (!singles.empty()) figures.emplace_back(figure5(singles), (out / "figure5.svg").string());
+    if (circle) figures.emplace_back(figure7(*circle), (out / "figure7.svg").string());
+    for (const auto& [doc, path] : figures) {
+      doc.save(path);
+      std::cout << path << "\n";
     }
   } catch (const Error& e) {
-    for (const auto& w : written) std::filesystem::remove(w.first, ec);
     std::cerr << "coverbal figures: " << e.what() << "\n";
     const bool bad_data = std::string(e.what()).rfind("sequence '", 0) == 0;
     return bad_data ? kInvalidInput : kEnvironment;
-  }
-  for (const auto& [tmp, final_name] : written) {
-    std::filesystem::rename(tmp, final_name, ec);
-    if (ec) {
-      std::cerr << "coverbal figures: cannot write '" << final_name << "': " << ec.message() << "\n";
-      return kEnvironment;
-    }
-    std::cout << final_name << "\n";
   }
   return kOk;
 }

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 
 #include "common/error.h"
+#include "io/atomic_file.h"
 
 namespace coverbal::io {
 namespace {
@@ -293,12 +293,6 @@ std::string SvgDocument::str() const {
          num(height_) + "\">\n" + body_ + "</svg>\n";
 }
 
-void SvgDocument::save(const std::string& path) const {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) throw Error("svg: cannot write '" + path + "'");
-  f << str();
-  f.close();
-  if (!f) throw Error("svg: writing '" + path + "' failed");
-}
+void SvgDocument::save(const std::string& path) const { write_file_atomically(path, str()); }
 
 }  // namespace coverbal::io

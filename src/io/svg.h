@@ -89,7 +89,8 @@ class SvgDocument {
 
   // The document as SVG text.
   std::string str() const;
-  // Writes it to `path` (throws coverbal::Error when the file cannot be written).
+  // Writes it to `path` atomically (io::write_file_atomically: nothing is left behind when it fails; throws
+  // coverbal::Error then).
   void save(const std::string& path) const;
 
  private:
