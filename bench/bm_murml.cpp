@@ -97,6 +97,27 @@ void BM_ResolveCorpus(benchmark::State& state) {
 }
 BENCHMARK(BM_ResolveCorpus)->Unit(benchmark::kMillisecond);
 
+// Hostile size: N constraints on one line (32000 are 2 MB, under the 4 MiB limit). Locating every node on one
+// long line must not make the reader quadratic: the complexity fit should say O(N).
+void BM_ParseOneLongLine(benchmark::State& state) {
+  std::string text = "<murml-description><parallel>";
+  for (int i = 0; i < state.range(0); ++i) {
+    text += "<static slot=\"HandLocation\" value=\"LocChest LocCenterRight LocNorm\"/>";
+  }
+  text += "</parallel></murml-description>";
+  for (auto _ : state) {
+    const auto read = parse(text, "long.xml");
+    benchmark::DoNotOptimize(read.utterance.gestures.data());
+  }
+  state.SetComplexityN(state.range(0));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+}
+BENCHMARK(BM_ParseOneLongLine)
+    ->RangeMultiplier(4)
+    ->Range(2000, 32000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity();
+
 // One hand shape expression to the 15 finger joint rotations of a hand.
 void BM_ResolveHandShape(benchmark::State& state) {
   const BodyVocabulary& vocabulary = BodyVocabulary::standard();

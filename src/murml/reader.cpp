@@ -243,6 +243,16 @@ std::size_t Reader::attribute_offset(const pugi::xml_node& n, std::string_view n
 }
 
 void Reader::check_attributes(const pugi::xml_node& n, std::initializer_list<std::string_view> allowed) {
+  // No MURML element has more than a handful of attributes; thousands are an attack on the time it takes.
+  constexpr int kMaxAttributes = 64;
+  int count = 0;
+  for (pugi::xml_attribute a = n.first_attribute(); a && count <= kMaxAttributes; a = a.next_attribute())
+    ++count;
+  if (count > kMaxAttributes) {
+    diag_.error(at(n), element(local_name(n.name())) + " has more than " + std::to_string(kMaxAttributes) +
+                           " attributes");
+    return;
+  }
   for (pugi::xml_attribute a : n.attributes()) {
     const std::string_view full(a.name());
     if (full == "xmlns" || full.substr(0, 6) == "xmlns:" || full.substr(0, 4) == "xml:" ||
@@ -251,6 +261,10 @@ void Reader::check_attributes(const pugi::xml_node& n, std::initializer_list<std
     }
     const std::string_view name = local_name(a.name());
     if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
+    if (diag_.remarks_full()) {
+      diag_.warning(at(n), std::string());  // dropped: only counted, so the list says that more followed
+      continue;
+    }
     const std::vector<std::string_view> candidates(allowed.begin(), allowed.end());
     diag_.warning(attr_at(n, name, false), "unknown attribute " + std::string(name) + " on " +
                                                element(local_name(n.name())) + " is ignored" +
@@ -314,7 +328,9 @@ void Reader::check_entities(std::size_t begin, std::size_t end) {
   // pugixml expands the predefined and numeric entities only and leaves any other reference in place, so a
   // reference to an entity declared in a DTD would be read as its literal name.
   end = std::min(end, text_.size());
-  for (std::size_t i = text_.find('&', begin); i < end; i = text_.find('&', i + 1)) {
+  if (begin >= end) return;
+  const std::string_view range = text_.substr(0, end);  // searches stop at the end of the range
+  for (std::size_t i = range.find('&', begin); i != std::string_view::npos; i = range.find('&', i + 1)) {
     std::size_t j = i + 1;
     while (j < end && (std::isalnum(static_cast<unsigned char>(text_[j])) || text_[j] == '_' ||
                        text_[j] == '-' || text_[j] == '.' || text_[j] == '#')) {
@@ -1098,8 +1114,15 @@ bool Reader::read_posture(const pugi::xml_node& n, std::vector<spec::PostureEntr
 void Reader::check_affiliates(spec::Utterance& out) {
   std::map<std::string, std::size_t, std::less<>> tag_index;
   std::vector<std::string_view> tag_names;
+  // words_before[i]: the number of words among tokens [0, i); where each (normalized) word occurs.
+  std::vector<std::size_t> words_before(out.tokens.size() + 1, 0);
+  std::map<std::string, std::vector<std::size_t>, std::less<>> word_positions;
   for (std::size_t i = 0; i < out.tokens.size(); ++i) {
-    if (out.tokens[i].kind == spec::Token::Kind::kTimeTag) {
+    const bool word = out.tokens[i].kind == spec::Token::Kind::kWord;
+    words_before[i + 1] = words_before[i] + (word ? 1 : 0);
+    if (word) {
+      word_positions[normalized_word(out.tokens[i].text)].push_back(i);
+    } else {
       tag_index.emplace(out.tokens[i].text, i);
       tag_names.push_back(out.tokens[i].text);
     }
@@ -1131,20 +1154,26 @@ void Reader::check_affiliates(spec::Utterance& out) {
       diag_.error(a.where, "the affiliate ends (" + a.end + ") before it starts (" + a.onset + ")");
       ok = false;
     }
-    std::vector<std::string> words;
-    for (std::size_t i = onset + 1; ok && i < end; ++i) {
-      if (out.tokens[i].kind == spec::Token::Kind::kWord)
-        words.push_back(normalized_word(out.tokens[i].text));
-    }
-    if (ok && words.empty()) {
+    if (ok && words_before[end] == words_before[onset + 1]) {
       diag_.error(a.where, "the affiliate " + a.onset + ".." + a.end + " spans no words");
       ok = false;
     }
-    if (ok && !a.focus.empty() &&
-        std::find(words.begin(), words.end(), normalized_word(a.focus)) == words.end()) {
-      diag_.error(a.where, "the focus word " + in_quotes(a.focus) + " is not among the affiliate's words (" +
-                               join(std::vector<std::string_view>(words.begin(), words.end())) + ")");
-      ok = false;
+    if (ok && !a.focus.empty()) {
+      const auto positions = word_positions.find(normalized_word(a.focus));
+      const bool inside =
+          positions != word_positions.end() &&
+          std::lower_bound(positions->second.begin(), positions->second.end(), onset + 1) !=
+              positions->second.end() &&
+          *std::lower_bound(positions->second.begin(), positions->second.end(), onset + 1) < end;
+      if (!inside) {
+        std::vector<std::string_view> words;
+        for (std::size_t i = onset + 1; i < end && words.size() <= 12; ++i) {
+          if (out.tokens[i].kind == spec::Token::Kind::kWord) words.push_back(out.tokens[i].text);
+        }
+        diag_.error(a.where, "the focus word " + in_quotes(a.focus) +
+                                 " is not among the affiliate's words (" + join(words) + ")");
+        ok = false;
+      }
     }
     if (ok) kept.push_back(std::move(g));
   }

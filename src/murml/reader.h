@@ -14,8 +14,8 @@
 namespace coverbal::murml {
 
 struct ReadOptions {
-  std::size_t max_bytes = std::size_t{16} << 20;  // larger inputs are rejected (bounded memory)
-  int max_depth = 64;                             // constraint nesting deeper than this is rejected
+  std::size_t max_bytes = std::size_t{4} << 20;  // larger inputs are rejected (memory stays bounded)
+  int max_depth = 64;                            // constraint nesting deeper than this is rejected
 };
 
 struct ReadResult {

@@ -894,18 +894,20 @@ int GestureResolver::walk_symmetrical(const spec::Constraint& c, int parent, Con
   for (std::size_t i = first; i < last; ++i) {
     if (out_.constraints[i].part == part_of(to)) explicit_slots.insert(out_.constraints[i].slot);
   }
+  // The first static given for the other arm, per slot: what a mirrored static of that slot is compared to.
+  std::map<spec::Slot, std::size_t> given_static;
+  for (std::size_t i = first; i < last; ++i) {
+    const ResolvedConstraint& c = out_.constraints[i];
+    if (c.part == part_of(to) && !c.dynamic) given_static.emplace(c.slot, i);
+  }
   std::map<int, int> mirrored;
   for (std::size_t i = first; i < last; ++i) {
     const ResolvedConstraint& d = out_.constraints[i];
     if (d.part != part_of(dominant)) continue;
     ResolvedConstraint copy = mirror(d, static_cast<int>(i), to, m);
     if (explicit_slots.count(d.slot) != 0) {
-      for (std::size_t k = first; k < last; ++k) {
-        const ResolvedConstraint& given = out_.constraints[k];
-        if (given.part == part_of(to) && given.slot == d.slot && !given.dynamic && !d.dynamic) {
-          compare_explicit(copy, given);
-        }
-      }
+      const auto given = given_static.find(d.slot);
+      if (!d.dynamic && given != given_static.end()) compare_explicit(copy, out_.constraints[given->second]);
       continue;
     }
     out_.constraints.push_back(std::move(copy));

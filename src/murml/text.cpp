@@ -113,12 +113,28 @@ std::string declared_encoding(std::string_view s) {
 
 void Diagnostics::add(spec::Severity severity, const spec::SourceLocation& where, std::string message) {
   if (stopped_) return;
-  if (severity == spec::Severity::kError) ++errors_;
-  // Past the caps one last error marks that the rest was dropped.
-  if (errors_ > kMaxErrors || out_.size() >= kMaxTotal) {
-    out_.push_back({spec::Severity::kError, where, "too many problems; stopping here"});
-    stopped_ = true;
+  if (severity == spec::Severity::kError) {
+    // Past the cap one last error marks that reading stopped.
+    if (++errors_ > kMaxErrors) {
+      out_.push_back({spec::Severity::kError, where, "too many errors; stopping here"});
+      stopped_ = true;
+      return;
+    }
+  } else if (++remarks_ > kMaxRemarks) {
+    // Warnings and notes past their cap are dropped (reading goes on); one note says so.
+    if (remarks_ == kMaxRemarks + 1) {
+      out_.push_back({spec::Severity::kNote, where, "more warnings follow; they are not shown"});
+    }
     return;
+  }
+  // Messages quote the input; a megabyte-long name must not make a megabyte-long message.
+  constexpr std::size_t kMaxMessage = 1000;
+  if (message.size() > kMaxMessage) {
+    std::size_t cut = kMaxMessage;
+    while (cut > 0 && (static_cast<unsigned char>(message[cut]) & 0xC0) == 0x80)
+      --cut;  // not inside a character
+    message.resize(cut);
+    message += "...";
   }
   out_.push_back({severity, where, std::move(message)});
 }
@@ -193,10 +209,25 @@ spec::SourceLocation LineIndex::at(std::size_t offset) const {
   const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
   const std::size_t line = static_cast<std::size_t>(it - line_starts_.begin());
   const std::size_t start = line_starts_[line - 1];
-  int column = 1;
-  for (std::size_t i = start; i < offset; ++i) {
-    if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++column;
+  // Columns count characters from the line's start; the reader asks in document order, so counting resumes
+  // from the previous answer on the same line (linear time even for a file on one long line).
+  const auto characters = [&](std::size_t from, std::size_t to) {
+    int n = 0;
+    for (std::size_t i = from; i < to; ++i)
+      n += (static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80 ? 1 : 0;
+    return n;
+  };
+  int column = 0;
+  if (cached_line_ == line && cached_offset_ <= offset) {
+    column = cached_column_ + characters(cached_offset_, offset);
+  } else if (cached_line_ == line && cached_offset_ - offset < offset - start) {
+    column = cached_column_ - characters(offset, cached_offset_);  // a little way back on the same line
+  } else {
+    column = 1 + characters(start, offset);
   }
+  cached_line_ = line;
+  cached_offset_ = offset;
+  cached_column_ = column;
   return {file_, static_cast<int>(line), column};
 }
 
@@ -261,6 +292,7 @@ int edit_distance(std::string_view a, std::string_view b) {
 }
 
 std::string suggest(std::string_view name, std::span<const std::string_view> candidates, int count) {
+  if (name.size() > 64) return "";  // no symbol is that long
   std::vector<std::pair<int, std::string_view>> scored;
   const int limit = std::max(1, static_cast<int>(name.size()) / 3);
   for (std::string_view c : candidates) {

@@ -16,7 +16,7 @@ namespace coverbal::murml {
 class Diagnostics {
  public:
   static constexpr std::size_t kMaxErrors = 100;
-  static constexpr std::size_t kMaxTotal = 400;
+  static constexpr std::size_t kMaxRemarks = 300;  // warnings and notes
 
   explicit Diagnostics(std::vector<spec::Diagnostic>& out) : out_(out) {}
 
@@ -32,12 +32,15 @@ class Diagnostics {
   void add(spec::Severity severity, const spec::SourceLocation& where, std::string message);
 
   std::size_t error_count() const { return errors_; }
-  // True once a cap was reached: callers stop reading.
+  // True once kMaxErrors errors were reported: callers stop reading.
   bool saturated() const { return stopped_; }
+  // True once warnings are no longer kept: callers may skip composing them.
+  bool remarks_full() const { return remarks_ >= kMaxRemarks; }
 
  private:
   std::vector<spec::Diagnostic>& out_;
   std::size_t errors_ = 0;
+  std::size_t remarks_ = 0;
   bool stopped_ = false;
 };
 
@@ -50,7 +53,8 @@ struct Decoded {
 };
 Decoded decode(std::string_view bytes, const std::string& file, Diagnostics& diagnostics);
 
-// Maps byte offsets of a UTF-8 text to 1-based line and column (columns count characters).
+// Maps byte offsets of a UTF-8 text to 1-based line and column (columns count characters). Not thread-safe
+// (it remembers its last answer to count on from there).
 class LineIndex {
  public:
   LineIndex(std::string_view text, std::string file);
@@ -61,6 +65,9 @@ class LineIndex {
   std::string_view text_;
   std::string file_;
   std::vector<std::size_t> line_starts_;
+  mutable std::size_t cached_line_ = 0;
+  mutable std::size_t cached_offset_ = 0;
+  mutable int cached_column_ = 1;
 };
 
 // A whole token as a finite number (no trailing characters, no hex, no inf/nan); false otherwise.

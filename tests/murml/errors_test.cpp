@@ -224,9 +224,20 @@ TEST(Errors, BoundedInputAndDiagnostics) {
   const auto start = std::chrono::steady_clock::now();
   const auto r = parse(many, "many.xml");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LE(r.diagnostics.size(), 401u);
-  EXPECT_NE(find(r.diagnostics, "too many problems; stopping here"), nullptr);
+  EXPECT_EQ(test::errors(r.diagnostics), 101);
+  EXPECT_NE(find(r.diagnostics, "too many errors; stopping here"), nullptr);
   EXPECT_LT(seconds, 30.0);  // a hang guard only (it takes milliseconds)
+  // Warnings alone never stop the reading: 100000 unknown attributes on one long line give a valid result
+  // with a bounded list, read in linear time.
+  std::string warned = "<murml-description><parallel>";
+  for (int i = 0; i < 60000; ++i) warned += "<static slot=\"HandShape\" value=\"ASL5\" bogus=\"1\"/>";
+  warned += "</parallel></murml-description>";
+  const auto w = check(warned, "warned.xml");
+  EXPECT_TRUE(w.read.ok());
+  EXPECT_TRUE(w.resolved.ok());
+  EXPECT_EQ(w.read.utterance.gestures.at(0).constraints->children.size(), 60000u);
+  EXPECT_LE(w.read.diagnostics.size(), 301u);
+  EXPECT_NE(find(w.read.diagnostics, "more warnings follow", spec::Severity::kNote), nullptr);
 }
 
 TEST(Errors, StructuralProblems) {
