@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include "murml/text.h"
 
@@ -88,22 +89,32 @@ bool is_zero_vector(std::string_view text) {
   return true;
 }
 
-// A text key of a constraint subtree as written, to find sequences that repeat.
-std::string signature(const spec::Constraint& c) {
-  std::string s = std::to_string(static_cast<int>(c.kind)) + ":" + std::to_string(static_cast<int>(c.slot)) +
-                  ":" + std::to_string(static_cast<int>(c.scope)) + ":" + c.value + "{";
+std::size_t combine(std::size_t seed, std::size_t h) {
+  return seed ^ (h + 0x9e3779b97f4a7c15ULL + (seed << 6) + (seed >> 2));
+}
+
+// A key of a constraint subtree as written, to find sequences that repeat; each node is hashed once
+// (memoized), so the keys of nested sequences cost linear time.
+std::size_t signature(const spec::Constraint& c,
+                      std::unordered_map<const spec::Constraint*, std::size_t>& memo) {
+  if (const auto it = memo.find(&c); it != memo.end()) return it->second;
+  const std::hash<std::string_view> text;
+  std::size_t h = combine(static_cast<std::size_t>(c.kind) * 131 + static_cast<std::size_t>(c.slot),
+                          static_cast<std::size_t>(c.scope) * 7 + static_cast<std::size_t>(c.mode));
+  h = combine(h, text(c.value));
   for (const auto& e : c.elements) {
-    s += element_type_name(e.type) + "[";
-    for (const auto& v : e.values) s += value_type_name(v.type) + "=" + v.name + ";";
-    s += "]";
+    h = combine(h, static_cast<std::size_t>(e.type) + 1000);
+    for (const auto& v : e.values) h = combine(combine(h, static_cast<std::size_t>(v.type)), text(v.name));
   }
-  if (c.keyframing) s += "kf:" + c.keyframing->name + ":" + std::to_string(c.keyframing->phases.size());
-  for (const auto& k : c.children) s += signature(k) + ",";
-  return s + "}";
+  if (c.keyframing) h = combine(combine(h, text(c.keyframing->name)), c.keyframing->phases.size());
+  for (const auto& k : c.children) h = combine(h, signature(k, memo));
+  memo.emplace(&c, h);
+  return h;
 }
 
 // The shortest period p (n = p * k, k >= 2) of a list of keys; 0 when it does not repeat.
-int period_of(const std::vector<std::string>& keys) {
+template <class Key>
+int period_of(const std::vector<Key>& keys) {
   const std::size_t n = keys.size();
   for (std::size_t p = 1; p <= n / 2; ++p) {
     if (n % p != 0) continue;
@@ -205,6 +216,7 @@ class GestureResolver {
   spec::Scope gesture_scope_ = spec::Scope::kNone;
   bool ok_ = true;
   int depth_ = 0;
+  std::unordered_map<const spec::Constraint*, std::size_t> signatures_;
 };
 
 int GestureResolver::walk(const spec::Constraint& c, int parent, Context ctx) {
@@ -232,8 +244,8 @@ int GestureResolver::walk_node(const spec::Constraint& c, int parent, Context ct
   const int index = add_node(std::move(n));
   for (const auto& k : c.children) walk(k, index, ctx);
   if (c.kind == spec::NodeKind::kSequence) {
-    std::vector<std::string> keys;
-    for (const auto& k : c.children) keys.push_back(signature(k));
+    std::vector<std::size_t> keys;
+    for (const auto& k : c.children) keys.push_back(signature(k, signatures_));
     if (const int p = period_of(keys); p > 0) {
       out_.timing_tree[index].period = p;
       out_.timing_tree[index].repetitions = static_cast<int>(keys.size()) / p;
