@@ -641,6 +641,7 @@ std::optional<spec::Gesture> Reader::read_description(const pugi::xml_node& n, s
 
 void Reader::read_bml(const pugi::xml_node& n, spec::Utterance& out) {
   check_attributes(n, {"id", "characterId", "composition"});
+  const std::size_t before = out.gestures.size();
   for (pugi::xml_node c : n.children()) {
     if (diag_.saturated()) return;
     if (c.type() != pugi::node_element) continue;
@@ -674,6 +675,10 @@ void Reader::read_bml(const pugi::xml_node& n, spec::Utterance& out) {
       }
     }
     if (descriptions == 0) diag_.error(at(c), element(name) + " holds no <murml-description>");
+  }
+  if (out.gestures.size() == before && diag_.error_count() == 0) {
+    diag_.warning(at(n),
+                  "this <bml> holds no <murmlgesture> or <murmlface>: nothing for coverbal to perform");
   }
 }
 

@@ -269,3 +269,16 @@ TEST(Reader, CrlfLineEndingsKeepLinesAndColumns) {
 
 }  // namespace
 }  // namespace coverbal::murml
+
+namespace coverbal::murml {
+namespace {
+
+TEST(Reader, BmlWithoutMurmlSaysSo) {
+  const auto r = parse("<bml id=\"b\"><speech id=\"s\"><text>hi</text></speech></bml>", "speech.xml");
+  EXPECT_TRUE(r.ok());
+  EXPECT_TRUE(r.utterance.gestures.empty());
+  EXPECT_NE(test::find(r.diagnostics, "holds no <murmlgesture> or <murmlface>", spec::Severity::kWarning), nullptr);
+}
+
+}  // namespace
+}  // namespace coverbal::murml
