@@ -122,12 +122,15 @@ void BM_AgentFrame(benchmark::State& state) {
   double t = 0.0;
   for (; t < 1.2; t += 1.0 / 60.0) agent->update(t);
   const double start = t;
-  long frames = 0, reached = 0;
+  long frames = 0, reached = 0, limited = 0;
   for (auto _ : state) {
     agent->update(t);
     benchmark::DoNotOptimize(agent->model().data());
-    reached += agent->arm(ik::Side::kRight).last_solution().reached() +
-               agent->arm(ik::Side::kLeft).last_solution().reached();
+    for (ik::Side side : {ik::Side::kRight, ik::Side::kLeft}) {
+      const ik::ArmSolution& sol = agent->arm(side).last_solution();
+      reached += sol.reached();
+      limited += (sol.status & (ik::kSwivelLimited | ik::kOrientationLimited)) != 0;
+    }
     ++frames;
     t += 1.0 / 240.0;
     if (t > Scene::kLength - 0.2) {  // replay the stroke phase
@@ -141,6 +144,8 @@ void BM_AgentFrame(benchmark::State& state) {
     while (agent->events().pop(&e)) benchmark::DoNotOptimize(e);
   }
   state.counters["joints"] = s.size();
+  state.counters["ik_limited_pct"] =
+      frames ? 50.0 * static_cast<double>(limited) / static_cast<double>(frames) : 0.0;
   state.counters["ik_reached_pct"] =
       frames ? 50.0 * static_cast<double>(reached) / static_cast<double>(frames) : 0.0;
   state.counters["agents_at_60fps"] =

@@ -340,10 +340,19 @@ void ArmMcp::start_retraction(Slot& s, double t, EventQueue& events) {
 void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> local, EventQueue& events) {
   if (static_cast<int>(local.size()) != skeleton_.size()) return;
   if (!started_) {
-    // Until an LMP moves it, the arm rests where it is.
+    // The arm starts in its rest posture, held by the IK like the end of a retraction, so that every LMP
+    // activates from a pose the IK produced (the skeleton's rest pose, the arm hanging straight, is not one:
+    // its shoulder twist differs from the IK's for the same wrist position).
     Quat hand;
     chain(torso, local, &position_, &hand);
     velocity_.setZero();
+    const Vec3d rest = params_.retraction_target(arm_.side, Retraction::kRest, position_);
+    scratch_.assign(1, GuidingStroke::linear(rest, t + kMinBlend));
+    if (form_trajectory(trajectory_params_, {t, rest, Vec3d::Zero()}, scratch_, retraction_) ==
+        FormStatus::kOk) {
+      position_ = rest;
+      source_ = Source::kRetraction;
+    }
     fingers_.angles(local, finger_angles_);
     record_frame(t, torso, local);
     time_ = t;

@@ -13,6 +13,7 @@
 //   rest or interim rest position, the wrist joint and the fingers back to rest in joint space) — unless the
 //   next gesture's preparation has taken over first.
 //
+// The arm starts in its rest posture (the rest wrist position of data/motor/mcp.json, solved by the IK).
 // Each frame, as the paper: the external LMPs (wrist position, orientation, swivel) give the IK goal, the arm
 // IK (src/ik) solves clavicle, shoulder, elbow and wrist within their limits (swivel from its LMP or Eq. 1),
 // then the joint-angle LMPs override their joints. Gestures may be added while earlier ones run; nothing is

@@ -67,6 +67,9 @@ class CubicBSpline {
   int span_count() const { return static_cast<int>(span_start_.size()); }
   double span_start(int i) const { return span_start_[i]; }
   const std::array<Vec3d, 2>& span_bounds(int i) const { return span_bounds_[i]; }
+  double span_end(int i) const { return i + 1 < span_count() ? span_start_[i + 1] : end_time(); }
+  // Span i as a cubic in local time tau = t - span_start(i): c[0] + c[1] tau + c[2] tau^2 + c[3] tau^3.
+  const std::array<Vec3d, 4>& span_polynomial(int i) const { return coefficients_[i]; }
 
   // The largest acceleration magnitude over the whole curve: acceleration is linear on each span, so its
   // maximum is at a span end.

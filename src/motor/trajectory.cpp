@@ -60,7 +60,7 @@ TrajectoryParams TrajectoryParams::from_json(std::string_view text, const body::
   if (!(p.torso.min.array() < p.torso.max.array()).all()) r.fail("torso", "the padded box is empty");
 
   const auto& avoid = r.object(r.root(), "avoidance");
-  p.samples_per_component = static_cast<int>(r.number(avoid, "samples_per_component", 1, 1000));
+  p.resolution = r.number(avoid, "resolution", 1e-5, 0.1);
   p.max_avoidance_passes = static_cast<int>(r.number(avoid, "max_passes", 0, 100));
   p.max_split_depth = static_cast<int>(r.number(avoid, "max_split_depth", 0, 8));
   return p;
@@ -148,6 +148,59 @@ int Trajectory::circumventions() const {
 
 namespace {
 
+// The deepest point of the curve over [t0, t1] inside the torso box, to `resolution` seconds: each span is
+// subdivided, and every piece whose Bezier control points' box misses the torso box is discarded (the
+// convex hull property); the midpoints of the pieces left at the resolution are measured. Returns the
+// depth (0: the curve stays out) and its time.
+class Penetration {
+ public:
+  Penetration(const CubicBSpline& curve, const TorsoBox& box, double resolution)
+      : curve_(curve), box_(box), resolution_(resolution) {}
+
+  // Successive calls must come in time order (t0 not before the previous call's): the spans are walked once.
+  double deepest(double t0, double t1, double* t_deep) {
+    best_ = 0.0;
+    t_best_ = t0;
+    while (next_ < curve_.span_count() && curve_.span_end(next_) <= t0) ++next_;
+    for (int k = next_; k < curve_.span_count() && curve_.span_start(k) < t1; ++k) {
+      const double a = std::max(t0, curve_.span_start(k)), b = std::min(t1, curve_.span_end(k));
+      if (a < b) piece(curve_.span_polynomial(k), curve_.span_start(k), a - curve_.span_start(k), b - a);
+    }
+    *t_deep = t_best_;
+    return best_;
+  }
+
+ private:
+  // The piece [u, u + h] (local time) of the polynomial c of the span starting at `start`.
+  void piece(const std::array<Vec3d, 4>& c, double start, double u, double h) {
+    const Vec3d d0 = c[0] + u * (c[1] + u * (c[2] + u * c[3]));
+    const Vec3d d1 = c[1] + u * (2.0 * c[2] + 3.0 * u * c[3]);
+    const Vec3d d2 = c[2] + 3.0 * u * c[3];
+    const Vec3d b1 = d0 + (h / 3.0) * d1, b2 = b1 + (h / 3.0) * d1 + (h * h / 3.0) * d2;
+    const Vec3d b3 = d0 + h * (d1 + h * (d2 + h * c[3]));
+    const Vec3d lo = d0.cwiseMin(b1).cwiseMin(b2).cwiseMin(b3),
+                hi = d0.cwiseMax(b1).cwiseMax(b2).cwiseMax(b3);
+    if (!((lo.array() < box_.max.array()).all() && (hi.array() > box_.min.array()).all())) return;
+    if (h <= resolution_) {
+      const double m = u + 0.5 * h;
+      const double d = box_.depth(c[0] + m * (c[1] + m * (c[2] + m * c[3])));
+      if (d > best_) {
+        best_ = d;
+        t_best_ = start + m;
+      }
+      return;
+    }
+    piece(c, start, u, 0.5 * h);
+    piece(c, start, u + 0.5 * h, 0.5 * h);
+  }
+
+  const CubicBSpline& curve_;
+  const TorsoBox& box_;
+  double resolution_;
+  int next_ = 0;  // the first span not yet passed
+  double best_ = 0.0, t_best_ = 0.0;
+};
+
 // The working state of one formation, over the Trajectory's own (reserved) storage.
 class Former {
  public:
@@ -205,29 +258,12 @@ class Former {
   Check avoid_torso_curve(const CubicBSpline& curve, bool fix) {
     const TorsoBox& box = p_.torso;
     Check result = Check::kClear;
-    int span = 0, first_span = 0;
+    Penetration penetration(curve, box, p_.resolution);
     for (std::size_t i = 0; i < strokes_.size(); ++i) {
       const double ts = i == 0 ? start_.time : strokes_[i - 1].end_time, te = strokes_[i].end_time;
-      // The stroke's spans lie within their control points' boxes: where none of these meets the torso
-      // box, neither does the curve, and sampling is not needed.
-      bool may_enter = false;
-      while (first_span + 1 < curve.span_count() && curve.span_start(first_span + 1) <= ts) ++first_span;
-      for (int k = first_span; k < curve.span_count() && curve.span_start(k) < te && !may_enter; ++k) {
-        const auto& b = curve.span_bounds(k);
-        may_enter = (b[0].array() < box.max.array()).all() && (b[1].array() > box.min.array()).all();
-      }
-      if (!may_enter) continue;
       const bool curved = strokes_[i].kind == StrokeKind::kCurvilinear;
-      const int samples = p_.samples_per_component * (curved ? 3 : 1);
-      double deepest = 0.0, t_deep = 0.0;
-      for (int k = 1; k < samples; ++k) {
-        const double t = ts + (te - ts) * k / samples;
-        const double d = box.depth(curve.position_forward(t, span));
-        if (d > deepest) {
-          deepest = d;
-          t_deep = t;
-        }
-      }
+      double t_deep = ts;
+      const double deepest = penetration.deepest(ts, te, &t_deep);
       if (deepest <= 0.0 || (i == 0 && box.contains(start_.position))) continue;
       if (!fix) return Check::kStuck;
       const Vec3d q = curve.evaluate(t_deep);

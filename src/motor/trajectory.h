@@ -49,11 +49,11 @@ struct TrajectoryParams {
   double velocity_gain = 1.0;     // the default k of a stroke
   double curvature = 0.6;         // the default degree of curvature of a curvilinear stroke
   Tangent tangent = Tangent::kBisector;
-  TorsoBox torso;                  // body frame, metres
-  double clearance = 0.03;         // metres a circumventing stroke keeps from the torso box
-  int samples_per_component = 12;  // samples per linear component when checking the formed curve
-  int max_avoidance_passes = 4;    // checks of the formed curve (each may add circumventing strokes)
-  int max_split_depth = 3;         // circumventing strokes per original stroke: up to 2^depth pieces
+  TorsoBox torso;                // body frame, metres
+  double clearance = 0.03;       // metres a circumventing stroke keeps from the torso box
+  double resolution = 5e-4;      // seconds: how finely the formed curve is checked against the torso
+  int max_avoidance_passes = 4;  // checks of the formed curve (each may add circumventing strokes)
+  int max_split_depth = 3;       // circumventing strokes per original stroke: up to 2^depth pieces
 
   // Reads the JSON of data/motor/trajectory.json; the torso box is given there relative to joints of
   // `skeleton` (the box around their rest positions, padded). Throws coverbal::Error on bad values.

@@ -32,6 +32,7 @@ struct Recording {
   float worst_ik_error = 0.0f;  // metres between the commanded and the reached wrist
   bool always_reached = true;
   int outside_box = 0, frames = 0;
+  float worst_joint_step = 0.0f;  // radians an arm joint turned between two frames (after the run's first)
 };
 
 // Steps the agent from t0 to t1 at 240 Hz, and at the extra times given (sorted in).
@@ -42,9 +43,20 @@ void record(Agent& agent, double t0, double t1, Recording& r, std::vector<double
   const auto& box = TrajectoryParams::standard().torso;
   std::sort(extra.begin(), extra.end());
   std::size_t e = 0;
+  std::vector<Quat> previous;
   for (double t : times) {
     for (; e < extra.size() && extra[e] < t; ++e) agent.update(extra[e]);
     agent.update(t);
+    if (!previous.empty()) {
+      for (Side side : {Side::kRight, Side::kLeft}) {
+        const ik::ArmModel& a = agent.arm(side).arm();
+        for (int j : {a.clavicle, a.shoulder, a.elbow, a.wrist}) {
+          r.worst_joint_step =
+              std::max(r.worst_joint_step, body::rotation_distance(previous[j], agent.pose().local[j]));
+        }
+      }
+    }
+    previous = agent.pose().local;
     r.right.x.push_back(agent.wrist_position(Side::kRight));
     r.left.x.push_back(agent.wrist_position(Side::kLeft));
     for (Side side : {Side::kRight, Side::kLeft}) {
@@ -205,8 +217,10 @@ TEST(ArmMcp, GestureRunsThroughItsPhasesFromRest) {
   // Velocity continuous everywhere, the activation included: no frame-to-frame change beyond what the
   // trajectories' largest acceleration allows.
   EXPECT_LE(testing::max_velocity_step(r.right), r.max_acceleration * kDt * 1.02 + 1e-3);
-  // The left arm never moved.
+  // The left arm never moved; the arm's joints turned smoothly (under 0.03 rad per 1/240 s, 7 rad/s) after
+  // the first frame, which puts the arms from the skeleton's rest pose into the IK's rest posture.
   for (const auto& x : r.left.x) EXPECT_LT((x - r.left.x.front()).norm(), 1e-6);
+  EXPECT_LT(r.worst_joint_step, 0.03f);
 }
 
 TEST(ArmMcp, PositionConstraintsMetAtTheirTimesThroughIkAndFk) {
@@ -220,7 +234,8 @@ TEST(ArmMcp, PositionConstraintsMetAtTheirTimesThroughIkAndFk) {
   std::vector<PositionConstraint> constraints;
   for (double t = 0.0; t < 2.7; t += kDt) {
     probe.update(t);
-    if (const Trajectory* tr = probe.arm(Side::kRight).active_trajectory(); tr && constraints.empty()) {
+    const Trajectory* tr = probe.arm(Side::kRight).active_trajectory();
+    if (probe.arm(Side::kRight).state(1) == GestureState::kPreparation && constraints.empty()) {
       constraints.assign(tr->position_constraints().begin(), tr->position_constraints().end());
     }
   }
@@ -238,7 +253,8 @@ TEST(ArmMcp, PreparationActivatesItselfByTheLogarithmicLaw) {
   Agent agent;
   const Vec3d x_s(-0.05, 1.3, 0.4);
   agent.arm(Side::kRight).add(static_gesture(3, x_s, 2.0, 2.5, Retraction::kRest));
-  const Vec3d x0 = agent.wrist_position(Side::kRight);  // FK of the rest pose
+  // The arm starts in its rest posture.
+  const Vec3d x0 = MotorParams::standard().retraction_target(Side::kRight, Retraction::kRest, Vec3d::Zero());
   Recording r;
   record(agent, 0.0, 2.2, r);
   const MotorEvent* start = find(r, 3, Phase::kPreparation, true);
@@ -289,6 +305,7 @@ TEST(ArmMcp, NextPreparationCutsOffTheRetractionC1) {
   EXPECT_TRUE(r2.always_reached);
   EXPECT_LE(r2.worst_violation, 1e-3f);
   EXPECT_EQ(r2.outside_box, 2 * r2.frames);
+  EXPECT_LT(r2.worst_joint_step, 0.03f);  // the joints too: no jump at the takeover
 }
 
 TEST(ArmMcp, DirectTransitionFromAHoldAndLateGestures) {
