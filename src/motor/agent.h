@@ -30,6 +30,9 @@ class Agent {
 
   const body::Skeleton& skeleton() const { return skeleton_; }
   const body::Pose& pose() const { return pose_; }
+  // For joints no MCP drives (the jaw, moved by the face): written before update(), they are part of that
+  // frame's forward kinematics.
+  body::Pose& mutable_pose() { return pose_; }
   std::span<const body::Transform> model() const { return model_; }
   // The model-space position of an arm's wrist joint after the last frame.
   Vec3d wrist_position(ik::Side side) const;

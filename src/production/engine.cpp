@@ -17,23 +17,35 @@
 #include "face/face_plan.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
-#include "production/arm_motor.h"
+#include "motor/agent.h"
 #include "production/chunk_plan.h"
-#include "production/head_motor.h"
 #include "production/params.h"
 #include "production/segmentation.h"
 #include "speech/synthesizer.h"
 
 namespace coverbal {
 
-using production::ArmGestureRequest;
-using production::ArmMotor;
 using production::ChunkPlan;
-using production::MotorEvent;
+using production::Vec3d;
 
 namespace {
 
 const char* arm_name(spec::Arm a) { return a == spec::Arm::kRight ? "right_arm" : "left_arm"; }
+ik::Side side_of(spec::Arm a) { return a == spec::Arm::kRight ? ik::Side::kRight : ik::Side::kLeft; }
+
+GesturePhase phase_of(motor::Phase p) {
+  switch (p) {
+    case motor::Phase::kPreparation:
+      return GesturePhase::kPreparation;
+    case motor::Phase::kStroke:
+      return GesturePhase::kStroke;
+    case motor::Phase::kHold:
+      return GesturePhase::kHold;
+    case motor::Phase::kRetraction:
+      return GesturePhase::kRetraction;
+  }
+  return GesturePhase::kPreparation;
+}
 
 }  // namespace
 
@@ -78,6 +90,7 @@ struct Engine::Impl {
     int arms_active = 0;  // arms still moving for it
     bool arm_done[2] = {false, false};
     bool uses[2] = {false, false};
+    motor::Retraction retraction[2] = {motor::Retraction::kRest, motor::Retraction::kRest};
     double stroke_onset = 0.0, hold_start = 0.0, hold_end = 0.0, period = 0.0;
     int repetitions = 1;
     bool finished = false;
@@ -88,25 +101,19 @@ struct Engine::Impl {
         skeleton(body::Skeleton::standard()),
         params(production::ProductionParams::standard()),
         face_model(face::FaceModel::standard()),
-        pose(skeleton),
-        model(skeleton.size()),
+        agent(skeleton),
         rotations(skeleton.size()),
-        right(skeleton, spec::Arm::kRight, params),
-        left(skeleton, spec::Arm::kLeft, params),
-        head(skeleton),
         face_weights(face_model.channel_count(), 0.0f),
         scratch(face_model.channel_count(), 0.0f) {
     for (int j = 0; j < skeleton.size(); ++j) joint_names.push_back(skeleton.name(j));
     face_names = face_model.channels();
     jaw = skeleton.require("temporomandibular");
-    torso = skeleton.parent(skeleton.require("r_sternoclavicular"));
-    arm_first = std::min(skeleton.require("r_sternoclavicular"), skeleton.require("l_sternoclavicular"));
     face::FacePlanOptions idle;
     idle.blink_seed = 0x5eedu;
     idle.duration = 3600.0;
     blinks = face::FacePlan::build(face_model, {}, {}, idle);
-    motor_events.reserve(64);
-    body::local_to_model(skeleton, pose, model);
+    agent.update(0.0);
+    drain_motor_events();
     write_outputs();
     wall_start = std::chrono::steady_clock::now();
     worker = std::thread([this] { plan_loop(); });
@@ -274,15 +281,11 @@ struct Engine::Impl {
       }
     }
     schedule(t);
-    // Motor programs, in the paper's order within each arm: wrist trajectory, IK, joint overrides.
-    body::local_to_model_range(skeleton, pose.local, pose.root_translation, model, 0, arm_first);
-    motor_events.clear();
-    right.update(t, model[torso], model, pose, motor_events);
-    left.update(t, model[torso], model, pose, motor_events);
-    head.update(t, pose);
-    for (const MotorEvent& e : motor_events) on_motor_event(e);
+    // The face first (it moves the jaw), then the motor layer's frame: every MCP in the paper's order and
+    // the forward kinematics of the body.
     update_face(t);
-    body::local_to_model(skeleton, pose, model);
+    agent.update(t);
+    drain_motor_events();
     progress(t);
     maybe_start_planning();
     write_outputs();
@@ -317,6 +320,7 @@ struct Engine::Impl {
     if (u.started) return;
     u.started = true;
     u.start = t;
+    std::vector<int> timed;
     // Gestures timed in seconds: on the utterance's clock.
     for (auto& plan : u.timed_plans) {
       const spec::Timing& timing = *u.spec.gestures[plan.gesture].timing;
@@ -335,13 +339,17 @@ struct Engine::Impl {
                            : 1;
       gt.hold_start = timing.onset + stroke * gt.repetitions;
       gt.stroke_end = std::max(gt.hold_start, timing.end);
-      add_gesture(u, -1, plan, gt, t, u.spec.gestures[plan.gesture]);
+      timed.push_back(add_gesture(u, -1, plan, gt, t, u.spec.gestures[plan.gesture]));
     }
+    std::sort(timed.begin(), timed.end(),
+              [&](int a, int b) { return gestures[a].stroke_onset < gestures[b].stroke_onset; });
+    queue(timed, more_to_come(u.first_chunk - 1));
   }
 
-  // Registers a gesture with its times (GestureTiming on a clock starting at `origin`) and queues it.
-  void add_gesture(Utterance& u, int chunk, const production::GesturePlan& plan, const production::GestureTiming& gt,
-                   double origin, const spec::Gesture& spec_gesture) {
+  // Registers a gesture with its times (GestureTiming on a clock starting at `origin`); queue() hands it to
+  // the motor layer.
+  int add_gesture(Utterance& u, int chunk, const production::GesturePlan& plan, const production::GestureTiming& gt,
+                  double origin, const spec::Gesture& spec_gesture) {
     Gesture g;
     g.chunk = chunk;
     g.utterance = u.id;
@@ -362,24 +370,145 @@ struct Engine::Impl {
     for (int r = 0; r < gt.repetitions; ++r) {
       for (double b : plan.breakpoints) g.record.breakpoints.push_back(g.stroke_onset + r * g.period + b);
     }
-    const int index = static_cast<int>(gestures.size());
     for (const auto& a : plan.arms) {
       const int side = a.arm == spec::Arm::kRight ? 0 : 1;
       g.uses[side] = true;
       ++g.arms_active;
       g.record.arms.push_back(arm_name(a.arm));
-      ArmGestureRequest req;
-      req.gesture = index;
-      req.stroke = &a;
-      req.stroke_onset = g.stroke_onset;
-      req.repetitions = gt.repetitions;
-      req.stroke_end = g.hold_start;
-      req.hold_end = g.hold_end;
-      (side == 0 ? right : left).enqueue(req);
     }
-    if (!plan.gaze.empty()) head.add(g.stroke_onset - 0.3, g.hold_end, plan.gaze, g.stroke_onset, plan.gaze_point_to);
+    const int index = static_cast<int>(gestures.size());
     u.gestures.push_back(index);
     gestures.push_back(std::move(g));
+    return index;
+  }
+
+  // Hands registered gestures (in stroke order) to the MCPs. How each arm's movement ends is decided here:
+  // straight on when the arm's next gesture must begin preparing within the direct threshold of this one's
+  // hold (co-articulation: the hand holds until that preparation takes over), else a retraction to the
+  // interim rest when more is to come, else to the rest position. A next chunk's preparation may still cut
+  // a retraction off (it blends into it).
+  void queue(const std::vector<int>& batch, bool more_to_come) {
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      Gesture& g = gestures[batch[k]];
+      for (const auto& a : g.plan->arms) {
+        int next = -1;
+        for (std::size_t n = k + 1; n < batch.size() && next < 0; ++n) {
+          if (gestures[batch[n]].plan->uses(a.arm)) next = batch[n];
+        }
+        queue_arm(batch[k], a, next, more_to_come);
+      }
+      queue_head(g);
+    }
+  }
+
+  void queue_arm(int index, const production::ArmStroke& a, int next, bool more_to_come) {
+    Gesture& g = gestures[index];
+    const int side = a.arm == spec::Arm::kRight ? 0 : 1;
+    motor::ArmMcp& mcp = agent.arm(side_of(a.arm));
+    const motor::TrajectoryParams& tp = motor::TrajectoryParams::standard();
+    // Absolute times, repetitions laid out; a movement relative to the hand starts where the hand is now.
+    const Vec3d x_s = a.start_from_current ? mcp.hand_state().position : a.start;
+    strokes.clear();
+    orientation.clear();
+    shapes.clear();
+    for (int r = 0; r < g.repetitions; ++r) {
+      const double base = g.stroke_onset + r * g.period;
+      for (const motor::GuidingStroke& st : a.strokes) {
+        if (static_cast<int>(strokes.size()) >= motor::ArmMcp::kMaxStrokes) break;
+        motor::GuidingStroke abs = st;
+        abs.end_time = base + st.end_time;
+        if (a.start_from_current) abs.end_position = x_s + st.end_position;
+        strokes.push_back(abs);
+      }
+      for (const auto& key : a.orientation) {
+        const double t = base + key.time;
+        if (orientation.size() < motor::kMaxKeys && (orientation.empty() || t > orientation.back().time + 1e-6)) {
+          orientation.push_back({t, key.hand});
+        }
+      }
+      for (const auto& key : a.hand_shape) {
+        const double t = base + key.time;
+        if (shapes.size() < motor::kMaxKeys && (shapes.empty() || t > shapes.back().time + 1e-6)) {
+          motor::HandShapeKey hk;
+          hk.time = t;
+          for (int j = 0; j < motor::kHandJoints; ++j) hk.shape[j] = key.posture.joints[j].rotation;
+          shapes.push_back(hk);
+        }
+      }
+    }
+    motor::Retraction retraction = more_to_come ? motor::Retraction::kInterimRest : motor::Retraction::kRest;
+    if (next >= 0) {
+      const Gesture& n = gestures[next];
+      const production::ArmStroke* na = n.plan->arm(a.arm);
+      const Vec3d end = strokes.empty() ? x_s : strokes.back().end_position;
+      const Vec3d next_start = na->start_from_current ? end : na->start;
+      const double prepare_from = n.stroke_onset - motor::preparation_duration(tp, end, next_start);
+      retraction = prepare_from - g.hold_end <= params.direct_threshold ? motor::Retraction::kNone
+                                                                        : motor::Retraction::kInterimRest;
+    }
+    g.retraction[side] = retraction;
+    motor::ArmGesture ag;
+    ag.id = index;
+    ag.start_position = x_s;
+    ag.start_time = g.stroke_onset;
+    ag.strokes = strokes;
+    ag.hold_until = g.hold_end;
+    ag.retraction = retraction;
+    ag.orientation = orientation;
+    ag.hand_shape = shapes;
+    try {
+      mcp.add(ag);
+    } catch (const Error& e) {
+      warn(g, std::string("gesture '") + g.record.id + "' on the " + arm_name(a.arm) + " is left out: " + e.what());
+      arm_finished(g, side, Transition::kRest);
+    }
+  }
+
+  // The gaze keys of a gesture as a head gesture: from shortly before the stroke, back to the listener
+  // after the hold.
+  void queue_head(const Gesture& g) {
+    const auto& plan = *g.plan;
+    if (plan.gaze.empty()) return;
+    head_keys.clear();
+    const body::Vec3 eyes = 0.5f * (skeleton.rest_positions()[skeleton.require("l_eyeball_joint")] +
+                                    skeleton.rest_positions()[skeleton.require("r_eyeball_joint")]);
+    for (const auto& k : plan.gaze) {
+      motor::HeadKey hk;
+      hk.time = g.stroke_onset + k.time;
+      hk.gaze = plan.gaze_point_to ? body::Vec3(k.direction - eyes) : k.direction;
+      if (head_keys.empty() || hk.time > head_keys.back().time + 1e-6) head_keys.push_back(hk);
+    }
+    motor::HeadKey back;
+    back.time = std::max(g.hold_end, head_keys.back().time) + 0.5;
+    head_keys.push_back(back);
+    motor::HeadGesture hg;
+    hg.id = static_cast<int>(&g - gestures.data());
+    hg.start_time = std::max(now, head_keys.front().time - 0.4);
+    hg.keys = head_keys;
+    try {
+      agent.head().add(hg);
+    } catch (const Error& e) {
+      warn(g, std::string("gesture '") + g.record.id + "': its gaze is left out: " + e.what());
+    }
+  }
+
+  void warn(const Gesture& g, std::string text) {
+    Event w;
+    w.kind = Event::Kind::kWarning;
+    w.time = now;
+    w.utterance = g.utterance;
+    w.chunk = g.chunk;
+    w.gesture = g.record.id;
+    w.text = std::move(text);
+    events.push_back(w);
+  }
+
+  void arm_finished(Gesture& g, int side, Transition transition) {
+    g.record.transition = transition;
+    if (!g.arm_done[side]) {
+      g.arm_done[side] = true;
+      if (--g.arms_active <= 0) g.finished = true;
+    }
   }
 
   // The scheduler: a Pending chunk may be uttered once its predecessor is Subsiding (or done): it lurks,
@@ -406,9 +535,9 @@ struct Engine::Impl {
       double start = normal;
       for (const auto& pg : plan.gestures) {
         for (const auto& a : pg.plan.arms) {
-          const ArmMotor& motor = a.arm == spec::Arm::kRight ? right : left;
-          const production::Vec3d xs = a.start_from_current ? motor.wrist() : a.start;
-          const double prep = motor.preparation_time(xs);
+          const motor::ArmMcp& mcp = agent.arm(side_of(a.arm));
+          const Vec3d xs = a.start_from_current ? mcp.hand_state().position : a.start;
+          const double prep = mcp.preparation_estimate(xs);
           start = std::max(start, t + prep - pg.timing.stroke_onset);
         }
       }
@@ -440,91 +569,84 @@ struct Engine::Impl {
       }
       pending_words.push_back(c.global);
       for (const auto& pg : plan.gestures) {
-        add_gesture(u, c.global, pg.plan, pg.timing, start, u.spec.gestures[pg.plan.gesture]);
-        c.gestures.push_back(static_cast<int>(gestures.size()) - 1);
-        c.prep_start = std::min(c.prep_start, gestures.back().stroke_onset);
+        c.gestures.push_back(add_gesture(u, c.global, pg.plan, pg.timing, start, u.spec.gestures[pg.plan.gesture]));
       }
-      anticipate();
+      std::sort(c.gestures.begin(), c.gestures.end(),
+                [&](int a, int b) { return gestures[a].stroke_onset < gestures[b].stroke_onset; });
+      queue(c.gestures, more_to_come(c.global));
     }
   }
 
-  // Arms retract to the interim rest while more chunks are to come (planned or planning).
-  void anticipate() {
-    bool more = false;
-    for (auto& c : chunks) {
-      if (c->state < ChunkState::kLurking) more = true;
-    }
-    right.set_anticipating(more);
-    left.set_anticipating(more);
+  // Another chunk follows `chunk` (planned or not): retractions then lead into the interim rest position.
+  bool more_to_come(int chunk) const { return chunk + 1 < static_cast<int>(chunks.size()); }
+
+  void drain_motor_events() {
+    motor::MotorEvent e;
+    while (agent.events().pop(&e)) on_motor_event(e);
   }
 
-  void on_motor_event(const MotorEvent& e) {
+  void on_motor_event(const motor::MotorEvent& e) {
+    if (e.limb == motor::Limb::kHead) return;  // the gaze follows its gesture; the arms report its phases
     if (e.gesture < 0 || e.gesture >= static_cast<int>(gestures.size())) return;
     Gesture& g = gestures[e.gesture];
-    const int side = e.arm == spec::Arm::kRight ? 0 : 1;
+    const int side = e.limb == motor::Limb::kRightArm ? 0 : 1;
+    const spec::Arm arm = side == 0 ? spec::Arm::kRight : spec::Arm::kLeft;
+    const GesturePhase phase = phase_of(e.phase);
+    if (e.failed) {
+      if (!e.start) {
+        warn(g, std::string("gesture '") + g.record.id + "': the " + arm_name(arm) + " could not prepare it");
+        arm_finished(g, side, Transition::kRest);
+      }
+      return;
+    }
     auto& phases = g.record.phases;
+    Event ev;
+    ev.time = e.time;
+    ev.utterance = g.utterance;
+    ev.chunk = g.chunk;
+    ev.phase = phase;
+    ev.gesture = g.record.id;
+    ev.arm = arm_name(arm);
     if (e.start) {
       // One phase list per gesture: the first arm to start a phase opens it, later arms widen it.
       bool found = false;
       for (auto& p : phases) {
-        if (p.type == e.phase && p.end >= e.time - 1e-9) {
+        if (p.type == phase && p.end >= e.time - 1e-9) {
           p.start = std::min(p.start, e.time);
           found = true;
         }
       }
-      if (!found) phases.push_back({e.phase, e.time, e.time});
-      if (e.phase == GesturePhase::kStroke && e.time > g.stroke_onset + 1e-6) {
-        const double delay = e.time - g.stroke_onset;
-        if (delay > g.record.stroke_delay + 1e-6) {
-          g.record.stroke_delay = delay;
-          Event w;
-          w.kind = Event::Kind::kWarning;
-          w.time = e.time;
-          w.utterance = g.utterance;
-          w.chunk = g.chunk;
-          w.gesture = g.record.id;
-          w.text = "gesture '" + g.record.id + "': its stroke starts " + std::to_string(static_cast<int>(delay * 1000)) +
-                   " ms after its synchrony point: the " + arm_name(e.arm) +
-                   " was still busy with an earlier gesture or could not prepare faster, so this gesture waits";
-          events.push_back(w);
-        }
+      if (!found) phases.push_back({phase, e.time, e.time});
+      if (phase == GesturePhase::kPreparation && e.delay > 1e-6 && e.delay > g.record.stroke_delay + 1e-6) {
+        g.record.stroke_delay = e.delay;
+        warn(g, "gesture '" + g.record.id + "': its stroke starts " + std::to_string(static_cast<int>(e.delay * 1000)) +
+                    " ms after its synchrony point: the " + arm_name(arm) +
+                    " was still busy with an earlier gesture or could not prepare faster, so this gesture waits");
       }
-      Event ev;
       ev.kind = Event::Kind::kPhaseStart;
-      ev.time = e.time;
-      ev.utterance = g.utterance;
-      ev.chunk = g.chunk;
-      ev.phase = e.phase;
-      ev.gesture = g.record.id;
-      ev.arm = arm_name(e.arm);
       events.push_back(ev);
-      if (g.chunk >= 0 && e.phase == GesturePhase::kPreparation) {
+      if (g.chunk >= 0 && phase == GesturePhase::kPreparation) {
         Chunk& c = *chunks[g.chunk];
         if (c.state == ChunkState::kLurking) set_state(c, ChunkState::kInExec, e.time);
       }
-    } else {
-      for (auto it = phases.rbegin(); it != phases.rend(); ++it) {
-        if (it->type == e.phase) {
-          it->end = std::max(it->end, e.time);
-          break;
-        }
-      }
-      Event ev;
-      ev.kind = Event::Kind::kPhaseEnd;
-      ev.time = e.time;
-      ev.utterance = g.utterance;
-      ev.chunk = g.chunk;
-      ev.phase = e.phase;
-      ev.gesture = g.record.id;
-      ev.arm = arm_name(e.arm);
-      events.push_back(ev);
+      return;
     }
-    if (e.has_transition) {
-      g.record.transition = e.transition;
-      if (!g.arm_done[side]) {
-        g.arm_done[side] = true;
-        if (--g.arms_active == 0) g.finished = true;
+    for (auto it = phases.rbegin(); it != phases.rend(); ++it) {
+      if (it->type == phase) {
+        it->end = std::max(it->end, e.time);
+        break;
       }
+    }
+    ev.kind = Event::Kind::kPhaseEnd;
+    events.push_back(ev);
+    // How the arm's movement ended.
+    if (phase == GesturePhase::kHold && (e.interrupted || g.retraction[side] == motor::Retraction::kNone)) {
+      arm_finished(g, side, Transition::kDirect);
+    } else if (phase == GesturePhase::kRetraction) {
+      arm_finished(g, side,
+                   e.interrupted ? Transition::kDirect
+                                 : (g.retraction[side] == motor::Retraction::kInterimRest ? Transition::kInterimRest
+                                                                                           : Transition::kRest));
     }
   }
 
@@ -549,7 +671,7 @@ struct Engine::Impl {
     // Blinks come from the engine's own plan, so they go on between phrases too.
     blinks.sample(t, scratch);
     face_weights[face_model.blink_channel()] = scratch[face_model.blink_channel()];
-    pose.local[jaw] = face::jaw_rotation(skeleton, jaw_angle);
+    agent.mutable_pose().local[jaw] = face::jaw_rotation(skeleton, jaw_angle);
   }
 
   void progress(double t) {
@@ -640,12 +762,12 @@ struct Engine::Impl {
     for (auto& u : utterances) {
       if (!u->done) return false;
     }
-    return !right.busy() && !left.busy();
+    return agent.arm(ik::Side::kRight).pending_count() == 0 && agent.arm(ik::Side::kLeft).pending_count() == 0;
   }
 
   void write_outputs() {
     for (int j = 0; j < skeleton.size(); ++j) {
-      const body::Quat& q = pose.local[j];
+      const body::Quat& q = agent.pose().local[j];
       rotations[j] = {q.w(), q.x(), q.y(), q.z()};
     }
   }
@@ -666,16 +788,17 @@ struct Engine::Impl {
   const body::Skeleton& skeleton;
   const production::ProductionParams& params;
   const face::FaceModel& face_model;
-  body::Pose pose;
-  std::vector<body::Transform> model;
+  motor::Agent agent;
   std::vector<JointRotation> rotations;
   std::vector<std::string> joint_names, face_names;
-  int jaw = -1, torso = -1, arm_first = 0;
-  ArmMotor right, left;
-  production::HeadMotor head;
+  int jaw = -1;
   face::FacePlan blinks;
   std::vector<float> face_weights, scratch;
-  std::vector<MotorEvent> motor_events;
+  // Scratch for handing gestures to the MCPs (set-up path, reused).
+  std::vector<motor::GuidingStroke> strokes;
+  std::vector<motor::OrientationKey> orientation;
+  std::vector<motor::HandShapeKey> shapes;
+  std::vector<motor::HeadKey> head_keys;
 
   double now = 0.0;
   std::chrono::steady_clock::time_point wall_start;
@@ -730,7 +853,7 @@ bool Engine::idle() const { return impl_->idle(); }
 std::span<const JointRotation> Engine::joint_rotations() const { return impl_->rotations; }
 std::span<const std::string> Engine::joint_names() const { return impl_->joint_names; }
 std::array<float, 3> Engine::root_translation() const {
-  const body::Vec3& r = impl_->pose.root_translation;
+  const body::Vec3& r = impl_->agent.pose().root_translation;
   return {r.x(), r.y(), r.z()};
 }
 std::span<const float> Engine::face_weights() const { return impl_->face_weights; }

@@ -26,7 +26,8 @@ struct Placement {
 
 class Planner {
  public:
-  Planner(const murml::ResolvedGesture& g, const ProductionParams& p) : g_(g), p_(p), place_(g.constraints.size()) {}
+  Planner(const murml::ResolvedGesture& g, const ProductionParams& p, const murml::BodyVocabulary& v)
+      : g_(g), p_(p), v_(v), place_(g.constraints.size()) {}
 
   GesturePlan run(int index) {
     GesturePlan plan;
@@ -268,12 +269,14 @@ class Planner {
     for (const double t : times) {
       Vec3 p = palm.empty() ? Vec3::Zero() : direction_at(palm, t);
       Vec3 f = fingers.empty() ? Vec3::Zero() : direction_at(fingers, t);
-      if (palm.empty()) {
-        // Fingers only: the palm faces down, or inwards when the fingers point down or up.
-        p = std::abs(f.y()) > 0.9f ? Vec3(-out, 0.0f, 0.0f) : Vec3(0.0f, -1.0f, 0.0f);
-      }
-      if (fingers.empty()) f = Vec3::UnitZ();
-      s.orientation.push_back({t, hand_orientation(arm, p, f)});
+      // A direction left open takes a natural default: palm down (inwards when the fingers point down or
+      // up), fingers forward (up when the palm faces forward or back).
+      if (palm.empty()) p = std::abs(f.y()) > 0.9f ? Vec3(-out, 0.0f, 0.0f) : Vec3(0.0f, -1.0f, 0.0f);
+      if (fingers.empty()) f = std::abs(p.z()) > 0.9f ? Vec3::UnitY() : Vec3::UnitZ();
+      std::optional<Quat> q = v_.hand_orientation(arm, f, p);
+      // Fingers along the palm's normal ask the impossible: keep the palm, fingers as by default.
+      if (!q) q = v_.hand_orientation(arm, std::abs(p.z()) > 0.9f ? Vec3::UnitY() : Vec3::UnitZ(), p);
+      if (q) s.orientation.push_back({t, *q});
     }
   }
 
@@ -322,31 +325,11 @@ class Planner {
 
   const murml::ResolvedGesture& g_;
   const ProductionParams& p_;
+  const murml::BodyVocabulary& v_;
   std::vector<Placement> place_;
 };
 
 }  // namespace
-
-body::Quat hand_orientation(spec::Arm arm, const body::Vec3& palm, const body::Vec3& fingers) {
-  const Vec3 rest_fingers(0.0f, -1.0f, 0.0f);
-  const Vec3 rest_palm(arm == spec::Arm::kRight ? 1.0f : -1.0f, 0.0f, 0.0f);
-  const Vec3 p = palm.normalized();
-  Vec3 f = fingers - fingers.dot(p) * p;
-  if (f.norm() < 0.15f) {
-    // The fingers along the palm's normal: take forward, or up when the palm faces forward or back.
-    const Vec3 fallback = std::abs(p.z()) > 0.9f ? Vec3::UnitY() : Vec3::UnitZ();
-    f = fallback - fallback.dot(p) * p;
-  }
-  f.normalize();
-  body::Mat3 rest, target;
-  rest.col(0) = rest_fingers;
-  rest.col(1) = rest_palm;
-  rest.col(2) = rest_fingers.cross(rest_palm);
-  target.col(0) = f;
-  target.col(1) = p;
-  target.col(2) = f.cross(p);
-  return Quat(target * rest.transpose()).normalized();
-}
 
 bool GesturePlan::uses(spec::Arm a) const { return arm(a) != nullptr; }
 
@@ -357,8 +340,9 @@ const ArmStroke* GesturePlan::arm(spec::Arm a) const {
   return nullptr;
 }
 
-GesturePlan plan_gesture(const murml::ResolvedGesture& gesture, int index, const ProductionParams& params) {
-  return Planner(gesture, params).run(index);
+GesturePlan plan_gesture(const murml::ResolvedGesture& gesture, int index, const ProductionParams& params,
+                         const murml::BodyVocabulary& vocabulary) {
+  return Planner(gesture, params, vocabulary).run(index);
 }
 
 }  // namespace coverbal::production

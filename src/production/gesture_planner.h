@@ -10,17 +10,13 @@
 #include <vector>
 
 #include "motor/guiding_stroke.h"
+#include "murml/body_vocabulary.h"
 #include "murml/resolved.h"
 #include "production/params.h"
 
 namespace coverbal::production {
 
 using motor::Vec3d;
-
-// The body-frame rotation of a hand (from its rest orientation: fingers down, palm towards the thigh) whose
-// palm faces `palm` and whose extended fingers point along `fingers` (made perpendicular to the palm's
-// normal; when they are parallel to it, the fingers point forward, or up). Unit inputs.
-body::Quat hand_orientation(spec::Arm arm, const body::Vec3& palm, const body::Vec3& fingers);
 
 struct OrientationKey {
   double time = 0.0;  // seconds from the stroke's onset
@@ -67,7 +63,9 @@ struct GesturePlan {
   const ArmStroke* arm(spec::Arm arm) const;
 };
 
-// Plans a resolved gesture. Never throws: a gesture with nothing for the arms gives a plan without arms.
-GesturePlan plan_gesture(const murml::ResolvedGesture& gesture, int index, const ProductionParams& params);
+// Plans a resolved gesture on the vocabulary's body. Never throws: a gesture with nothing for the arms gives
+// a plan without arms.
+GesturePlan plan_gesture(const murml::ResolvedGesture& gesture, int index, const ProductionParams& params,
+                         const murml::BodyVocabulary& vocabulary = murml::BodyVocabulary::standard());
 
 }  // namespace coverbal::production

@@ -89,7 +89,16 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
     avatar::write_glb(staging / "animation.glb", s, rec.motion, rec.face);
     io::write_file_atomically(staging / "timeline.json", timeline_json(rec.timeline));
     io::write_file_atomically(staging / "timeline.svg", timeline_svg(rec.timeline));
-    if (options.viewer) avatar::write_viewer(staging);
+    if (options.viewer) {
+      if (avatar::viewer_files().empty()) {
+        // Everything else still serves: say what is missing and how to get it.
+        r.diagnostics.push_back({spec::Severity::kWarning, spec::SourceLocation{input.string(), 0, 0},
+                                 "the browser viewer was not built into this coverbal, so index.html is not written: "
+                                 "run scripts/setup-web.sh and build again"});
+      } else {
+        avatar::write_viewer(staging);
+      }
+    }
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(staging)) names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());

@@ -23,23 +23,6 @@ std::string description(const std::string& body) {
   return R"(<murml-description scope="hand">)" + body + "</murml-description>";
 }
 
-TEST(HandOrientation, PalmAndFingersAreWhereAsked) {
-  for (const spec::Arm arm : {spec::Arm::kRight, spec::Arm::kLeft}) {
-    const body::Vec3 rest_palm(arm == spec::Arm::kRight ? 1.0f : -1.0f, 0, 0);
-    for (const auto& [palm, fingers] : std::vector<std::pair<body::Vec3, body::Vec3>>{
-             {{1, 0, 0}, {0, 0, 1}}, {{0, -1, 0}, {0, 0, 1}}, {{0, 0, 1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 1, 1}}}) {
-      const body::Quat q = hand_orientation(arm, palm, fingers.normalized());
-      EXPECT_LT((q * rest_palm - palm).norm(), 1e-5f);
-      const body::Vec3 f = q * body::Vec3(0, -1, 0);
-      const body::Vec3 want = (fingers - fingers.dot(palm) * palm).normalized();
-      EXPECT_LT((f - want).norm(), 1e-5f);
-    }
-  }
-  // Figure 2's right hand: palm left, fingers away from the body: a quarter turn about x from the rest.
-  const body::Quat q = hand_orientation(spec::Arm::kRight, body::Vec3(1, 0, 0), body::Vec3(0, 0, 1));
-  EXPECT_LT(body::rotation_distance(q, body::axis_angle(body::Vec3::UnitX(), -body::kPi / 2)), 1e-5f);
-}
-
 TEST(GesturePlanner, Figure2IsAStaticTwoHandedStroke) {
   const auto g = resolve_one(description(R"xml(
     <symmetrical dominant="right_arm" symmetry="SymMS"><parallel>
