@@ -327,7 +327,8 @@ TEST(Errors, EscapedAmpersandsAreText) {
   EXPECT_EQ(c.read.utterance.tokens.at(1).text, "&lol;");
   const std::string bad =
       "<definition><utterance><specification>\n  a &lol; b</specification></utterance></definition>";
-  const spec::Diagnostic* d = test::find(test::check(bad).all, "undefined entity &lol;");
+  const auto checked = test::check(bad);
+  const spec::Diagnostic* d = test::find(checked.all, "undefined entity &lol;");
   ASSERT_NE(d, nullptr);
   EXPECT_EQ(d->where.line, 2);
   EXPECT_EQ(d->where.column, 5);
