@@ -238,14 +238,19 @@ void ArmMcp::end_current(double t, bool interrupted, EventQueue& events) {
 }
 
 void ArmMcp::activate(Slot& s, double t, EventQueue& events) {
-  // Late (the slot was added or could start only now): the gesture runs later as a whole, keeping its
-  // internal timing, with the shortest preparation the log law allows.
+  // Late (the slot was added or could start only now, the arm busy before): the gesture runs later as a
+  // whole, keeping its internal timing, with the preparation the log law asks for — never a faster, humanly
+  // impossible one. The law is an estimate and the self-activation fires at the first frame past its
+  // moment, so a preparation may be up to a frame (or a tenth) shorter.
   const double distance = (position_ - s.x_s).norm();
   const double available = s.t_s - t;
   double delay = 0.0;
-  if (distance > kAtTarget && available < trajectory_params_.min_preparation) {
-    delay = trajectory_params_.min_preparation - available;
-  } else if (distance <= kAtTarget && available < 0.0) {
+  if (distance > kAtTarget) {
+    const double needed = preparation_duration(trajectory_params_, position_, s.x_s);
+    const double allowed = std::max(trajectory_params_.min_preparation,
+                                    needed - std::max(std::max(0.0, t - time_), 0.1 * needed));
+    if (available < allowed) delay = allowed - available;
+  } else if (available < 0.0) {
     delay = -available;
   }
   if (delay > 0.0) {

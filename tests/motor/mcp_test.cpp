@@ -336,7 +336,10 @@ TEST(ArmMcp, DirectTransitionFromAHoldAndLateGestures) {
   ASSERT_NE(late, nullptr);
   EXPECT_GT(late->delay, 0.0);
   const MotorEvent* onset = find(r3, 3, Phase::kStroke, true);
-  EXPECT_NEAR(onset->time - late->time, TrajectoryParams::standard().min_preparation, 1e-9);
+  // Late, the preparation still takes the log law's time (up to a tenth less): never a faster one.
+  const double law = preparation_duration(TrajectoryParams::standard(), r3.right.x[r3.right.index(late->time)], far);
+  EXPECT_GE(onset->time - late->time, std::max(TrajectoryParams::standard().min_preparation, 0.9 * law) - 1e-6);
+  EXPECT_LE(onset->time - late->time, law + 1e-6);
   EXPECT_LT((r3.right.x[r3.right.index(onset->time)] - far).norm(), 2e-3);  // onset between frames
   Sampled all = r.right;
   for (const Recording* x : {&r2, &r3}) all.x.insert(all.x.end(), x->right.x.begin(), x->right.x.end());
