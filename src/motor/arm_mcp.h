@@ -63,6 +63,9 @@ struct ArmGesture {
   Vec3d start_position = Vec3d::Zero();  // x_s, metres, body frame
   double start_time = 0.0;               // t_s: stroke onset, seconds
   std::span<const GuidingStroke> strokes;
+  // A static gesture's stroke (the hand formed and held at x_s) lasts until then before its post-stroke
+  // hold; NaN: it is a moment. Dynamic gestures' strokes end with their last guiding stroke.
+  double stroke_end = std::numeric_limits<double>::quiet_NaN();
   double hold_until = std::numeric_limits<double>::infinity();  // the retraction's start
   Retraction retraction = Retraction::kRest;
   std::span<const OrientationKey> orientation;

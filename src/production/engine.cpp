@@ -452,6 +452,7 @@ struct Engine::Impl {
     ag.start_position = x_s;
     ag.start_time = g.stroke_onset;
     ag.strokes = strokes;
+    ag.stroke_end = g.hold_start;
     ag.hold_until = g.hold_end;
     ag.retraction = retraction;
     ag.orientation = orientation;

@@ -1,14 +1,11 @@
 # Browser tests of the viewer and the Khronos validation of animation.glb (node + web/node_modules, headless
-# Debian chromium). coverbal_viewer_fixture writes a render-like OUTDIR for them until `coverbal render`
-# exists.
-add_executable(coverbal_viewer_fixture fixture.cpp)
-target_link_libraries(coverbal_viewer_fixture PRIVATE coverbal_avatar nlohmann_json::nlohmann_json)
+# Debian chromium), on a real render of the paper's Figure 2 utterance.
 
 find_program(COVERBAL_NODE node)
 set(_web ${PROJECT_SOURCE_DIR}/web)
 set(_out ${CMAKE_CURRENT_BINARY_DIR}/figure2)
 if(COVERBAL_NODE)
-  add_test(NAME web_fixture COMMAND coverbal_viewer_fixture ${_out})
+  add_test(NAME web_fixture COMMAND $<TARGET_FILE:coverbal_cli> render ${PROJECT_SOURCE_DIR}/examples/figure2.xml -o ${_out} -q)
   set_tests_properties(web_fixture PROPERTIES FIXTURES_SETUP web_outdir LABELS web)
   add_test(NAME web_glb_validator COMMAND ${COVERBAL_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_glb.mjs ${_web} ${_out}/animation.glb)
   add_test(NAME web_viewer COMMAND ${COVERBAL_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.mjs

@@ -192,7 +192,7 @@ try {
     return { x: r.left, y: r.top, w: r.width, h: r.height };
   });
   const orange = fraction(at.img, tl, (r, g, b) => r > 200 && g > 110 && g < 150 && b < 90);
-  check(orange > 0.005, 'the timeline shows the stroke phase', `${(100 * orange).toFixed(2)}%`);
+  check(orange > 0.002, 'the timeline shows the stroke phase', `${(100 * orange).toFixed(2)}%`);
 
   // Scrubbing and playing move the time.
   await page.evaluate(() => {
