@@ -91,6 +91,7 @@ struct Engine::Impl {
     bool arm_done[2] = {false, false};
     bool uses[2] = {false, false};
     motor::Retraction retraction[2] = {motor::Retraction::kRest, motor::Retraction::kRest};
+    std::vector<TimelinePhase> arm_phases[2];  // each arm's phases; the record joins them per type
     double stroke_onset = 0.0, hold_start = 0.0, hold_end = 0.0, period = 0.0;
     int repetitions = 1;
     bool finished = false;
@@ -321,9 +322,13 @@ struct Engine::Impl {
     u.started = true;
     u.start = t;
     std::vector<int> timed;
-    // Gestures timed in seconds: on the utterance's clock.
+    // Gestures timed in seconds: on the utterance's clock; a stroke longer than its time is played faster to
+    // fit (down to half its natural duration; beyond that it overruns its end).
     for (auto& plan : u.timed_plans) {
       const spec::Timing& timing = *u.spec.gestures[plan.gesture].timing;
+      if (plan.stroke_duration > timing.end - timing.onset) {
+        production::scale_stroke(plan, std::max(0.5, (timing.end - timing.onset) / plan.stroke_duration));
+      }
       production::GestureTiming gt;
       gt.affiliate_start = timing.onset;
       gt.affiliate_end = timing.end;
@@ -376,6 +381,8 @@ struct Engine::Impl {
       ++g.arms_active;
       g.record.arms.push_back(arm_name(a.arm));
     }
+    // A gesture without arms (gaze or face only) has no movement for the arms to finish.
+    g.finished = g.arms_active == 0;
     const int index = static_cast<int>(gestures.size());
     u.gestures.push_back(index);
     gestures.push_back(std::move(g));
@@ -581,6 +588,32 @@ struct Engine::Impl {
   // Another chunk follows `chunk` (planned or not): retractions then lead into the interim rest position.
   bool more_to_come(int chunk) const { return chunk + 1 < static_cast<int>(chunks.size()); }
 
+  // A gesture's phases over all its arms: each phase from the first arm's start to the last arm's end,
+  // in order (a phase no arm had is left out).
+  static void join_phases(Gesture& g) {
+    g.record.phases.clear();
+    for (const GesturePhase type : {GesturePhase::kPreparation, GesturePhase::kStroke, GesturePhase::kHold,
+                                    GesturePhase::kRetraction}) {
+      bool any = false;
+      TimelinePhase joined{type, 0.0, 0.0};
+      for (const auto& arm : g.arm_phases) {
+        for (const TimelinePhase& p : arm) {
+          if (p.type != type) continue;
+          joined.start = any ? std::min(joined.start, p.start) : p.start;
+          joined.end = any ? std::max(joined.end, p.end) : p.end;
+          any = true;
+        }
+      }
+      if (!any) continue;
+      // One arm may finish a phase before the other: the gesture's next phase begins when both have.
+      if (!g.record.phases.empty()) {
+        joined.start = std::max(joined.start, g.record.phases.back().end);
+        joined.end = std::max(joined.end, joined.start);
+      }
+      g.record.phases.push_back(joined);
+    }
+  }
+
   void drain_motor_events() {
     motor::MotorEvent e;
     while (agent.events().pop(&e)) on_motor_event(e);
@@ -600,7 +633,7 @@ struct Engine::Impl {
       }
       return;
     }
-    auto& phases = g.record.phases;
+    auto& phases = g.arm_phases[side];
     Event ev;
     ev.time = e.time;
     ev.utterance = g.utterance;
@@ -609,15 +642,8 @@ struct Engine::Impl {
     ev.gesture = g.record.id;
     ev.arm = arm_name(arm);
     if (e.start) {
-      // One phase list per gesture: the first arm to start a phase opens it, later arms widen it.
-      bool found = false;
-      for (auto& p : phases) {
-        if (p.type == phase && p.end >= e.time - 1e-9) {
-          p.start = std::min(p.start, e.time);
-          found = true;
-        }
-      }
-      if (!found) phases.push_back({phase, e.time, e.time});
+      phases.push_back({phase, e.time, e.time});
+      join_phases(g);
       if (phase == GesturePhase::kPreparation && e.delay > 1e-6 && e.delay > g.record.stroke_delay + 1e-6) {
         g.record.stroke_delay = e.delay;
         warn(g, "gesture '" + g.record.id + "': its stroke starts " + std::to_string(static_cast<int>(e.delay * 1000)) +
@@ -638,6 +664,7 @@ struct Engine::Impl {
         break;
       }
     }
+    join_phases(g);
     ev.kind = Event::Kind::kPhaseEnd;
     events.push_back(ev);
     // How the arm's movement ended.

@@ -331,6 +331,18 @@ class Planner {
 
 }  // namespace
 
+void scale_stroke(GesturePlan& plan, double factor) {
+  for (auto& a : plan.arms) {
+    for (auto& s : a.strokes) s.end_time *= factor;
+    for (auto& k : a.orientation) k.time *= factor;
+    for (auto& k : a.hand_shape) k.time *= factor;
+    a.duration *= factor;
+  }
+  for (auto& k : plan.gaze) k.time *= factor;
+  for (auto& b : plan.breakpoints) b *= factor;
+  plan.stroke_duration *= factor;
+}
+
 bool GesturePlan::uses(spec::Arm a) const { return arm(a) != nullptr; }
 
 const ArmStroke* GesturePlan::arm(spec::Arm a) const {

@@ -63,6 +63,9 @@ struct GesturePlan {
   const ArmStroke* arm(spec::Arm arm) const;
 };
 
+// Plays a planned stroke `factor` times as long (< 1: faster): every time of its strokes and keys.
+void scale_stroke(GesturePlan& plan, double factor);
+
 // Plans a resolved gesture on the vocabulary's body. Never throws: a gesture with nothing for the arms gives
 // a plan without arms.
 GesturePlan plan_gesture(const murml::ResolvedGesture& gesture, int index, const ProductionParams& params,

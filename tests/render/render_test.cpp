@@ -16,6 +16,7 @@
 #include "io/wav.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
+#include "render/render.h"
 #include "run.h"
 
 namespace coverbal {
@@ -386,6 +387,39 @@ TEST(RenderExamples, TheGermanExampleSpeaksGerman) {
   bool umlaut = false;
   for (const auto& w : r.timeline["words"]) umlaut = umlaut || w["text"] == "schräg";
   EXPECT_TRUE(umlaut);
+}
+
+// The corpus's ACE-style utterances time their gestures in seconds: every one is performed with its stroke at
+// the timing's onset (unless its arm was busy: then it waits, with a warning), within the limits.
+TEST(RenderCorpus, GesturesTimedInSecondsAreHonoured) {
+  const fs::path dir = fs::path(COVERBAL_SHARED_DIR) / "corpus/asap-murml/examples";
+  int files = 0, gestures = 0, on_time = 0;
+  const body::Skeleton& s = body::Skeleton::standard();
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".us") continue;
+    ++files;
+    const render::RenderResult r = render::perform(entry.path(), render::RenderOptions{});
+    ASSERT_EQ(r.status, 0) << entry.path() << " " << r.message;
+    auto read = murml::parse_file(entry.path());
+    for (const auto& g : r.recording.timeline.gestures) {
+      EXPECT_EQ(g.chunk, -1);
+      if (g.arms.empty()) continue;  // gaze or face only: no arm phases
+      ++gestures;
+      const auto stroke = std::find_if(g.phases.begin(), g.phases.end(),
+                                       [](const TimelinePhase& p) { return p.type == GesturePhase::kStroke; });
+      ASSERT_NE(stroke, g.phases.end()) << entry.path();
+      if (std::abs(stroke->start - (g.affiliate_start + g.stroke_delay)) < 1.0 / 60 + 1e-6) ++on_time;
+      EXPECT_GE(g.phases.back().end, g.affiliate_end - 1e-6);
+    }
+    const auto& m = r.recording.motion;
+    for (int f = 0; f < m.frame_count(); f += 5) {
+      const auto v = body::worst_violation(s, m.frame(f));
+      ASSERT_LE(v.radians, 1e-3f) << entry.path() << " frame " << f << " " << (v.joint >= 0 ? s.name(v.joint) : "");
+    }
+  }
+  EXPECT_EQ(files, 45);
+  EXPECT_GE(gestures, 40);  // 43 of the 45 files move the arms
+  EXPECT_EQ(on_time, gestures);
 }
 
 TEST(RenderCommand, SameInputSameBytes) {
