@@ -87,13 +87,17 @@ class Planner {
       t = leaf_natural(c);
       if (t == 0.0 && c.dynamic) t = flexible_natural(c);
     } else if (n.kind == TimingNode::Kind::kSequence) {
-      for (int k : n.children) t += natural(k);
+      for (int k : n.children) t += step(k);
     } else {
       for (int k : n.children) t = std::max(t, natural(k));
     }
     if (n.start && n.end && *n.end > *n.start) t = *n.end - *n.start;
     return t;
   }
+
+  // A sequence's child takes its natural time; one without (static postures, one after another) is held
+  // for the static stroke's time.
+  double step(int node) const { return std::max(natural(node), p_.static_duration); }
 
   void place(int node, double begin, double duration) {
     const TimingNode& n = g_.timing_tree[node];
@@ -110,10 +114,10 @@ class Planner {
       return;
     }
     double total = 0.0;
-    for (int k : n.children) total += natural(k);
+    for (int k : n.children) total += step(k);
     double t = begin;
     for (int k : n.children) {
-      const double share = total > 0.0 ? duration * natural(k) / total : duration / n.children.size();
+      const double share = total > 0.0 ? duration * step(k) / total : duration / n.children.size();
       place(k, t, share);
       t += share;
     }
@@ -123,35 +127,42 @@ class Planner {
     ArmStroke s;
     s.arm = arm;
     const Part part = part_of(arm);
+    // The arm's location constraints in time order: movements (dynamic) and places (static; several in a
+    // sequence are visited one after another).
     std::vector<int> moves;
-    const ResolvedConstraint* static_location = nullptr;
     for (std::size_t i = 0; i < g_.constraints.size(); ++i) {
       const ResolvedConstraint& c = g_.constraints[i];
-      if (c.part != part || c.slot != spec::Slot::kHandLocation) continue;
-      if (c.dynamic) {
+      if (c.part == part && c.slot == spec::Slot::kHandLocation && !c.locations.empty()) {
         moves.push_back(static_cast<int>(i));
-      } else if (!static_location && !c.locations.empty()) {
-        static_location = &c;
       }
     }
-    std::sort(moves.begin(), moves.end(), [&](int a, int b) { return place_[a].begin < place_[b].begin; });
+    std::stable_sort(moves.begin(), moves.end(), [&](int a, int b) { return place_[a].begin < place_[b].begin; });
 
-    // Where the stroke starts: the first movement's start, else the static location, else the hand.
+    // Where the stroke starts: the first movement's start or the first place, else the hand.
     bool known = false;
     if (!moves.empty()) {
-      const auto& first = g_.constraints[moves.front()].locations;
-      for (const auto& seg : first) {
-        if (seg.kind == SegmentKind::kTarget) continue;
-        if (seg.has_start && !seg.relative) {
-          s.start = d(seg.start);
-          known = true;
+      const ResolvedConstraint& first = g_.constraints[moves.front()];
+      if (!first.dynamic) {
+        s.start = d(first.locations.front().end);
+        known = true;
+      } else {
+        for (const auto& seg : first.locations) {
+          if (seg.kind == SegmentKind::kTarget) continue;
+          if (seg.has_start && !seg.relative) {
+            s.start = d(seg.start);
+            known = true;
+          }
+          break;
         }
-        break;
+        // A movement without a start begins at a place given beside it.
+        for (std::size_t k = 1; !known && k < moves.size(); ++k) {
+          const ResolvedConstraint& c = g_.constraints[moves[k]];
+          if (!c.dynamic && place_[moves[k]].begin <= place_[moves.front()].begin + 1e-9) {
+            s.start = d(c.locations.front().end);
+            known = true;
+          }
+        }
       }
-    }
-    if (!known && static_location) {
-      s.start = d(static_location->locations.front().end);
-      known = true;
     }
     s.start_from_current = !known;
 
@@ -161,6 +172,18 @@ class Planner {
     double delay = 0.0;
     for (int m : moves) {
       const ResolvedConstraint& c = g_.constraints[m];
+      if (!c.dynamic) {
+        // A later place: the hand moves there at the beginning of its time and stays.
+        const Vec3d target = d(c.locations.front().end);
+        if (!known || (target - at).norm() < 1e-3) continue;
+        const Placement pl = place_[m];
+        const double from = std::max(pl.begin + delay, s.strokes.empty() ? 0.0 : s.strokes.back().end_time);
+        const double move = std::max(p_.min_segment, segment_time((target - at).norm(), SegmentKind::kLinear));
+        const double arrive = from + std::min(move, std::max(pl.end - pl.begin, p_.min_segment));
+        s.strokes.push_back(motor::GuidingStroke::linear(target, arrive));
+        at = target;
+        continue;
+      }
       std::vector<const murml::LocationSegment*> segs;
       for (const auto& seg : c.locations) {
         if (seg.kind != SegmentKind::kTarget) segs.push_back(&seg);
@@ -220,26 +243,36 @@ class Planner {
 
   // A direction constraint as keys: (time, direction) on the stroke's clock.
   std::vector<std::pair<double, Vec3>> direction_keys(Part part, spec::Slot slot, double duration) const {
+    // Static directions hold from the beginning of their time (several in a sequence follow each other);
+    // a dynamic one moves through its segments over its time.
     std::vector<std::pair<double, Vec3>> keys;
     for (std::size_t i = 0; i < g_.constraints.size(); ++i) {
       const ResolvedConstraint& c = g_.constraints[i];
       if (c.part != part || c.slot != slot || c.directions.empty()) continue;
+      Placement pl = place_[i];
       if (!c.dynamic) {
-        if (keys.empty()) keys.push_back({0.0, c.directions.front().end.normalized()});
+        keys.push_back({pl.begin, c.directions.front().end.normalized()});
         continue;
       }
-      Placement pl = place_[i];
-      if (pl.end - pl.begin < 1e-6) pl = {0.0, duration};
+      if (pl.end - pl.begin < 1e-6) pl = {pl.begin, pl.begin + duration};
       const int n = static_cast<int>(c.directions.size());
-      keys.clear();
       const auto& first = c.directions.front();
       keys.push_back({pl.begin, (first.has_start ? first.start : first.end).normalized()});
       for (int k = 0; k < n; ++k) {
         keys.push_back({pl.begin + (pl.end - pl.begin) * (k + 1) / n, c.directions[k].end.normalized()});
       }
-      break;  // one dynamic constraint per slot
     }
-    return keys;
+    std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // One direction per time: a later constraint at the same time replaces an earlier one.
+    std::vector<std::pair<double, Vec3>> out;
+    for (const auto& k : keys) {
+      if (!out.empty() && k.first - out.back().first < 1e-6) {
+        out.back() = k;
+      } else {
+        out.push_back(k);
+      }
+    }
+    return out;
   }
 
   static Vec3 direction_at(const std::vector<std::pair<double, Vec3>>& keys, double t) {
@@ -285,21 +318,30 @@ class Planner {
     for (std::size_t i = 0; i < g_.constraints.size(); ++i) {
       const ResolvedConstraint& c = g_.constraints[i];
       if (c.part != part || c.slot != spec::Slot::kHandShape || c.hand_shapes.empty()) continue;
+      Placement pl = place_[i];
       if (!c.dynamic) {
-        if (s.hand_shape.empty()) s.hand_shape.push_back({0.0, c.hand_shapes.front().end});
+        s.hand_shape.push_back({pl.begin, c.hand_shapes.front().end});
         continue;
       }
-      Placement pl = place_[i];
-      if (pl.end - pl.begin < 1e-6) pl = {0.0, duration};
-      s.hand_shape.clear();
+      if (pl.end - pl.begin < 1e-6) pl = {pl.begin, pl.begin + duration};
       const auto& first = c.hand_shapes.front();
       s.hand_shape.push_back({pl.begin, first.has_start ? first.start : first.end});
       const int n = static_cast<int>(c.hand_shapes.size());
       for (int k = 0; k < n; ++k) {
         s.hand_shape.push_back({pl.begin + (pl.end - pl.begin) * (k + 1) / n, c.hand_shapes[k].end});
       }
-      break;
     }
+    std::stable_sort(s.hand_shape.begin(), s.hand_shape.end(),
+                     [](const PostureKey& a, const PostureKey& b) { return a.time < b.time; });
+    std::vector<PostureKey> out;
+    for (const auto& k : s.hand_shape) {
+      if (!out.empty() && k.time - out.back().time < 1e-6) {
+        out.back() = k;
+      } else {
+        out.push_back(k);
+      }
+    }
+    s.hand_shape = std::move(out);
   }
 
   void plan_gaze(GesturePlan& plan) const {
