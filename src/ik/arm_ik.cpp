@@ -1,8 +1,8 @@
 #include "ik/arm_ik.h"
 
-#include <nlohmann/json.hpp>
 
 #include "common/embedded_data.h"
+#include "common/json_reader.h"
 #include "common/error.h"
 
 namespace coverbal::ik {
@@ -35,58 +35,39 @@ SwivelFrame swivel_frame(const ArmModel& arm, const Vec3& n) {
   return {u, arm.outward * n.cross(u)};
 }
 
-float read_number(const nlohmann::json& obj, const char* key, std::string_view source) {
-  if (!obj.is_object() || !obj.contains(key) || !obj[key].is_number()) {
-    throw Error(std::string(source) + ": expected a number \"" + key + "\"");
-  }
-  return obj[key].get<float>();
-}
-
 }  // namespace
 
 ArmParameters ArmParameters::from_json(std::string_view text, std::string_view source) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string(source) + ": not valid JSON: " + e.what());
-  }
+  const JsonReader r(text, source);
+  const auto& root = r.root();
   ArmParameters p;
-  const auto& s = doc.value("swivel", nlohmann::json::object());
-  p.a = read_number(s, "a", source);
-  p.b = read_number(s, "b", source);
-  p.d_min = read_number(s, "d_min", source);
-  p.d_max = read_number(s, "d_max", source);
-  if (!(p.d_max > p.d_min)) throw Error(std::string(source) + ": swivel d_max must exceed d_min");
-  auto vec = [&](const char* key) {
-    const auto& v = s.value(key, nlohmann::json());
-    if (!v.is_array() || v.size() != 3) throw Error(std::string(source) + ": expected [x, y, z] for " + key);
-    return Vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
-  };
-  p.reference_direction = vec("reference_direction").normalized();
-  p.reference_elbow = vec("reference_elbow");
-  const auto& sf = doc.value("soechting_flanders", nlohmann::json::object());
-  const auto& th = sf.value("theta", nlohmann::json::object());
-  const auto& et = sf.value("eta", nlohmann::json::object());
-  p.theta_c = read_number(th, "constant", source);
-  p.theta_R = read_number(th, "R", source);
-  p.theta_psi = read_number(th, "psi", source);
-  p.eta_c = read_number(et, "constant", source);
-  p.eta_chi = read_number(et, "chi", source);
-  p.eta_psi = read_number(et, "psi", source);
-  const auto& c = doc.value("clavicle", nlohmann::json::object());
-  p.clavicle_elevation_max = read_number(c, "elevation_max", source) * kDegToRad;
-  p.clavicle_elevation_from = read_number(c, "elevation_from", source);
-  p.clavicle_elevation_to = read_number(c, "elevation_to", source);
-  p.clavicle_protraction_max = read_number(c, "protraction_max", source) * kDegToRad;
-  p.clavicle_protraction_from = read_number(c, "protraction_from", source);
-  p.clavicle_protraction_to = read_number(c, "protraction_to", source);
-  const auto& search = doc.value("search", nlohmann::json::object());
-  p.search_samples = static_cast<int>(read_number(search, "samples", source));
-  p.search_bisections = static_cast<int>(read_number(search, "bisections", source));
-  if (p.search_samples < 8 || p.search_samples > 720 || p.search_bisections < 1 || p.search_bisections > 40) {
-    throw Error(std::string(source) + ": search samples must be 8..720 and bisections 1..40");
-  }
+  const auto& s = r.object(root, "swivel");
+  p.a = static_cast<float>(r.number(s, "a", 0.0, 10.0));
+  p.b = static_cast<float>(r.number(s, "b", 0.0, 10.0));
+  p.d_min = static_cast<float>(r.number(s, "d_min", -1.0, 2.0));
+  p.d_max = static_cast<float>(r.number(s, "d_max", -1.0, 2.0));
+  if (!(p.d_max > p.d_min)) r.fail("swivel.d_max", "must exceed d_min");
+  p.reference_direction = r.vec3(s, "reference_direction").cast<float>().normalized();
+  p.reference_elbow = r.vec3(s, "reference_elbow").cast<float>();
+  const auto& sf = r.object(root, "soechting_flanders");
+  const auto& th = r.object(sf, "theta");
+  const auto& et = r.object(sf, "eta");
+  p.theta_c = static_cast<float>(r.number(th, "constant", -360.0, 360.0));
+  p.theta_R = static_cast<float>(r.number(th, "R", -10.0, 10.0));
+  p.theta_psi = static_cast<float>(r.number(th, "psi", -10.0, 10.0));
+  p.eta_c = static_cast<float>(r.number(et, "constant", -360.0, 360.0));
+  p.eta_chi = static_cast<float>(r.number(et, "chi", -10.0, 10.0));
+  p.eta_psi = static_cast<float>(r.number(et, "psi", -10.0, 10.0));
+  const auto& c = r.object(root, "clavicle");
+  p.clavicle_elevation_max = static_cast<float>(r.number(c, "elevation_max", 0.0, 90.0)) * kDegToRad;
+  p.clavicle_elevation_from = static_cast<float>(r.number(c, "elevation_from", -2.0, 2.0));
+  p.clavicle_elevation_to = static_cast<float>(r.number(c, "elevation_to", -2.0, 2.0));
+  p.clavicle_protraction_max = static_cast<float>(r.number(c, "protraction_max", 0.0, 90.0)) * kDegToRad;
+  p.clavicle_protraction_from = static_cast<float>(r.number(c, "protraction_from", -2.0, 2.0));
+  p.clavicle_protraction_to = static_cast<float>(r.number(c, "protraction_to", -2.0, 2.0));
+  const auto& search = r.object(root, "search");
+  p.search_samples = static_cast<int>(r.number(search, "samples", 8, 720));
+  p.search_bisections = static_cast<int>(r.number(search, "bisections", 1, 40));
   return p;
 }
 

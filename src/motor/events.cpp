@@ -14,18 +14,4 @@ const char* to_string(Limb limb) {
   return "?";
 }
 
-const char* to_string(Phase phase) {
-  switch (phase) {
-    case Phase::kPreparation:
-      return "preparation";
-    case Phase::kStroke:
-      return "stroke";
-    case Phase::kHold:
-      return "hold";
-    case Phase::kRetraction:
-      return "retraction";
-  }
-  return "?";
-}
-
 }  // namespace coverbal::motor

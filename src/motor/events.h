@@ -3,6 +3,8 @@
 // a fixed-size queue the MCPs fill during their frames and the scheduler drains.
 #pragma once
 
+#include <coverbal/timeline.h>
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -10,10 +12,10 @@
 namespace coverbal::motor {
 
 enum class Limb : std::uint8_t { kRightArm, kLeftArm, kHead };
-enum class Phase : std::uint8_t { kPreparation, kStroke, kHold, kRetraction };
+// The movement phases are the public timeline's (coverbal::to_string names them).
+using Phase = GesturePhase;
 
 const char* to_string(Limb limb);
-const char* to_string(Phase phase);
 
 struct MotorEvent {
   double time = 0.0;  // when the phase starts or ends (seconds on the MCP's clock; exact, not the frame time)

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "common/embedded_data.h"
-#include "motor/json_util.h"
+#include "common/json_reader.h"
 
 namespace coverbal::motor {
 

@@ -1,7 +1,7 @@
 #include "motor/stroke_json.h"
 
 #include "common/error.h"
-#include "motor/json_util.h"
+#include "common/json_reader.h"
 
 namespace coverbal::motor {
 

@@ -7,7 +7,7 @@
 
 #include "common/embedded_data.h"
 #include "common/error.h"
-#include "motor/json_util.h"
+#include "common/json_reader.h"
 
 namespace coverbal::motor {
 namespace {

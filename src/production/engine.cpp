@@ -33,20 +33,6 @@ namespace {
 const char* arm_name(spec::Arm a) { return a == spec::Arm::kRight ? "right_arm" : "left_arm"; }
 ik::Side side_of(spec::Arm a) { return a == spec::Arm::kRight ? ik::Side::kRight : ik::Side::kLeft; }
 
-GesturePhase phase_of(motor::Phase p) {
-  switch (p) {
-    case motor::Phase::kPreparation:
-      return GesturePhase::kPreparation;
-    case motor::Phase::kStroke:
-      return GesturePhase::kStroke;
-    case motor::Phase::kHold:
-      return GesturePhase::kHold;
-    case motor::Phase::kRetraction:
-      return GesturePhase::kRetraction;
-  }
-  return GesturePhase::kPreparation;
-}
-
 }  // namespace
 
 struct Engine::Impl {
@@ -625,7 +611,7 @@ struct Engine::Impl {
     Gesture& g = gestures[e.gesture];
     const int side = e.limb == motor::Limb::kRightArm ? 0 : 1;
     const spec::Arm arm = side == 0 ? spec::Arm::kRight : spec::Arm::kLeft;
-    const GesturePhase phase = phase_of(e.phase);
+    const GesturePhase phase = e.phase;
     if (e.failed) {
       if (!e.start) {
         warn(g, std::string("gesture '") + g.record.id + "': the " + arm_name(arm) + " could not prepare it");

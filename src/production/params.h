@@ -19,7 +19,6 @@ struct ProductionParams {
   double repeat_closure = 0.04;       // m
   int max_repetitions = 8;
   double direct_threshold = 0.6;      // s
-  body::Vec3 interim_rest_from_shoulder = body::Vec3(0.03f, -0.43f, 0.2f);  // x towards the midline
 
   static ProductionParams from_json(std::string_view json, std::string_view source = "production/production.json");
   static const ProductionParams& standard();

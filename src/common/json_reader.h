@@ -1,5 +1,5 @@
-// Reading the motor layer's parameter files (data/motor/*.json): typed look-ups that throw coverbal::Error
-// naming the file and the key, so bad data is reported at set-up and never reaches the frame loop.
+// Reading parameter files of data/ (motor, ik, production): typed look-ups that throw coverbal::Error naming
+// the file and the key, so bad data is reported at set-up and never reaches the frame loop.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,7 +10,7 @@
 
 #include "common/error.h"
 
-namespace coverbal::motor {
+namespace coverbal {
 
 class JsonReader {
  public:
@@ -90,4 +90,4 @@ class JsonReader {
   json root_;
 };
 
-}  // namespace coverbal::motor
+}  // namespace coverbal
