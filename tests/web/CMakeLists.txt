@@ -11,7 +11,10 @@ if(COVERBAL_NODE)
   add_test(NAME web_viewer COMMAND ${COVERBAL_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.mjs
     --web ${_web} --coverbal $<TARGET_FILE:coverbal_cli> --outdir ${_out} --chromium /usr/bin/chromium
     --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
-  set_tests_properties(web_glb_validator web_viewer PROPERTIES FIXTURES_REQUIRED web_outdir LABELS web TIMEOUT 120)
+  add_test(NAME web_bvh_three COMMAND ${COVERBAL_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/bvh_three.mjs ${_web}
+    ${_out}/animation.bvh ${_out}/timeline.json)
+  set_tests_properties(web_glb_validator web_viewer web_bvh_three PROPERTIES FIXTURES_REQUIRED web_outdir LABELS web
+    TIMEOUT 120)
 else()
   message(WARNING "coverbal: node not found; the browser tests are not registered")
 endif()
