@@ -18,6 +18,11 @@ option(COVERBAL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 add_compile_options(-Wall -Wextra -Werror -fno-math-errno)
 if(COVERBAL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # GCC 12's sanitizer instrumentation makes -Wmaybe-uninitialized report false positives inside libstdc++
+  # (std::regex, std::function); the normal build keeps the warning as an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -2,6 +2,7 @@
 // orocos-kdl's numeric ChainIkSolverPos_LMA on the same 7-DOF chain and the same goals, with both accuracies.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 
 #include "ik/arm_ik.h"
@@ -40,7 +41,8 @@ struct Goals {
   }
 };
 
-void report_accuracy(benchmark::State& state, double sum_pos, double max_pos, double sum_rot, int n, int failed) {
+void report_accuracy(benchmark::State& state, double sum_pos, double max_pos, double sum_rot, int n,
+                     int failed) {
   state.counters["pos_err_mean_mm"] = 1e3 * sum_pos / n;
   state.counters["pos_err_max_mm"] = 1e3 * max_pos;
   state.counters["rot_err_mean_deg"] = sum_rot / n * 180.0 / 3.14159265358979;
@@ -113,27 +115,32 @@ struct KdlArm {
     chain.addSegment(Segment(Joint(Joint::RotZ)));
     chain.addSegment(Segment(Joint(Joint::RotX)));
     chain.addSegment(Segment(Joint(Joint::RotY), KDL::Frame(Vector(0, -a.upper_length, 0))));
-    chain.addSegment(Segment(Joint(Vector(0, 0, 0), Vector(a.hinge_axis.x(), a.hinge_axis.y(), a.hinge_axis.z()),
-                                   Joint::RotAxis),
-                             KDL::Frame(Vector(0, -a.forearm_length, 0))));
+    chain.addSegment(Segment(
+        Joint(Vector(0, 0, 0), Vector(a.hinge_axis.x(), a.hinge_axis.y(), a.hinge_axis.z()), Joint::RotAxis),
+        KDL::Frame(Vector(0, -a.forearm_length, 0))));
     chain.addSegment(Segment(Joint(Joint::RotZ)));
     chain.addSegment(Segment(Joint(Joint::RotX)));
     chain.addSegment(Segment(Joint(Joint::RotY)));
     for (const ArmSample& s : g.samples) {
       const Quat c = g.torso.rotation * s.clavicle;
-      const Vec3 shoulder = g.torso.translation + g.torso.rotation * a.clavicle_offset + c * a.shoulder_offset;
+      const Vec3 shoulder =
+          g.torso.translation + g.torso.rotation * a.clavicle_offset + c * a.shoulder_offset;
       const Vec3 p = c.conjugate() * (s.goal.wrist_position - shoulder);
       const Quat r = (c.conjugate() * s.goal.hand_orientation).normalized();
-      goals.emplace_back(KDL::Rotation::Quaternion(r.x(), r.y(), r.z(), r.w()), KDL::Vector(p.x(), p.y(), p.z()));
+      goals.emplace_back(KDL::Rotation::Quaternion(r.x(), r.y(), r.z(), r.w()),
+                         KDL::Vector(p.x(), p.y(), p.z()));
     }
   }
 };
 
+// Argument: -log10 of LMA's tolerance on the weighted squared task error. 12 makes its accuracy match
+// coverbal's (positions within about a micrometre); 5 is KDL's default (about 3 mm).
 void BM_ArmIK_KDL(benchmark::State& state) {
   static const KdlArm kdl;
   Eigen::Matrix<double, 6, 1> weights;
   weights << 1, 1, 1, 0.1, 0.1, 0.1;
-  KDL::ChainIkSolverPos_LMA solver(kdl.chain, weights, 1e-10, 500);
+  KDL::ChainIkSolverPos_LMA solver(kdl.chain, weights, std::pow(10.0, -static_cast<double>(state.range(0))),
+                                   500);
   KDL::JntArray q_init(7), q_out(7);
   std::size_t i = 0;
   for (auto _ : state) {
@@ -159,7 +166,7 @@ void BM_ArmIK_KDL(benchmark::State& state) {
   report_accuracy(state, sum_pos, max_pos, sum_rot, 1024, failed);
   state.counters["joint_limits"] = 0;  // LMA knows none: its solutions may leave the human range
 }
-BENCHMARK(BM_ArmIK_KDL);
+BENCHMARK(BM_ArmIK_KDL)->Arg(12)->Arg(5);
 #endif
 
 }  // namespace

@@ -50,7 +50,8 @@ void BM_PlanChunk(benchmark::State& state) {
       gestures.push_back(std::move(pg));
     }
     const face::PlacedPhrase placed{&phrase, 0.0};
-    auto face = face::FacePlan::build(face::FaceModel::standard(), std::span<const face::PlacedPhrase>(&placed, 1));
+    auto face =
+        face::FacePlan::build(face::FaceModel::standard(), std::span<const face::PlacedPhrase>(&placed, 1));
     benchmark::DoNotOptimize(gestures);
     benchmark::DoNotOptimize(face);
   }
@@ -61,17 +62,20 @@ BENCHMARK(BM_PlanChunk)->Unit(benchmark::kMicrosecond);
 std::filesystem::path chunks_file(int n) {
   std::ostringstream spec, gestures;
   for (int k = 0; k < n; ++k) {
-    spec << "and make it <time id=\"a" << k << "\"/> this big <time id=\"b" << k << "\"" << (k + 1 < n ? " chunkborder=\"true\"" : "")
-         << "/>\n";
-    gestures << "<behaviorspec id=\"g" << k << "\"><gesture><affiliate onset=\"a" << k << "\" end=\"b" << k
-             << "\" focus=\"this\"/><constraints><symmetrical dominant=\"right_arm\" symmetry=\"SymMS\"><parallel>"
-             << "<static slot=\"HandShape\" value=\"BSflat\"/><static slot=\"PalmOrientation\" value=\"DirL\"/>"
-             << "<static slot=\"ExtFingerOrientation\" value=\"DirA\"/>"
-             << "<static slot=\"HandLocation\" value=\"" << (k % 2 ? "LocChest LocCenterRight LocNorm" : "LocShoulder LocPeripheryRight LocFar")
-             << "\"/></parallel></symmetrical></constraints></gesture></behaviorspec>\n";
+    spec << "and make it <time id=\"a" << k << "\"/> this big <time id=\"b" << k << "\""
+         << (k + 1 < n ? " chunkborder=\"true\"" : "") << "/>\n";
+    gestures
+        << "<behaviorspec id=\"g" << k << "\"><gesture><affiliate onset=\"a" << k << "\" end=\"b" << k
+        << "\" focus=\"this\"/><constraints><symmetrical dominant=\"right_arm\" symmetry=\"SymMS\"><parallel>"
+        << "<static slot=\"HandShape\" value=\"BSflat\"/><static slot=\"PalmOrientation\" value=\"DirL\"/>"
+        << "<static slot=\"ExtFingerOrientation\" value=\"DirA\"/>"
+        << "<static slot=\"HandLocation\" value=\""
+        << (k % 2 ? "LocChest LocCenterRight LocNorm" : "LocShoulder LocPeripheryRight LocFar")
+        << "\"/></parallel></symmetrical></constraints></gesture></behaviorspec>\n";
   }
   const auto path = std::filesystem::temp_directory_path() / ("coverbal-bench-" + std::to_string(n) + ".xml");
-  std::ofstream(path) << "<definition><utterance><specification>\n" << spec.str() << "</specification>\n"
+  std::ofstream(path) << "<definition><utterance><specification>\n"
+                      << spec.str() << "</specification>\n"
                       << gestures.str() << "</utterance></definition>\n";
   return path;
 }
@@ -94,7 +98,8 @@ BENCHMARK(BM_RenderChunks)->Arg(4)->Arg(40)->Unit(benchmark::kMillisecond)->Meas
 
 // `coverbal render examples/figure2.xml -o DIR`: everything, files included.
 void BM_RenderFigure2(benchmark::State& state) {
-  const auto out = std::filesystem::temp_directory_path() / ("coverbal-bench-fig2-" + std::to_string(::getpid()));
+  const auto out =
+      std::filesystem::temp_directory_path() / ("coverbal-bench-fig2-" + std::to_string(::getpid()));
   render::RenderOptions o;
   for (auto _ : state) {
     std::filesystem::remove_all(out);

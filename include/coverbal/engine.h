@@ -50,8 +50,8 @@ struct SpeechClip {
 
 struct Event {
   enum class Kind : std::uint8_t {
-    kChunkState,     // chunk changed to `state`
-    kPhaseStart,     // gesture `gesture` began `phase` on `arm`
+    kChunkState,  // chunk changed to `state`
+    kPhaseStart,  // gesture `gesture` began `phase` on `arm`
     kPhaseEnd,
     kSpeechStart,    // chunk's phrase begins: speech(clip)
     kWord,           // word `text` begins

@@ -41,7 +41,7 @@ struct TimelineChunk {
   double speech_start = 0.0, speech_end = 0.0;
   std::optional<double> nucleus;
   std::vector<std::pair<ChunkState, double>> states;  // every change, in order
-  double pause_before = 0.0;  // silence since the previous phrase ended (0 for the first)
+  double pause_before = 0.0;   // silence since the previous phrase ended (0 for the first)
   double pause_stretch = 0.0;  // how much of it a gesture preparation added to the normal pause
 };
 
@@ -52,7 +52,7 @@ struct TimelinePhase {
 
 struct TimelineGesture {
   std::string id;
-  int chunk = -1;  // -1: timed in seconds, outside the chunks
+  int chunk = -1;                 // -1: timed in seconds, outside the chunks
   std::vector<std::string> arms;  // "right_arm", "left_arm"
   double affiliate_start = 0.0, affiliate_end = 0.0;
   std::string focus;  // empty: none

@@ -15,9 +15,7 @@ float HingeLimit::violation(const Quat& q) const {
 
 namespace {
 
-Quat basis_rotation(int axis, float angle) {
-  return axis_angle(Vec3::Unit(axis), angle);
-}
+Quat basis_rotation(int axis, float angle) { return axis_angle(Vec3::Unit(axis), angle); }
 
 }  // namespace
 
@@ -70,8 +68,8 @@ Quat EulerLimit::clamp(const Quat& q) const {
   return rotation(c);
 }
 
-ReachCone::ReachCone(const Vec3& axis, const Vec3& center, AngleRange center_twist, std::span<const Vec3> boundary,
-                     std::span<const AngleRange> boundary_twist)
+ReachCone::ReachCone(const Vec3& axis, const Vec3& center, AngleRange center_twist,
+                     std::span<const Vec3> boundary, std::span<const AngleRange> boundary_twist)
     : axis_(axis.normalized()), center_(center.normalized()), center_twist_(center_twist) {
   if (boundary.size() < 3 || boundary.size() > kMaxBoundary || boundary.size() != boundary_twist.size()) {
     throw Error("reach cone: needs 3 to 16 boundary directions, each with a twist range");

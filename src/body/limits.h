@@ -15,7 +15,9 @@ enum class LimitKind : std::uint8_t { kFree, kHinge, kEuler, kReachCone };
 struct AngleRange {
   float min = 0.0f;  // radians
   float max = 0.0f;
-  bool contains(float a, float tolerance = 0.0f) const { return a >= min - tolerance && a <= max + tolerance; }
+  bool contains(float a, float tolerance = 0.0f) const {
+    return a >= min - tolerance && a <= max + tolerance;
+  }
   float clamp(float a) const { return clampf(a, min, max); }
   float excess(float a) const { return a < min ? min - a : (a > max ? a - max : 0.0f); }
 };
@@ -104,8 +106,8 @@ class ReachCone {
   int n_ = 0;
   std::array<Vec3, kMaxBoundary> boundary_{};
   std::array<AngleRange, kMaxBoundary> boundary_twist_{};
-  std::array<Vec3, kMaxBoundary> edge_normal_{};  // unit b_i x b_{i+1}, towards the center
-  std::array<Vec3, kMaxBoundary> wedge_normal_{};  // center x b_i: d is past boundary i when positive
+  std::array<Vec3, kMaxBoundary> edge_normal_{};     // unit b_i x b_{i+1}, towards the center
+  std::array<Vec3, kMaxBoundary> wedge_normal_{};    // center x b_i: d is past boundary i when positive
   std::array<Mat3, kMaxBoundary> sector_inverse_{};  // inverse of [center, b_i, b_{i+1}]
   // Fast acceptance: every direction within the inscribed cap (cos of its radius about the center) is
   // inside, and every twist within the intersection of all twist ranges is allowed everywhere.

@@ -63,14 +63,18 @@ Skeleton Skeleton::from_json(std::string_view text, std::string_view source) {
     if (j.contains("parent") && !j["parent"].is_null()) {
       if (!j["parent"].is_string()) fail(source, where + ": parent must be a joint name or null");
       parent = s.find(j["parent"].get<std::string>());
-      if (parent < 0) fail(source, where + ": parent '" + j["parent"].get<std::string>() + "' is not defined before it");
+      if (parent < 0)
+        fail(source, where + ": parent '" + j["parent"].get<std::string>() + "' is not defined before it");
     } else if (n != 0) {
       fail(source, where + ": only the first joint may be the root");
     }
-    if (!j.contains("dof") || !j["dof"].is_number_integer()) fail(source, where + ": expected an integer \"dof\"");
+    if (!j.contains("dof") || !j["dof"].is_number_integer())
+      fail(source, where + ": expected an integer \"dof\"");
     const int dof = j["dof"].get<int>();
-    const Vec3 offset = j.contains("offset") ? read_vec3(j["offset"], source, where + " offset") : Vec3::Zero();
-    if (!j.contains("limits") || !j["limits"].is_object()) fail(source, where + ": expected a \"limits\" object");
+    const Vec3 offset =
+        j.contains("offset") ? read_vec3(j["offset"], source, where + " offset") : Vec3::Zero();
+    if (!j.contains("limits") || !j["limits"].is_object())
+      fail(source, where + ": expected a \"limits\" object");
     const json& l = j["limits"];
     const std::string type = l.value("type", "");
     JointLimit limit;
@@ -88,18 +92,21 @@ Skeleton Skeleton::from_json(std::string_view text, std::string_view source) {
       limit_dof = 1;
     } else if (type == "euler") {
       const json& axes = l.value("axes", json());
-      if (!axes.is_array() || axes.empty() || axes.size() > 3) fail(source, where + ": euler needs 1 to 3 axes");
+      if (!axes.is_array() || axes.empty() || axes.size() > 3)
+        fail(source, where + ": euler needs 1 to 3 axes");
       EulerLimit e;
       e.count = static_cast<int>(axes.size());
       bool used[3] = {false, false, false};
       for (int a = 0; a < e.count; ++a) {
         const std::string ax = axes[a].value("axis", "");
-        if (ax.size() != 1 || ax[0] < 'x' || ax[0] > 'z') fail(source, where + ": euler axis must be x, y or z");
+        if (ax.size() != 1 || ax[0] < 'x' || ax[0] > 'z')
+          fail(source, where + ": euler axis must be x, y or z");
         const int index = ax[0] - 'x';
         if (used[index]) fail(source, where + ": euler axis repeated");
         used[index] = true;
         e.axis[a] = static_cast<std::uint8_t>(index);
-        e.range[a] = read_range_deg(axes[a].value("min", json()), axes[a].value("max", json()), source, where);
+        e.range[a] =
+            read_range_deg(axes[a].value("min", json()), axes[a].value("max", json()), source, where);
       }
       for (int a = e.count, index = 0; a < 3; ++a) {
         while (used[index]) ++index;
@@ -121,15 +128,16 @@ Skeleton Skeleton::from_json(std::string_view text, std::string_view source) {
       try {
         s.cones_.emplace_back(read_vec3(l.value("axis", json()), source, where + " axis"),
                               read_vec3(l.value("center", json()), source, where + " center"),
-                              read_pair_deg(l.value("center_twist", json()), source, where + " center_twist"), dirs,
-                              twists);
+                              read_pair_deg(l.value("center_twist", json()), source, where + " center_twist"),
+                              dirs, twists);
       } catch (const Error& e) {
         fail(source, where + ": " + e.what());
       }
       limit = {LimitKind::kReachCone, static_cast<std::uint16_t>(s.cones_.size() - 1)};
       limit_dof = 3;
     } else {
-      fail(source, where + ": unknown limits type '" + type + "' (expected free, hinge, euler or reach_cone)");
+      fail(source,
+           where + ": unknown limits type '" + type + "' (expected free, hinge, euler or reach_cone)");
     }
     if (limit_dof != dof) fail(source, where + ": dof " + std::to_string(dof) + " does not match its limits");
     s.names_.push_back(name);
@@ -137,8 +145,8 @@ Skeleton Skeleton::from_json(std::string_view text, std::string_view source) {
     s.dofs_.push_back(static_cast<std::uint8_t>(dof));
     s.offsets_.push_back(offset);
     s.limits_.push_back(limit);
-    s.end_sites_.push_back(j.contains("end_site") ? std::optional<Vec3>(read_vec3(j["end_site"], source, where))
-                                                  : std::nullopt);
+    s.end_sites_.push_back(
+        j.contains("end_site") ? std::optional<Vec3>(read_vec3(j["end_site"], source, where)) : std::nullopt);
     s.rest_positions_.push_back(parent < 0 ? offset : s.rest_positions_[parent] + offset);
     s.dof_total_ += dof;
   }

@@ -31,7 +31,8 @@ int run() {
   // The grid: three heights (belly, chest, shoulder) by three lateral places (right, center-right, center)
   // by two distances, visited row by row (reversing every other row, so each move is short).
   std::vector<body::Vec3> targets;
-  const float heights[] = {-0.35f, -0.2f, -0.05f}, laterals[] = {-0.05f, 0.07f, 0.17f}, distances[] = {0.28f, 0.38f};
+  const float heights[] = {-0.35f, -0.2f, -0.05f}, laterals[] = {-0.05f, 0.07f, 0.17f},
+              distances[] = {0.28f, 0.38f};
   for (int d = 0; d < 2; ++d) {
     for (int h = 0; h < 3; ++h) {
       for (int l = 0; l < 3; ++l) {
@@ -71,16 +72,17 @@ int run() {
   std::filesystem::create_directories(out_dir);
   const auto path = std::filesystem::path(out_dir) / "body-demo.bvh";
   io::write_bvh(path, s, clip);
-  std::cout << "wrote " << path.string() << ": " << frames << " frames at " << fps << " fps, " << targets.size()
-            << " targets" << (limited ? ", " + std::to_string(limited) + " frames limited by joint limits" : "")
-            << "\n";
+  std::cout << "wrote " << path.string() << ": " << frames << " frames at " << fps << " fps, "
+            << targets.size() << " targets"
+            << (limited ? ", " + std::to_string(limited) + " frames limited by joint limits" : "") << "\n";
   return kOk;
 }
 
 const Register reg{{
     .setup =
         [](CLI::App& app) {
-          auto* sub = app.add_subcommand("body-demo", "Write body-demo.bvh: the right wrist visiting a grid of targets");
+          auto* sub = app.add_subcommand("body-demo",
+                                         "Write body-demo.bvh: the right wrist visiting a grid of targets");
           sub->add_option("-o,--output", out_dir, "Output folder")->required();
           sub->add_option("--fps", fps, "Frames per second")->check(CLI::Range(1.0f, 1000.0f));
           return sub;

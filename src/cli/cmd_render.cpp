@@ -19,7 +19,9 @@ int run() {
   o.voice = voice;
   o.rate = rate;
   if (!quiet) {
-    o.progress = [](double t) { std::cerr << "coverbal: rendered " << static_cast<int>(t) << " s\r" << std::flush; };
+    o.progress = [](double t) {
+      std::cerr << "coverbal: rendered " << static_cast<int>(t) << " s\r" << std::flush;
+    };
   }
   const render::RenderResult r = render::render(input, out_dir, o);
   for (const auto& d : r.diagnostics) std::cerr << spec::to_string(d) << "\n";
@@ -39,7 +41,8 @@ int run() {
 const Register reg{{
     .setup =
         [](CLI::App& app) {
-          auto* sub = app.add_subcommand("render", "Perform a MURML utterance and write audio, BVH, GLB, timeline and viewer");
+          auto* sub = app.add_subcommand(
+              "render", "Perform a MURML utterance and write audio, BVH, GLB, timeline and viewer");
           sub->add_option("input", input, "MURML file")->required()->check(CLI::ExistingFile);
           sub->add_option("-o,--output", out_dir, "Output folder")->required();
           sub->add_option("--fps", fps, "Frames per second of the animation")->check(CLI::Range(1.0, 1000.0));

@@ -24,7 +24,10 @@ json limits_json(const body::Skeleton& s, int j) {
       return {{"type", "free"}};
     case body::LimitKind::kHinge: {
       const auto& h = s.hinge(j);
-      return {{"type", "hinge"}, {"axis", vec(h.axis)}, {"min", r6(h.range.min * kRadToDeg)}, {"max", r6(h.range.max * kRadToDeg)}};
+      return {{"type", "hinge"},
+              {"axis", vec(h.axis)},
+              {"min", r6(h.range.min * kRadToDeg)},
+              {"max", r6(h.range.max * kRadToDeg)}};
     }
     case body::LimitKind::kEuler: {
       const auto& e = s.euler(j);
@@ -42,8 +45,11 @@ json limits_json(const body::Skeleton& s, int j) {
       for (int i = 0; i < c.boundary_size(); ++i) {
         b.push_back({{"direction", vec(c.boundary(i))}, {"twist", range(c.boundary_twist(i))}});
       }
-      return {{"type", "reach_cone"}, {"axis", vec(c.axis())}, {"center", vec(c.center())},
-              {"center_twist", range(c.center_twist())}, {"boundary", b}};
+      return {{"type", "reach_cone"},
+              {"axis", vec(c.axis())},
+              {"center", vec(c.center())},
+              {"center_twist", range(c.center_twist())},
+              {"boundary", b}};
     }
   }
   return {};
@@ -54,7 +60,8 @@ bool as_json = false;
 const Register reg{{
     .setup =
         [](CLI::App& app) {
-          auto* sub = app.add_subcommand("skeleton", "Print the body model: joints, DOF, offsets (m), limits (deg)");
+          auto* sub =
+              app.add_subcommand("skeleton", "Print the body model: joints, DOF, offsets (m), limits (deg)");
           sub->add_flag("--json", as_json, "Print JSON: {\"joints\": [{name, parent, dof, offset, limits}]}");
           return sub;
         },

@@ -15,11 +15,13 @@ std::vector<Command>& commands() {
 
 int main(int argc, char** argv) {
   using namespace coverbal::cli;
-  CLI::App app{"coverbal: synchronized speech and gesture for virtual humans (Kopp & Wachsmuth 2004)", "coverbal"};
+  CLI::App app{"coverbal: synchronized speech and gesture for virtual humans (Kopp & Wachsmuth 2004)",
+               "coverbal"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "coverbal 0.1.0");
   auto& list = commands();
-  std::stable_sort(list.begin(), list.end(), [](const Command& a, const Command& b) { return a.order < b.order; });
+  std::stable_sort(list.begin(), list.end(),
+                   [](const Command& a, const Command& b) { return a.order < b.order; });
   std::vector<CLI::App*> subs;
   for (auto& c : list) subs.push_back(c.setup(app));
   try {

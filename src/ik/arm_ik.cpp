@@ -1,9 +1,8 @@
 #include "ik/arm_ik.h"
 
-
 #include "common/embedded_data.h"
-#include "common/json_reader.h"
 #include "common/error.h"
+#include "common/json_reader.h"
 
 namespace coverbal::ik {
 
@@ -19,7 +18,9 @@ float smoothstep(float from, float to, float x) {
 }
 
 // The data describe the right arm; the left one mirrors them in the sagittal plane (x -> -x).
-Vec3 for_side(const Vec3& right, float outward) { return outward > 0 ? Vec3(-right.x(), right.y(), right.z()) : right; }
+Vec3 for_side(const Vec3& right, float outward) {
+  return outward > 0 ? Vec3(-right.x(), right.y(), right.z()) : right;
+}
 
 // Orthonormal frame about the shoulder-wrist axis n in which the swivel is measured: u is the elbow
 // direction at phi = 0, v = outward * (n x u) the one at phi = +90 degrees (outwards for either arm). u is
@@ -91,9 +92,12 @@ ArmModel ArmModel::build(const body::Skeleton& s, Side side) {
   if (s.parent(a.shoulder) != a.clavicle || s.parent(a.elbow) != a.shoulder || s.parent(a.wrist) != a.elbow) {
     throw Error("arm IK: expected the chain sternoclavicular - shoulder - elbow - wrist");
   }
-  if (s.limit(a.shoulder).kind != body::LimitKind::kReachCone || s.limit(a.wrist).kind != body::LimitKind::kReachCone ||
-      s.limit(a.elbow).kind != body::LimitKind::kHinge || s.limit(a.clavicle).kind != body::LimitKind::kEuler) {
-    throw Error("arm IK: expected reach cones at shoulder and wrist, a hinge at the elbow, Euler clavicle limits");
+  if (s.limit(a.shoulder).kind != body::LimitKind::kReachCone ||
+      s.limit(a.wrist).kind != body::LimitKind::kReachCone ||
+      s.limit(a.elbow).kind != body::LimitKind::kHinge ||
+      s.limit(a.clavicle).kind != body::LimitKind::kEuler) {
+    throw Error(
+        "arm IK: expected reach cones at shoulder and wrist, a hinge at the elbow, Euler clavicle limits");
   }
   a.clavicle_offset = s.offset(a.clavicle);
   a.shoulder_offset = s.offset(a.shoulder);
@@ -105,7 +109,8 @@ ArmModel ArmModel::build(const body::Skeleton& s, Side side) {
   a.hand_axis = s.offset(middle).normalized();
   a.hinge_axis = s.hinge(a.elbow).axis;
   a.flexion = s.hinge(a.elbow).range;
-  if (std::abs(a.upper_axis.dot(a.hinge_axis)) > 1e-3f || std::abs(a.forearm_axis.dot(a.hinge_axis)) > 1e-3f) {
+  if (std::abs(a.upper_axis.dot(a.hinge_axis)) > 1e-3f ||
+      std::abs(a.forearm_axis.dot(a.hinge_axis)) > 1e-3f) {
     throw Error("arm IK: the elbow's hinge axis must be perpendicular to upper arm and forearm");
   }
   body::Mat3 rest;
@@ -141,9 +146,11 @@ float estimate_swivel(const ArmModel& arm, const ArmParameters& p, const Vec3& d
   const float chi = body::fast_atan2(arm.outward * d.x(), d.z()) * body::kRadToDeg;
   const float theta = (p.theta_c + p.theta_R * r_cm + p.theta_psi * psi) * kDegToRad;
   const float eta = (p.eta_c + p.eta_chi * chi + p.eta_psi * psi) * kDegToRad;
-  const Vec3 upper(arm.outward * std::sin(theta) * std::sin(eta), -std::cos(theta), std::sin(theta) * std::cos(eta));
+  const Vec3 upper(arm.outward * std::sin(theta) * std::sin(eta), -std::cos(theta),
+                   std::sin(theta) * std::cos(eta));
   const Vec3 e_perp = upper - upper.dot(n) * n;
-  const float phi_s = e_perp.squaredNorm() < 1e-8f ? 0.0f : body::fast_atan2(e_perp.dot(f.v), e_perp.dot(f.u));
+  const float phi_s =
+      e_perp.squaredNorm() < 1e-8f ? 0.0f : body::fast_atan2(e_perp.dot(f.v), e_perp.dot(f.u));
   // phi_G: the swivel that aligns the forearm best with the hand's axis (least wrist bending). Undefined
   // when the hand axis is parallel to the shoulder-wrist axis: there it fades into phi_S.
   float phi_g = phi_s;
@@ -198,8 +205,12 @@ struct Candidate {
 // then each evaluation costs a rotation about n and two limit tests.
 class ClosedForm {
  public:
-  ClosedForm(const ArmModel& arm, const Vec3& n, float cos_a, float sin_a, const Quat& elbow, const Quat* goal)
-      : shoulder_cone_(arm.skeleton->cone(arm.shoulder)), wrist_cone_(arm.skeleton->cone(arm.wrist)), n_(n), goal_(goal) {
+  ClosedForm(const ArmModel& arm, const Vec3& n, float cos_a, float sin_a, const Quat& elbow,
+             const Quat* goal)
+      : shoulder_cone_(arm.skeleton->cone(arm.shoulder)),
+        wrist_cone_(arm.skeleton->cone(arm.wrist)),
+        n_(n),
+        goal_(goal) {
     const SwivelFrame f = swivel_frame(arm, n);
     const Vec3 e = cos_a * n + sin_a * f.u;  // upper arm direction at phi = 0
     const Vec3 h = f.u.cross(n);             // elbow hinge axis: normal of the arm's plane
@@ -255,7 +266,8 @@ bool better(const Candidate& a, const Candidate& b) {
 // The limit boundary between an infeasible and a feasible swivel, by regula falsi (Illinois) on the
 // continuous limit margin; returns the feasible end, within 1e-5 rad of the boundary or after the
 // configured number of steps.
-Candidate boundary(const ClosedForm& form, const ArmParameters& p, float phi_star, Candidate out, Candidate in) {
+Candidate boundary(const ClosedForm& form, const ArmParameters& p, float phi_star, Candidate out,
+                   Candidate in) {
   float a = out.phi - phi_star, fa = out.margin;
   float b = in.phi - phi_star, fb = in.margin;
   int side = 0;
@@ -329,7 +341,8 @@ Candidate search_swivel(const ClosedForm& form, const ArmParameters& p, float ph
 // Frame-to-frame tracking: from the previous swivel, towards phi_star by at most max_step, staying within
 // the feasible interval that holds the previous swivel; where that interval has vanished, the least
 // violating swivel near the previous one.
-Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi_star, float previous, float max_step) {
+Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi_star, float previous,
+                       float max_step) {
   const float delta = body::clampf(wrap_angle(phi_star - previous), -max_step, max_step);
   // A stride shorter than any feasible interval of interest: the way is checked at this resolution.
   constexpr float kStride = 1.0f * body::kDegToRad;
@@ -396,7 +409,8 @@ ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::T
   // Elbow flexion from the shoulder-wrist distance (law of cosines), within the hinge's range.
   const float l1 = arm.upper_length, l2 = arm.forearm_length;
   float distance = d.norm();
-  const float cos_interior = body::clampf((l1 * l1 + l2 * l2 - distance * distance) / (2.0f * l1 * l2), -1.0f, 1.0f);
+  const float cos_interior =
+      body::clampf((l1 * l1 + l2 * l2 - distance * distance) / (2.0f * l1 * l2), -1.0f, 1.0f);
   float flexion = kPi - std::acos(cos_interior);
   const float clamped_flexion = arm.flexion.clamp(flexion);
   if (clamped_flexion != flexion || distance > l1 + l2 || distance < std::abs(l1 - l2)) {
@@ -408,20 +422,22 @@ ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::T
   distance = reach;
   // Angle at the shoulder between the shoulder-wrist axis and the upper arm.
   const float cos_a =
-      distance > 1e-6f ? body::clampf((l1 * l1 + distance * distance - l2 * l2) / (2.0f * l1 * distance), -1.0f, 1.0f)
-                       : 1.0f;
+      distance > 1e-6f
+          ? body::clampf((l1 * l1 + distance * distance - l2 * l2) / (2.0f * l1 * distance), -1.0f, 1.0f)
+          : 1.0f;
   const float sin_a = std::sqrt(std::max(0.0f, 1.0f - cos_a * cos_a));
   const Quat elbow = s.hinge(arm.elbow).rotation(flexion);
 
   // The swivel: given, or Eq. 1.
   const Vec3 hand_axis = goal.has_orientation ? Vec3(goal_local * arm.hand_axis) : Vec3::Zero();
-  const float phi_star = std::isfinite(goal.swivel) ? wrap_angle(goal.swivel) : estimate_swivel(arm, p, d, hand_axis);
+  const float phi_star =
+      std::isfinite(goal.swivel) ? wrap_angle(goal.swivel) : estimate_swivel(arm, p, d, hand_axis);
   sol.requested_swivel = phi_star;
 
   const ClosedForm form(arm, n, cos_a, sin_a, elbow, goal.has_orientation ? &goal_local : nullptr);
-  Candidate c = std::isfinite(goal.previous_swivel)
-                    ? track_swivel(form, p, phi_star, goal.previous_swivel, std::max(goal.max_swivel_step, 1e-4f))
-                    : search_swivel(form, p, phi_star);
+  Candidate c = std::isfinite(goal.previous_swivel) ? track_swivel(form, p, phi_star, goal.previous_swivel,
+                                                                   std::max(goal.max_swivel_step, 1e-4f))
+                                                    : search_swivel(form, p, phi_star);
   if (std::abs(wrap_angle(c.phi - phi_star)) > 1e-6f) sol.status |= kSwivelLimited;
   sol.swivel = wrap_angle(c.phi);
 
@@ -449,7 +465,8 @@ ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::T
   // Report what was reached, from the chain itself.
   const Vec3 reached = shoulder * (arm.upper_axis * l1 + elbow * (arm.forearm_axis * l2));
   sol.position_error = (reached - d).norm();
-  sol.orientation_error = goal.has_orientation ? body::rotation_distance(shoulder * elbow * wrist, goal_local) : 0.0f;
+  sol.orientation_error =
+      goal.has_orientation ? body::rotation_distance(shoulder * elbow * wrist, goal_local) : 0.0f;
   return sol;
 }
 

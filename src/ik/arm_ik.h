@@ -1,7 +1,7 @@
 // Analytic inverse kinematics of the 7-DOF human arm (3 shoulder, 1 elbow, 3 wrist) after Tolani, Goswami &
-// Badler, "Real-time inverse kinematics techniques for anthropomorphic limbs" (2000) — the paper's "analytical
-// algorithm from the IKAN package" — with the swivel angle estimated by Kopp & Wachsmuth's Eq. 1 and every
-// joint kept within its limits (reach cones for shoulder and wrist, a hinge range for the elbow).
+// Badler, "Real-time inverse kinematics techniques for anthropomorphic limbs" (2000) — the paper's
+// "analytical algorithm from the IKAN package" — with the swivel angle estimated by Kopp & Wachsmuth's Eq. 1
+// and every joint kept within its limits (reach cones for shoulder and wrist, a hinge range for the elbow).
 //
 // The elbow flexion follows from the shoulder-wrist distance alone; the remaining redundancy is the swivel
 // angle phi of the elbow about the shoulder-wrist axis. phi = 0 puts the elbow on the side of a reference
@@ -64,7 +64,7 @@ struct ArmModel {
   Vec3 upper_axis, forearm_axis, hand_axis;  // rest directions of upper arm, forearm and hand (fingers)
   Vec3 hinge_axis;                           // elbow flexion axis at rest
   body::AngleRange flexion;                  // elbow flexion range
-  Quat rest_frame_inverse;                   // inverse of the rotation whose columns are upper_axis, hinge, ...
+  Quat rest_frame_inverse;  // inverse of the rotation whose columns are upper_axis, hinge, ...
   Vec3 reference_direction, reference_elbow;  // of this side
   float hanging_height = 0;                   // wrist height below the shoulder when hanging (negative)
 
@@ -72,7 +72,7 @@ struct ArmModel {
 };
 
 struct ArmGoal {
-  Vec3 wrist_position = Vec3::Zero();       // body frame (model space), metres
+  Vec3 wrist_position = Vec3::Zero();        // body frame (model space), metres
   Quat hand_orientation = Quat::Identity();  // body-frame rotation of the hand from its rest orientation
   bool has_orientation = false;              // false: the wrist keeps its rest (straight) posture
   float swivel = std::numeric_limits<float>::quiet_NaN();  // radians; NaN: estimate with Eq. 1
@@ -94,9 +94,9 @@ enum ArmStatus : std::uint8_t {
 
 struct ArmSolution {
   std::uint8_t status = kReached;
-  float swivel = 0.0f;            // the swivel used
-  float requested_swivel = 0.0f;  // the one given or estimated by Eq. 1
-  float position_error = 0.0f;    // metres between the reached and the requested wrist position
+  float swivel = 0.0f;             // the swivel used
+  float requested_swivel = 0.0f;   // the one given or estimated by Eq. 1
+  float position_error = 0.0f;     // metres between the reached and the requested wrist position
   float orientation_error = 0.0f;  // radians between the reached and the requested hand orientation
   // The wrist position was reached (the orientation may still have been limited).
   bool reached() const { return (status & (kOutOfReach | kShoulderLimited)) == 0; }

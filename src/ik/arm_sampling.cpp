@@ -19,8 +19,8 @@ Quat random_in_cone(const body::ReachCone& c, std::mt19937& rng) {
 
 }  // namespace
 
-ArmSample sample_arm(const ArmModel& arm, const ArmParameters& params, const body::Transform& torso, std::mt19937& rng,
-                     float min_flexion) {
+ArmSample sample_arm(const ArmModel& arm, const ArmParameters& params, const body::Transform& torso,
+                     std::mt19937& rng, float min_flexion) {
   const body::Skeleton& s = *arm.skeleton;
   std::uniform_real_distribution<float> u01(0.0f, 1.0f);
   ArmSample out;
@@ -33,7 +33,8 @@ ArmSample sample_arm(const ArmModel& arm, const ArmParameters& params, const bod
   // The chain from the torso: clavicle, shoulder, elbow, wrist.
   auto hand = [&](body::Transform* t) {
     const Quat c = torso.rotation * out.clavicle;
-    const Vec3 shoulder_pos = torso.translation + torso.rotation * arm.clavicle_offset + c * arm.shoulder_offset;
+    const Vec3 shoulder_pos =
+        torso.translation + torso.rotation * arm.clavicle_offset + c * arm.shoulder_offset;
     const Quat sh = c * out.shoulder;
     const Vec3 elbow_pos = shoulder_pos + sh * (arm.upper_axis * arm.upper_length);
     const Quat el = sh * out.elbow;

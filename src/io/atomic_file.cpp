@@ -15,7 +15,8 @@ namespace coverbal::io {
 namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what, int err) {
-  throw Error("cannot write " + path.string() + ": " + what + (err ? std::string(": ") + std::strerror(err) : ""));
+  throw Error("cannot write " + path.string() + ": " + what +
+              (err ? std::string(": ") + std::strerror(err) : ""));
 }
 
 }  // namespace
@@ -23,8 +24,8 @@ namespace {
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  const std::filesystem::path tmp =
-      dir / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++));
+  const std::filesystem::path tmp = dir / ("." + path.filename().string() + ".tmp." +
+                                           std::to_string(::getpid()) + "." + std::to_string(counter++));
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) fail(path, "cannot create a temporary file", errno);
   std::size_t done = 0;

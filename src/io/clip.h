@@ -19,9 +19,12 @@ struct MotionClip {
   std::vector<body::Quat> local_rotations;
   std::vector<body::Vec3> root_translations;
 
-  int frame_count() const { return joint_count == 0 ? 0 : static_cast<int>(local_rotations.size()) / joint_count; }
+  int frame_count() const {
+    return joint_count == 0 ? 0 : static_cast<int>(local_rotations.size()) / joint_count;
+  }
   std::span<const body::Quat> frame(int f) const {
-    return std::span<const body::Quat>(local_rotations).subspan(static_cast<std::size_t>(f) * joint_count, joint_count);
+    return std::span<const body::Quat>(local_rotations)
+        .subspan(static_cast<std::size_t>(f) * joint_count, joint_count);
   }
 };
 
@@ -32,7 +35,9 @@ struct FaceClip {
   std::vector<std::string> channels;
   std::vector<float> weights;  // frame f, channel c: weights[f * channels.size() + c]
 
-  int frame_count() const { return channels.empty() ? 0 : static_cast<int>(weights.size() / channels.size()); }
+  int frame_count() const {
+    return channels.empty() ? 0 : static_cast<int>(weights.size() / channels.size());
+  }
 };
 
 }  // namespace coverbal::io

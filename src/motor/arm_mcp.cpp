@@ -115,7 +115,7 @@ void ArmMcp::add(const ArmGesture& g) {
   s.x_s = g.start_position;
   s.t_s = g.start_time;
   s.strokes.assign(g.strokes.begin(), g.strokes.end());
-  s.stroke_end = !g.strokes.empty()           ? g.strokes.back().end_time
+  s.stroke_end = !g.strokes.empty()            ? g.strokes.back().end_time
                  : std::isfinite(g.stroke_end) ? std::max(g.start_time, g.stroke_end)
                                                : g.start_time;
   s.hold_until = std::max(g.hold_until, s.stroke_end);

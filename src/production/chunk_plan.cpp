@@ -13,7 +13,8 @@ namespace coverbal::production {
 speech::PhraseRequest phrase_request(const ChunkSpec& chunk, const VoiceOptions& voice) {
   speech::PhraseRequest r;
   for (const spec::Token& t : chunk.tokens) {
-    r.tokens.push_back(t.kind == spec::Token::Kind::kWord ? speech::Token::word(t.text) : speech::Token::mark(t.text));
+    r.tokens.push_back(t.kind == spec::Token::Kind::kWord ? speech::Token::word(t.text)
+                                                          : speech::Token::mark(t.text));
   }
   r.focus = chunk.focus_word;
   r.continues = chunk.continues;
@@ -79,7 +80,8 @@ GestureTiming synchronize(const GesturePlan& plan, const AffiliateSpan& span, co
                           const ProductionParams& params) {
   GestureTiming t;
   const auto& words = phrase.words;
-  if (span.first_word < 0 || span.end_word > static_cast<int>(words.size()) || span.first_word >= span.end_word) {
+  if (span.first_word < 0 || span.end_word > static_cast<int>(words.size()) ||
+      span.first_word >= span.end_word) {
     throw Error("synchronize: the affiliate's words are not in the phrase");
   }
   t.affiliate_start = phrase.seconds(words[span.first_word].start);
@@ -138,8 +140,8 @@ ChunkPlan plan_chunk(const ChunkSpec& chunk, const Segmentation& seg,
   const face::PlacedPhrase placed{&out.phrase, 0.0};
   face::FacePlanOptions options;
   options.blink_seed = 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(chunk.index);
-  out.face = face::FacePlan::build(face::FaceModel::standard(), std::span<const face::PlacedPhrase>(&placed, 1), {},
-                                   options);
+  out.face = face::FacePlan::build(face::FaceModel::standard(),
+                                   std::span<const face::PlacedPhrase>(&placed, 1), {}, options);
   return out;
 }
 

@@ -21,13 +21,13 @@ namespace coverbal::production {
 
 // Intra-chunk synchrony of one gesture, in seconds on the phrase's clock.
 struct GestureTiming {
-  double affiliate_start = 0.0;  // the first affiliated word's audible onset
-  double affiliate_end = 0.0;    // the last affiliated word's end
+  double affiliate_start = 0.0;   // the first affiliated word's audible onset
+  double affiliate_end = 0.0;     // the last affiliated word's end
   std::optional<double> nucleus;  // when the affiliate has a narrow focus: the nucleus
-  double stroke_onset = 0.0;     // stroke_offset before the affiliate, or at the nucleus
-  double stroke_end = 0.0;       // the stroke (with its repetitions) and post-stroke hold span the affiliate
-  int repetitions = 1;           // of a repeatable dynamic stroke, filling the affiliate
-  double hold_start = 0.0;       // where the post-stroke hold begins (== stroke_end: no hold)
+  double stroke_onset = 0.0;      // stroke_offset before the affiliate, or at the nucleus
+  double stroke_end = 0.0;        // the stroke (with its repetitions) and post-stroke hold span the affiliate
+  int repetitions = 1;            // of a repeatable dynamic stroke, filling the affiliate
+  double hold_start = 0.0;        // where the post-stroke hold begins (== stroke_end: no hold)
 };
 
 struct PlannedGesture {

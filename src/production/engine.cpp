@@ -15,9 +15,9 @@
 #include "body/pose.h"
 #include "common/error.h"
 #include "face/face_plan.h"
+#include "motor/agent.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
-#include "motor/agent.h"
 #include "production/chunk_plan.h"
 #include "production/params.h"
 #include "production/segmentation.h"
@@ -56,8 +56,8 @@ struct Engine::Impl {
     int utterance = 0;  // index into utterances
     int local = 0;
     ChunkState state = ChunkState::kInPrep;
-    bool planning = false;   // handed to the planner
-    bool planned = false;    // the planner finished (plan or error)
+    bool planning = false;  // handed to the planner
+    bool planned = false;   // the planner finished (plan or error)
     std::unique_ptr<ChunkPlan> plan;
     std::string error;
     double speech_start = 0.0, speech_end = 0.0;
@@ -133,8 +133,8 @@ struct Engine::Impl {
       std::string error;
       try {
         production::VoiceOptions voice{options.voice, options.rate};
-        plan = std::make_unique<ChunkPlan>(production::plan_chunk(u->segmentation.chunks[c->local], u->segmentation,
-                                                                  u->by_gesture, voice, params));
+        plan = std::make_unique<ChunkPlan>(production::plan_chunk(
+            u->segmentation.chunks[c->local], u->segmentation, u->by_gesture, voice, params));
       } catch (const speech::VoiceUnavailable& e) {
         error = e.what();
         voice_missing = true;
@@ -225,7 +225,8 @@ struct Engine::Impl {
     for (auto& c : chunks) {
       if (c->planning) continue;
       const int k = c->global;
-      const bool first = k == 0 || chunks[k - 1]->state >= ChunkState::kInExec || !chunks[k - 1]->error.empty();
+      const bool first =
+          k == 0 || chunks[k - 1]->state >= ChunkState::kInExec || !chunks[k - 1]->error.empty();
       if (first) start_planning(*c);
       break;
     }
@@ -325,9 +326,10 @@ struct Engine::Impl {
         dynamic = dynamic || a.dynamic;
       }
       const double stroke = std::max(plan.stroke_duration, 1e-3);
-      gt.repetitions = (dynamic && repeatable && timing.end - timing.onset > stroke)
-                           ? std::clamp(static_cast<int>((timing.end - timing.onset) / stroke), 1, params.max_repetitions)
-                           : 1;
+      gt.repetitions =
+          (dynamic && repeatable && timing.end - timing.onset > stroke)
+              ? std::clamp(static_cast<int>((timing.end - timing.onset) / stroke), 1, params.max_repetitions)
+              : 1;
       gt.hold_start = timing.onset + stroke * gt.repetitions;
       gt.stroke_end = std::max(gt.hold_start, timing.end);
       timed.push_back(add_gesture(u, -1, plan, gt, t, u.spec.gestures[plan.gesture]));
@@ -339,8 +341,8 @@ struct Engine::Impl {
 
   // Registers a gesture with its times (GestureTiming on a clock starting at `origin`); queue() hands it to
   // the motor layer.
-  int add_gesture(Utterance& u, int chunk, const production::GesturePlan& plan, const production::GestureTiming& gt,
-                  double origin, const spec::Gesture& spec_gesture) {
+  int add_gesture(Utterance& u, int chunk, const production::GesturePlan& plan,
+                  const production::GestureTiming& gt, double origin, const spec::Gesture& spec_gesture) {
     Gesture g;
     g.chunk = chunk;
     g.utterance = u.id;
@@ -415,7 +417,8 @@ struct Engine::Impl {
       }
       for (const auto& key : a.orientation) {
         const double t = base + key.time;
-        if (orientation.size() < motor::kMaxKeys && (orientation.empty() || t > orientation.back().time + 1e-6)) {
+        if (orientation.size() < motor::kMaxKeys &&
+            (orientation.empty() || t > orientation.back().time + 1e-6)) {
           orientation.push_back({t, key.hand});
         }
       }
@@ -453,7 +456,8 @@ struct Engine::Impl {
     try {
       mcp.add(ag);
     } catch (const Error& e) {
-      warn(g, std::string("gesture '") + g.record.id + "' on the " + arm_name(a.arm) + " is left out: " + e.what());
+      warn(g, std::string("gesture '") + g.record.id + "' on the " + arm_name(a.arm) +
+                  " is left out: " + e.what());
       arm_finished(g, side, Transition::kRest);
     }
   }
@@ -550,11 +554,14 @@ struct Engine::Impl {
       clips.push_back(std::move(clip));
       c.speech_clip = static_cast<int>(clips.size()) - 1;
       for (const auto& w : plan.phrase.words) {
-        timeline_words.push_back({w.text, start + plan.phrase.seconds(w.start), start + plan.phrase.seconds(w.end), c.global});
+        timeline_words.push_back(
+            {w.text, start + plan.phrase.seconds(w.start), start + plan.phrase.seconds(w.end), c.global});
       }
-      for (const auto& mk : plan.phrase.marks) timeline_marks.push_back({mk.id, start + plan.phrase.seconds(mk.sample)});
+      for (const auto& mk : plan.phrase.marks)
+        timeline_marks.push_back({mk.id, start + plan.phrase.seconds(mk.sample)});
       for (const auto& v : plan.face.visemes()) {
-        timeline_visemes.push_back({std::string(face::viseme_name(v.viseme)), start + v.start, start + v.end});
+        timeline_visemes.push_back(
+            {std::string(face::viseme_name(v.viseme)), start + v.start, start + v.end});
       }
       for (const auto& a : plan.phrase.accents) {
         const auto& s = plan.phrase.syllables[a.syllable];
@@ -563,7 +570,8 @@ struct Engine::Impl {
       }
       pending_words.push_back(c.global);
       for (const auto& pg : plan.gestures) {
-        c.gestures.push_back(add_gesture(u, c.global, pg.plan, pg.timing, start, u.spec.gestures[pg.plan.gesture]));
+        c.gestures.push_back(
+            add_gesture(u, c.global, pg.plan, pg.timing, start, u.spec.gestures[pg.plan.gesture]));
       }
       std::sort(c.gestures.begin(), c.gestures.end(),
                 [&](int a, int b) { return gestures[a].stroke_onset < gestures[b].stroke_onset; });
@@ -632,9 +640,12 @@ struct Engine::Impl {
       join_phases(g);
       if (phase == GesturePhase::kPreparation && e.delay > 1e-6 && e.delay > g.record.stroke_delay + 1e-6) {
         g.record.stroke_delay = e.delay;
-        warn(g, "gesture '" + g.record.id + "': its stroke starts " + std::to_string(static_cast<int>(e.delay * 1000)) +
-                    " ms after its synchrony point: the " + arm_name(arm) +
-                    " was still busy with an earlier gesture or could not prepare faster, so this gesture waits");
+        warn(
+            g,
+            "gesture '" + g.record.id + "': its stroke starts " +
+                std::to_string(static_cast<int>(e.delay * 1000)) + " ms after its synchrony point: the " +
+                arm_name(arm) +
+                " was still busy with an earlier gesture or could not prepare faster, so this gesture waits");
       }
       ev.kind = Event::Kind::kPhaseStart;
       events.push_back(ev);
@@ -658,9 +669,10 @@ struct Engine::Impl {
       arm_finished(g, side, Transition::kDirect);
     } else if (phase == GesturePhase::kRetraction) {
       arm_finished(g, side,
-                   e.interrupted ? Transition::kDirect
-                                 : (g.retraction[side] == motor::Retraction::kInterimRest ? Transition::kInterimRest
-                                                                                           : Transition::kRest));
+                   e.interrupted
+                       ? Transition::kDirect
+                       : (g.retraction[side] == motor::Retraction::kInterimRest ? Transition::kInterimRest
+                                                                                : Transition::kRest));
     }
   }
 
@@ -746,7 +758,8 @@ struct Engine::Impl {
     for (auto& u : utterances) {
       if (u->done || !u->started) continue;
       bool all = true;
-      for (int k = 0; k < u->chunk_count; ++k) all = all && chunks[u->first_chunk + k]->state == ChunkState::kDone;
+      for (int k = 0; k < u->chunk_count; ++k)
+        all = all && chunks[u->first_chunk + k]->state == ChunkState::kDone;
       for (int g : u->gestures) all = all && gestures[g].finished;
       if (all) {
         u->done = true;
@@ -776,7 +789,8 @@ struct Engine::Impl {
     for (auto& u : utterances) {
       if (!u->done) return false;
     }
-    return agent.arm(ik::Side::kRight).pending_count() == 0 && agent.arm(ik::Side::kLeft).pending_count() == 0;
+    return agent.arm(ik::Side::kRight).pending_count() == 0 &&
+           agent.arm(ik::Side::kLeft).pending_count() == 0;
   }
 
   void write_outputs() {
@@ -858,7 +872,8 @@ SubmitResult Engine::submit(const spec::Utterance& utterance) { return impl_->su
 void Engine::advance(double dt) { impl_->step(impl_->now + std::max(0.0, dt)); }
 
 void Engine::update() {
-  const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - impl_->wall_start).count();
+  const double t =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - impl_->wall_start).count();
   impl_->step(std::max(impl_->now, t));
 }
 

@@ -66,7 +66,8 @@ class Planner {
       double t = 0.0;
       for (const auto& s : c.locations) {
         if (s.kind == SegmentKind::kTarget) continue;
-        const double length = s.has_start || s.relative ? (s.end - (s.relative ? Vec3::Zero() : s.start)).norm() : 0.2;
+        const double length =
+            s.has_start || s.relative ? (s.end - (s.relative ? Vec3::Zero() : s.start)).norm() : 0.2;
         t += segment_time(length, s.kind);
       }
       return t;
@@ -136,7 +137,8 @@ class Planner {
         moves.push_back(static_cast<int>(i));
       }
     }
-    std::stable_sort(moves.begin(), moves.end(), [&](int a, int b) { return place_[a].begin < place_[b].begin; });
+    std::stable_sort(moves.begin(), moves.end(),
+                     [&](int a, int b) { return place_[a].begin < place_[b].begin; });
 
     // Where the stroke starts: the first movement's start or the first place, else the hand.
     bool known = false;
@@ -178,7 +180,8 @@ class Planner {
         if (!known || (target - at).norm() < 1e-3) continue;
         const Placement pl = place_[m];
         const double from = std::max(pl.begin + delay, s.strokes.empty() ? 0.0 : s.strokes.back().end_time);
-        const double move = std::max(p_.min_segment, segment_time((target - at).norm(), SegmentKind::kLinear));
+        const double move =
+            std::max(p_.min_segment, segment_time((target - at).norm(), SegmentKind::kLinear));
         const double arrive = from + std::min(move, std::max(pl.end - pl.begin, p_.min_segment));
         s.strokes.push_back(motor::GuidingStroke::linear(target, arrive));
         at = target;
@@ -221,7 +224,8 @@ class Planner {
                                                           std::clamp<double>(seg->curve.extent, 0.05, 1.0),
                                                           seg->curve.roundness, seg->curve.skewedness));
         } else {
-          s.strokes.push_back(motor::GuidingStroke::linear(end, t, seg->kind == SegmentKind::kVia ? p_.via_gain : motor::kNaN));
+          s.strokes.push_back(motor::GuidingStroke::linear(
+              end, t, seg->kind == SegmentKind::kVia ? p_.via_gain : motor::kNaN));
         }
         at = end;
       }
@@ -229,8 +233,9 @@ class Planner {
     s.dynamic = !s.strokes.empty();
     double duration = s.dynamic ? s.strokes.back().end_time : p_.static_duration;
     if (s.dynamic) {
-      s.repeatable = (s.strokes.back().end_position - (s.start_from_current ? Vec3d::Zero() : s.start)).norm() <
-                     p_.repeat_closure;
+      s.repeatable =
+          (s.strokes.back().end_position - (s.start_from_current ? Vec3d::Zero() : s.start)).norm() <
+          p_.repeat_closure;
     }
     // Hand orientation and shape keyed over the stroke.
     plan_orientation(arm, s, duration);
@@ -262,7 +267,8 @@ class Planner {
         keys.push_back({pl.begin + (pl.end - pl.begin) * (k + 1) / n, c.directions[k].end.normalized()});
       }
     }
-    std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(keys.begin(), keys.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     // One direction per time: a later constraint at the same time replaces an earlier one.
     std::vector<std::pair<double, Vec3>> out;
     for (const auto& k : keys) {
@@ -297,7 +303,8 @@ class Planner {
     for (const auto& k : palm) times.push_back(k.first);
     for (const auto& k : fingers) times.push_back(k.first);
     std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-6; }), times.end());
+    times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-6; }),
+                times.end());
     const float out = arm == spec::Arm::kRight ? -1.0f : 1.0f;
     for (const double t : times) {
       Vec3 p = palm.empty() ? Vec3::Zero() : direction_at(palm, t);

@@ -57,7 +57,7 @@ struct GesturePlan {
   std::vector<ArmStroke> arms;
   std::vector<GazeKey> gaze;
   bool gaze_point_to = false;
-  double stroke_duration = 0.0;  // the longest arm's
+  double stroke_duration = 0.0;     // the longest arm's
   std::vector<double> breakpoints;  // stroke-relative times of the movement's segmentation points
   bool uses(spec::Arm arm) const;
   const ArmStroke* arm(spec::Arm arm) const;

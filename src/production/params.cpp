@@ -1,9 +1,8 @@
 #include "production/params.h"
 
-
 #include "common/embedded_data.h"
-#include "common/json_reader.h"
 #include "common/error.h"
+#include "common/json_reader.h"
 
 namespace coverbal::production {
 
@@ -30,7 +29,8 @@ ProductionParams ProductionParams::from_json(std::string_view text, std::string_
 }
 
 const ProductionParams& ProductionParams::standard() {
-  static const ProductionParams p = from_json(data::file("production/production.json"), "data/production/production.json");
+  static const ProductionParams p =
+      from_json(data::file("production/production.json"), "data/production/production.json");
   return p;
 }
 

@@ -12,7 +12,8 @@ spec::Diagnostic error(const spec::SourceLocation& where, std::string message) {
   return {spec::Severity::kError, where, std::move(message)};
 }
 
-// Lower-cases ASCII letters and strips punctuation from both ends; leaves UTF-8 letters (umlauts) as they are.
+// Lower-cases ASCII letters and strips punctuation from both ends; leaves UTF-8 letters (umlauts) as they
+// are.
 std::string normalized(const std::string& w) {
   std::size_t b = 0, e = w.size();
   auto punct = [](unsigned char c) { return c < 0x80 && (std::ispunct(c) || std::isspace(c)); };
@@ -20,7 +21,8 @@ std::string normalized(const std::string& w) {
   while (e > b && punct(static_cast<unsigned char>(w[e - 1]))) --e;
   std::string out = w.substr(b, e - b);
   for (char& c : out) {
-    if (static_cast<unsigned char>(c) < 0x80) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (static_cast<unsigned char>(c) < 0x80)
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
   return out;
 }
@@ -28,8 +30,8 @@ std::string normalized(const std::string& w) {
 }  // namespace
 
 int ChunkSpec::word_count() const {
-  return static_cast<int>(std::count_if(tokens.begin(), tokens.end(),
-                                        [](const spec::Token& t) { return t.kind == spec::Token::Kind::kWord; }));
+  return static_cast<int>(std::count_if(
+      tokens.begin(), tokens.end(), [](const spec::Token& t) { return t.kind == spec::Token::Kind::kWord; }));
 }
 
 bool same_word(const std::string& word, const std::string& focus) {
@@ -89,10 +91,12 @@ Segmentation segment(const spec::Utterance& u) {
     if (gesture.timing) {
       const spec::Timing& t = *gesture.timing;
       if (!(t.end > t.onset)) {
-        s.diagnostics.push_back(error(t.where, "gesture '" + gesture.id + "': timing end (" + std::to_string(t.end) +
-                                                   " s) must come after its onset (" + std::to_string(t.onset) + " s)"));
+        s.diagnostics.push_back(error(t.where, "gesture '" + gesture.id + "': timing end (" +
+                                                   std::to_string(t.end) + " s) must come after its onset (" +
+                                                   std::to_string(t.onset) + " s)"));
       } else if (t.onset < 0.0) {
-        s.diagnostics.push_back(error(t.where, "gesture '" + gesture.id + "': timing onset must not be negative"));
+        s.diagnostics.push_back(
+            error(t.where, "gesture '" + gesture.id + "': timing onset must not be negative"));
       } else {
         s.timed_gestures.push_back(static_cast<int>(g));
       }
@@ -108,8 +112,8 @@ Segmentation segment(const spec::Utterance& u) {
         for (const auto& t : u.tokens) {
           if (t.kind == spec::Token::Kind::kTimeTag) known += (known.empty() ? "" : ", ") + t.text;
         }
-        s.diagnostics.push_back(error(a.where, "gesture '" + gesture.id + "': affiliate names time tag '" + id +
-                                                   "', which the specification does not define" +
+        s.diagnostics.push_back(error(a.where, "gesture '" + gesture.id + "': affiliate names time tag '" +
+                                                   id + "', which the specification does not define" +
                                                    (known.empty() ? "" : " (defined: " + known + ")")));
         ok = false;
       }
@@ -123,13 +127,14 @@ Segmentation segment(const spec::Utterance& u) {
       continue;
     }
     if (to.chunk != from.chunk) {
-      s.diagnostics.push_back(error(a.where, "gesture '" + gesture.id + "': affiliate from '" + a.onset + "' to '" +
-                                                 a.end + "' crosses a chunk border; a gesture belongs to one chunk"));
+      s.diagnostics.push_back(error(a.where, "gesture '" + gesture.id + "': affiliate from '" + a.onset +
+                                                 "' to '" + a.end +
+                                                 "' crosses a chunk border; a gesture belongs to one chunk"));
       continue;
     }
     if (to.words_before == from.words_before) {
-      s.diagnostics.push_back(error(a.where, "gesture '" + gesture.id + "': affiliate from '" + a.onset + "' to '" +
-                                                 a.end + "' holds no word"));
+      s.diagnostics.push_back(error(a.where, "gesture '" + gesture.id + "': affiliate from '" + a.onset +
+                                                 "' to '" + a.end + "' holds no word"));
       continue;
     }
     AffiliateSpan span;
@@ -153,9 +158,10 @@ Segmentation segment(const spec::Utterance& u) {
         continue;
       }
       if (chunk.focus_word && *chunk.focus_word != *span.focus_word) {
-        s.diagnostics.push_back(error(a.where, "gesture '" + gesture.id + "': a second narrow focus in one intonation "
-                                               "phrase (it has one nucleus: '" + u.gestures[chunk.focus_gesture].id +
-                                               "' set it already)"));
+        s.diagnostics.push_back(error(a.where, "gesture '" + gesture.id +
+                                                   "': a second narrow focus in one intonation "
+                                                   "phrase (it has one nucleus: '" +
+                                                   u.gestures[chunk.focus_gesture].id + "' set it already)"));
         continue;
       }
       chunk.focus_word = span.focus_word;

@@ -37,7 +37,8 @@ Recording record(Engine& engine, const RecordOptions& options) {
   r.face.channels.assign(engine.face_channels().begin(), engine.face_channels().end());
   const double dt = 1.0 / options.fps;
   auto capture = [&] {
-    for (const JointRotation& q : engine.joint_rotations()) r.motion.local_rotations.emplace_back(q.w, q.x, q.y, q.z);
+    for (const JointRotation& q : engine.joint_rotations())
+      r.motion.local_rotations.emplace_back(q.w, q.x, q.y, q.z);
     const auto root = engine.root_translation();
     r.motion.root_translations.emplace_back(root[0], root[1], root[2]);
     const auto w = engine.face_weights();
@@ -61,7 +62,8 @@ Recording record(Engine& engine, const RecordOptions& options) {
     double speech_end = 0.0;
     for (int c = 0; c < engine.speech_count(); ++c) {
       const SpeechClip& clip = engine.speech(c);
-      speech_end = std::max(speech_end, clip.start + static_cast<double>(clip.samples.size()) / clip.sample_rate);
+      speech_end =
+          std::max(speech_end, clip.start + static_cast<double>(clip.samples.size()) / clip.sample_rate);
     }
     if (engine.idle() && t + 1e-9 >= speech_end) {
       if (idle_since < 0.0) idle_since = t;
@@ -96,8 +98,8 @@ Recording record(Engine& engine, const RecordOptions& options) {
   }
   r.audio.resize(samples);
   for (std::size_t k = 0; k < samples; ++k) {
-    r.audio[k] = static_cast<std::int16_t>(std::clamp<std::int32_t>(mix[k], std::numeric_limits<std::int16_t>::min(),
-                                                                    std::numeric_limits<std::int16_t>::max()));
+    r.audio[k] = static_cast<std::int16_t>(std::clamp<std::int32_t>(
+        mix[k], std::numeric_limits<std::int16_t>::min(), std::numeric_limits<std::int16_t>::max()));
   }
   r.timeline = engine.timeline();
   r.timeline.fps = options.fps;

@@ -20,12 +20,14 @@ struct Recording {
   std::vector<std::int16_t> audio;  // mono; exactly duration * sample_rate samples
   Timeline timeline;
   std::vector<std::string> warnings;  // the engine's kWarning events
-  double duration() const { return motion.fps > 0 ? motion.frame_count() / static_cast<double>(motion.fps) : 0.0; }
+  double duration() const {
+    return motion.fps > 0 ? motion.frame_count() / static_cast<double>(motion.fps) : 0.0;
+  }
 };
 
 struct RecordOptions {
   double fps = 60.0;
-  double tail = 0.25;           // s recorded after the engine is idle, the body at rest
+  double tail = 0.25;            // s recorded after the engine is idle, the body at rest
   double max_duration = 3600.0;  // s: longer performances are an error
   // Called now and then with the simulated time (for progress on long inputs).
   std::function<void(double)> progress;

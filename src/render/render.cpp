@@ -79,10 +79,12 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
   const fs::path parent = target.parent_path();
   std::error_code ec;
   fs::create_directories(parent, ec);
-  const fs::path staging = parent / (".coverbal-render-" + std::to_string(::getpid()) + "-" + target.filename().string());
+  const fs::path staging =
+      parent / (".coverbal-render-" + std::to_string(::getpid()) + "-" + target.filename().string());
   fs::remove_all(staging, ec);
   try {
-    if (!fs::create_directories(staging, ec) && ec) throw Error("cannot create " + staging.string() + ": " + ec.message());
+    if (!fs::create_directories(staging, ec) && ec)
+      throw Error("cannot create " + staging.string() + ": " + ec.message());
     const body::Skeleton& s = body::Skeleton::standard();
     io::write_wav(staging / "speech.wav", rec.audio, rec.sample_rate);
     io::write_bvh(staging / "animation.bvh", s, rec.motion);
@@ -92,9 +94,10 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
     if (options.viewer) {
       if (avatar::viewer_files().empty()) {
         // Everything else still serves: say what is missing and how to get it.
-        r.diagnostics.push_back({spec::Severity::kWarning, spec::SourceLocation{input.string(), 0, 0},
-                                 "the browser viewer was not built into this coverbal, so index.html is not written: "
-                                 "run scripts/setup-web.sh and build again"});
+        r.diagnostics.push_back(
+            {spec::Severity::kWarning, spec::SourceLocation{input.string(), 0, 0},
+             "the browser viewer was not built into this coverbal, so index.html is not written: "
+             "run scripts/setup-web.sh and build again"});
       } else {
         avatar::write_viewer(staging);
       }

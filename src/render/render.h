@@ -35,6 +35,7 @@ struct RenderResult {
 // Reads, performs and records an utterance (no files).
 RenderResult perform(const std::filesystem::path& input, const RenderOptions& options);
 // perform(), then writes the outputs into `outdir` (created if need be).
-RenderResult render(const std::filesystem::path& input, const std::filesystem::path& outdir, const RenderOptions& options);
+RenderResult render(const std::filesystem::path& input, const std::filesystem::path& outdir,
+                    const RenderOptions& options);
 
 }  // namespace coverbal::render

@@ -21,7 +21,8 @@ std::string timeline_json(const Timeline& tl) {
   doc["fps"] = tl.fps;
   doc["duration"] = us(tl.duration);
   json words = json::array();
-  for (const auto& w : tl.words) words.push_back({{"text", w.text}, {"start", us(w.start)}, {"end", us(w.end)}, {"chunk", w.chunk}});
+  for (const auto& w : tl.words)
+    words.push_back({{"text", w.text}, {"start", us(w.start)}, {"end", us(w.end)}, {"chunk", w.chunk}});
   doc["words"] = words;
   json marks = json::object();
   for (const auto& m : tl.marks) marks[m.id] = us(m.time);
@@ -42,7 +43,8 @@ std::string timeline_json(const Timeline& tl) {
   json gestures = json::array();
   for (const auto& g : tl.gestures) {
     json phases = json::array();
-    for (const auto& p : g.phases) phases.push_back({{"type", to_string(p.type)}, {"start", us(p.start)}, {"end", us(p.end)}});
+    for (const auto& p : g.phases)
+      phases.push_back({{"type", to_string(p.type)}, {"start", us(p.start)}, {"end", us(p.end)}});
     json breakpoints = json::array();
     for (double b : g.breakpoints) breakpoints.push_back(us(b));
     gestures.push_back({{"id", g.id},
@@ -60,11 +62,13 @@ std::string timeline_json(const Timeline& tl) {
   }
   doc["gestures"] = gestures;
   json visemes = json::array();
-  for (const auto& v : tl.visemes) visemes.push_back({{"viseme", v.viseme}, {"start", us(v.start)}, {"end", us(v.end)}});
+  for (const auto& v : tl.visemes)
+    visemes.push_back({{"viseme", v.viseme}, {"start", us(v.start)}, {"end", us(v.end)}});
   doc["visemes"] = visemes;
   json accents = json::array();
   for (const auto& a : tl.accents) {
-    accents.push_back({{"start", us(a.time)}, {"end", us(a.end)}, {"nucleus", a.nucleus}, {"chunk", a.chunk}});
+    accents.push_back(
+        {{"start", us(a.time)}, {"end", us(a.end)}, {"nucleus", a.nucleus}, {"chunk", a.chunk}});
   }
   doc["accents"] = accents;
   auto speeds = [](const std::vector<float>& v) {
@@ -72,7 +76,8 @@ std::string timeline_json(const Timeline& tl) {
     for (float x : v) a.push_back(std::round(static_cast<double>(x) * 1e4) / 1e4);
     return a;
   };
-  doc["wrist_speed"] = {{"fps", tl.fps}, {"right", speeds(tl.right_wrist_speed)}, {"left", speeds(tl.left_wrist_speed)}};
+  doc["wrist_speed"] = {
+      {"fps", tl.fps}, {"right", speeds(tl.right_wrist_speed)}, {"left", speeds(tl.left_wrist_speed)}};
   return doc.dump(1) + "\n";
 }
 
@@ -139,8 +144,8 @@ std::string timeline_svg(const Timeline& tl) {
     }
     const double x = doc.to_x(panel, w.start);
     doc.text(x, base + (k % 2) * 16, text, 12, io::SvgAnchor::kStart);
-    doc.path("M " + std::to_string(x) + " " + std::to_string(base - 14) + " L " + std::to_string(doc.to_x(panel, w.end)) +
-                 " " + std::to_string(base - 14),
+    doc.path("M " + std::to_string(x) + " " + std::to_string(base - 14) + " L " +
+                 std::to_string(doc.to_x(panel, w.end)) + " " + std::to_string(base - 14),
              io::SvgStyle::line("#457b9d", 3.0));
   }
   for (const auto& a : tl.accents) {

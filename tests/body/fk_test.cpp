@@ -8,7 +8,8 @@ namespace coverbal::body {
 namespace {
 
 // An independent forward kinematics: 4x4 double matrices, walking each joint's chain up to the root.
-Eigen::Matrix4d chain_transform(const Skeleton& s, const std::vector<Quat>& local, const Vec3& root_t, int j) {
+Eigen::Matrix4d chain_transform(const Skeleton& s, const std::vector<Quat>& local, const Vec3& root_t,
+                                int j) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   for (int k = j; k >= 0; k = s.parent(k)) {
     Eigen::Matrix4d t = Eigen::Matrix4d::Identity();

@@ -1,8 +1,9 @@
+#include "body/limits.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "body/limits.h"
 #include "body/skeleton.h"
 #include "common/error.h"
 
@@ -25,7 +26,8 @@ ReachCone square_cone() {
   std::array<AngleRange, 4> t = twist;
   if (ordered[0] != b[0]) {
     // keep the narrow range on the +x direction
-    for (int i = 0; i < 4; ++i) t[i] = ordered[i].x() > 0.4f ? AngleRange{-0.2f, 0.2f} : AngleRange{-1.0f, 1.0f};
+    for (int i = 0; i < 4; ++i)
+      t[i] = ordered[i].x() > 0.4f ? AngleRange{-0.2f, 0.2f} : AngleRange{-1.0f, 1.0f};
   }
   return ReachCone(Vec3(0, -1, 0), Vec3(0, -1, 0), AngleRange{-1.0f, 1.0f}, ordered, t);
 }
@@ -54,8 +56,8 @@ TEST(ReachCone, DirectionsInsideOutsideAndOnTheBoundary) {
   const ReachCone c = square_cone();
   EXPECT_TRUE(c.contains(Vec3(0, -1, 0)));
   for (float az = 0; az < 360; az += 15) {
-    EXPECT_TRUE(c.contains(tilt_dir(20, az))) << az;     // inside every way round
-    EXPECT_FALSE(c.contains(tilt_dir(45, az))) << az;    // outside every way round
+    EXPECT_TRUE(c.contains(tilt_dir(20, az))) << az;   // inside every way round
+    EXPECT_FALSE(c.contains(tilt_dir(45, az))) << az;  // outside every way round
     EXPECT_GT(c.outside_angle(tilt_dir(45, az)), 0.0f);
   }
   EXPECT_TRUE(c.contains(tilt_dir(30, 0)));  // a boundary vertex
@@ -154,7 +156,8 @@ TEST(Math, FastAtan2MatchesLibm) {
   float worst = 0.0f;
   for (int n = 0; n < 200000; ++n) {
     const float y = u(rng), x = u(rng);
-    worst = std::max(worst, std::abs(fast_atan2(y, x) - static_cast<float>(std::atan2(double(y), double(x)))));
+    worst =
+        std::max(worst, std::abs(fast_atan2(y, x) - static_cast<float>(std::atan2(double(y), double(x)))));
   }
   EXPECT_LT(worst, 4e-7f);
   EXPECT_EQ(fast_atan2(0.0f, 0.0f), 0.0f);
@@ -197,14 +200,14 @@ TEST(StandardLimits, ShoulderConeMatchesHumanRanges) {
   const Skeleton& s = Skeleton::standard();
   for (const char* side : {"r", "l"}) {
     const ReachCone& c = s.cone(s.require(std::string(side) + "_shoulder"));
-    const float out = side[0] == 'r' ? -1.0f : 1.0f;  // lateral direction of this side
-    EXPECT_TRUE(c.contains(Vec3(0, -1, 0)));                        // hanging
-    EXPECT_TRUE(c.contains(Vec3(0, 0, 1)));                         // forward
-    EXPECT_TRUE(c.contains(Vec3(out, 0, 0)));                       // sideways
-    EXPECT_TRUE(c.contains(Vec3(0, 1, 0.1f).normalized()));         // overhead
-    EXPECT_TRUE(c.contains(Vec3(-out * 0.5f, 0, 0.85f).normalized()));  // across the chest
-    EXPECT_FALSE(c.contains(Vec3(-out, 0, 0)));                     // through the body
-    EXPECT_FALSE(c.contains(Vec3(0, 0, -1)));                       // straight back
+    const float out = side[0] == 'r' ? -1.0f : 1.0f;                     // lateral direction of this side
+    EXPECT_TRUE(c.contains(Vec3(0, -1, 0)));                             // hanging
+    EXPECT_TRUE(c.contains(Vec3(0, 0, 1)));                              // forward
+    EXPECT_TRUE(c.contains(Vec3(out, 0, 0)));                            // sideways
+    EXPECT_TRUE(c.contains(Vec3(0, 1, 0.1f).normalized()));              // overhead
+    EXPECT_TRUE(c.contains(Vec3(-out * 0.5f, 0, 0.85f).normalized()));   // across the chest
+    EXPECT_FALSE(c.contains(Vec3(-out, 0, 0)));                          // through the body
+    EXPECT_FALSE(c.contains(Vec3(0, 0, -1)));                            // straight back
     EXPECT_FALSE(c.contains(Vec3(-out * 0.7f, -0.7f, 0).normalized()));  // into the hip
   }
   const ReachCone& w = s.cone(s.require("r_wrist"));

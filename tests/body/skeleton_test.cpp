@@ -1,8 +1,9 @@
+#include "body/skeleton.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "body/skeleton.h"
 #include "common/error.h"
 
 namespace coverbal::body {
@@ -41,9 +42,10 @@ TEST(Skeleton, StandardBodyHas57JointsAnd103Dof) {
 
 TEST(Skeleton, UsesHAnimNamesWithFullHands) {
   const Skeleton& s = Skeleton::standard();
-  for (const char* name : {"humanoid_root", "sacroiliac", "vl5", "vt1", "vc4", "skullbase", "temporomandibular",
-                           "l_sternoclavicular", "l_shoulder", "l_elbow", "l_wrist", "r_sternoclavicular",
-                           "r_shoulder", "r_elbow", "r_wrist", "l_hip", "l_knee", "l_ankle"}) {
+  for (const char* name :
+       {"humanoid_root", "sacroiliac", "vl5", "vt1", "vc4", "skullbase", "temporomandibular",
+        "l_sternoclavicular", "l_shoulder", "l_elbow", "l_wrist", "r_sternoclavicular", "r_shoulder",
+        "r_elbow", "r_wrist", "l_hip", "l_knee", "l_ankle"}) {
     EXPECT_GE(s.find(name), 0) << name;
   }
   for (const char* side : {"l_", "r_"}) {

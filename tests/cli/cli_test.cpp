@@ -17,7 +17,8 @@ namespace {
 using test::run_coverbal;
 
 std::filesystem::path scratch_dir(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("coverbal-cli-" + std::to_string(::getpid()) + "-" + name);
+  auto d =
+      std::filesystem::temp_directory_path() / ("coverbal-cli-" + std::to_string(::getpid()) + "-" + name);
   std::filesystem::remove_all(d);
   return d;
 }
@@ -66,7 +67,8 @@ TEST(Cli, BodyDemoVisitsItsTargetsWithinTheLimits) {
   const int wrist = s.require("r_wrist");
   body::Vec3 lo = body::Vec3::Constant(1e9f), hi = body::Vec3::Constant(-1e9f);
   for (int fr = 0; fr < f.motion.frame_count(); ++fr) {
-    for (std::size_t k = 0; k < f.joints.size(); ++k) local[s.require(f.joints[k].name)] = f.motion.frame(fr)[k];
+    for (std::size_t k = 0; k < f.joints.size(); ++k)
+      local[s.require(f.joints[k].name)] = f.motion.frame(fr)[k];
     // Rotations as written (4 decimals of a degree): within 1e-3 rad of the limits.
     const body::PoseViolation v = body::worst_violation(s, local);
     EXPECT_LE(v.radians, 1e-3f) << "frame " << fr << " joint " << (v.joint >= 0 ? s.name(v.joint) : "");

@@ -1,12 +1,11 @@
 #include "ik/arm_ik.h"
 
-#include "ik/arm_sampling.h"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "common/error.h"
+#include "ik/arm_sampling.h"
 
 namespace coverbal::ik {
 namespace {
@@ -162,9 +161,11 @@ TEST(ArmIk, OutOfReachGivesTheNearestPoseAndSaysSo) {
   EXPECT_TRUE(sol.status & kOutOfReach);
   const auto& model = f.model;
   f.hand(f.right);
-  const Vec3 reach_dir = (model[f.right.wrist].translation - model[f.right.shoulder].translation).normalized();
+  const Vec3 reach_dir =
+      (model[f.right.wrist].translation - model[f.right.shoulder].translation).normalized();
   EXPECT_GT(reach_dir.dot((g.wrist_position - model[f.right.shoulder].translation).normalized()), 0.999f);
-  EXPECT_NEAR((model[f.right.wrist].translation - model[f.right.shoulder].translation).norm(), f.right.reach(), 1e-3f);
+  EXPECT_NEAR((model[f.right.wrist].translation - model[f.right.shoulder].translation).norm(),
+              f.right.reach(), 1e-3f);
 }
 
 TEST(ArmIk, AGivenSwivelPlacesTheElbow) {

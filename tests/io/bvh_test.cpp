@@ -98,7 +98,8 @@ TEST(Bvh, RejectsMalformedFiles) {
     EXPECT_NE(std::string(e.what()).find("line 5"), std::string::npos) << e.what();
   }
   const BvhFile ok = parse_bvh(
-      "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n"
+      "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 1 "
+      "0\n}\n}\n"
       "MOTION\nFrames: 1\nFrame Time: 0.1\n90 0 0\n");
   EXPECT_EQ(ok.motion.frame_count(), 1);
   EXPECT_LT((ok.motion.frame(0)[0] * Vec3::UnitX() - Vec3::UnitY()).norm(), 1e-6f);

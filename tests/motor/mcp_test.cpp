@@ -337,8 +337,10 @@ TEST(ArmMcp, DirectTransitionFromAHoldAndLateGestures) {
   EXPECT_GT(late->delay, 0.0);
   const MotorEvent* onset = find(r3, 3, Phase::kStroke, true);
   // Late, the preparation still takes the log law's time (up to a tenth less): never a faster one.
-  const double law = preparation_duration(TrajectoryParams::standard(), r3.right.x[r3.right.index(late->time)], far);
-  EXPECT_GE(onset->time - late->time, std::max(TrajectoryParams::standard().min_preparation, 0.9 * law) - 1e-6);
+  const double law =
+      preparation_duration(TrajectoryParams::standard(), r3.right.x[r3.right.index(late->time)], far);
+  EXPECT_GE(onset->time - late->time,
+            std::max(TrajectoryParams::standard().min_preparation, 0.9 * law) - 1e-6);
   EXPECT_LE(onset->time - late->time, law + 1e-6);
   EXPECT_LT((r3.right.x[r3.right.index(onset->time)] - far).norm(), 2e-3);  // onset between frames
   Sampled all = r.right;

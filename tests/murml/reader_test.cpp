@@ -277,7 +277,8 @@ TEST(Reader, BmlWithoutMurmlSaysSo) {
   const auto r = parse("<bml id=\"b\"><speech id=\"s\"><text>hi</text></speech></bml>", "speech.xml");
   EXPECT_TRUE(r.ok());
   EXPECT_TRUE(r.utterance.gestures.empty());
-  EXPECT_NE(test::find(r.diagnostics, "holds no <murmlgesture> or <murmlface>", spec::Severity::kWarning), nullptr);
+  EXPECT_NE(test::find(r.diagnostics, "holds no <murmlgesture> or <murmlface>", spec::Severity::kWarning),
+            nullptr);
 }
 
 }  // namespace

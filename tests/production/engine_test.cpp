@@ -29,11 +29,12 @@ std::vector<Event> run_to_idle(Engine& e, double limit = 60.0) {
 
 TEST(Engine, BadInputIsRefusedWithDiagnosticsAndQueuesNothing) {
   Engine e;
-  const SubmitResult r = e.submit_murml("<definition><utterance><specification>Hi <time id=\"a\"/></specification>"
-                                        "<behaviorspec id=\"g\"><gesture><affiliate onset=\"a\" end=\"zz\"/>"
-                                        "<constraints><static slot=\"HandShape\" value=\"BSfist\"/></constraints>"
-                                        "</gesture></behaviorspec></utterance></definition>",
-                                        "bad.xml");
+  const SubmitResult r = e.submit_murml(
+      "<definition><utterance><specification>Hi <time id=\"a\"/></specification>"
+      "<behaviorspec id=\"g\"><gesture><affiliate onset=\"a\" end=\"zz\"/>"
+      "<constraints><static slot=\"HandShape\" value=\"BSfist\"/></constraints>"
+      "</gesture></behaviorspec></utterance></definition>",
+      "bad.xml");
   EXPECT_FALSE(r.ok());
   ASSERT_FALSE(r.diagnostics.empty());
   EXPECT_EQ(r.diagnostics[0].where.file, "bad.xml");
@@ -62,7 +63,8 @@ TEST(Engine, Figure2ProducesItsEventsInOrder) {
     if (ev.kind == Event::Kind::kPhaseStart && ev.arm == "right_arm") phases.push_back(to_string(ev.phase));
     EXPECT_NE(ev.kind, Event::Kind::kError) << ev.text;
   }
-  EXPECT_EQ(words, (std::vector<std::string>{"And", "now", "take", "the", "bar", "and", "make", "it", "this", "big."}));
+  EXPECT_EQ(words, (std::vector<std::string>{"And", "now", "take", "the", "bar", "and", "make", "it", "this",
+                                             "big."}));
   EXPECT_EQ(speech, 2);
   EXPECT_EQ(done, 1);
   EXPECT_EQ(phases, (std::vector<std::string>{"preparation", "stroke", "hold", "retraction"}));

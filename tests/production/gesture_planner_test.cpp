@@ -74,7 +74,7 @@ TEST(GesturePlanner, ALinearMovementBecomesGuidingStrokesInTime) {
   ASSERT_EQ(a.strokes.size(), 2u);
   EXPECT_GT(a.strokes[0].end_time, 0.1);
   EXPECT_GT(a.strokes[1].end_time, a.strokes[0].end_time + 0.1);
-  EXPECT_GT(a.strokes[0].end_position.y(), a.start.y() + 0.05);  // up
+  EXPECT_GT(a.strokes[0].end_position.y(), a.start.y() + 0.05);                    // up
   EXPECT_LT(a.strokes[1].end_position.x(), a.strokes[0].end_position.x() - 0.03);  // then to the right
   EXPECT_NEAR(plan.stroke_duration, a.strokes[1].end_time, 1e-9);
   EXPECT_EQ(plan.breakpoints.size(), 2u);

@@ -37,7 +37,8 @@ spec::Utterance read(const std::string& text) {
 }
 
 // The spec may be built in code, bypassing the reader's checks: the segmentation checks again.
-spec::Utterance with_affiliate(const std::string& onset, const std::string& end, const std::string& focus = "") {
+spec::Utterance with_affiliate(const std::string& onset, const std::string& end,
+                               const std::string& focus = "") {
   spec::Utterance u = read(kFigure2);
   u.gestures[0].affiliate->onset = onset;
   u.gestures[0].affiliate->end = end;

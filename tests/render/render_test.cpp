@@ -1,6 +1,8 @@
 // `coverbal render` end to end: each example rendered once by the command (as a user runs it), then its
 // outputs checked — synchrony, phases, states, pauses, continuity, holds, lengths, the hand's place — from
 // the files alone (speech.wav, animation.bvh, timeline.json), plus determinism and bad input.
+#include "render/render.h"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,7 +18,6 @@
 #include "io/wav.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
-#include "render/render.h"
 #include "run.h"
 
 namespace coverbal {
@@ -32,7 +33,9 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-fs::path example(const std::string& name) { return fs::path(COVERBAL_SOURCE_DIR) / "examples" / (name + ".xml"); }
+fs::path example(const std::string& name) {
+  return fs::path(COVERBAL_SOURCE_DIR) / "examples" / (name + ".xml");
+}
 
 const fs::path& scratch() {
   static const fs::path dir = [] {
@@ -62,7 +65,8 @@ const Rendered& rendered(const std::string& name) {
   Rendered r;
   r.dir = scratch() / name;
   const std::string voice = name.size() > 3 && name.substr(name.size() - 3) == "_de" ? "de" : "en";
-  const auto run = test::run_coverbal("render " + example(name).string() + " -o " + r.dir.string() + " --voice " + voice + " -q");
+  const auto run = test::run_coverbal("render " + example(name).string() + " -o " + r.dir.string() +
+                                      " --voice " + voice + " -q");
   EXPECT_EQ(run.status, 0) << run.out;
   r.timeline = json::parse(slurp(r.dir / "timeline.json"));
   r.bvh = io::parse_bvh(slurp(r.dir / "animation.bvh"));
@@ -72,7 +76,8 @@ const Rendered& rendered(const std::string& name) {
   const int rw = s.require("r_wrist"), lw = s.require("l_wrist");
   for (int f = 0; f < r.bvh.motion.frame_count(); ++f) {
     std::vector<body::Quat> local(s.size());
-    for (std::size_t k = 0; k < r.bvh.joints.size(); ++k) local[s.require(r.bvh.joints[k].name)] = r.bvh.motion.frame(f)[k];
+    for (std::size_t k = 0; k < r.bvh.joints.size(); ++k)
+      local[s.require(r.bvh.joints[k].name)] = r.bvh.motion.frame(f)[k];
     body::local_to_model(s, local, r.bvh.motion.root_translations[f] - s.offset(0), model);
     r.right.push_back(model[rw].translation);
     r.left.push_back(model[lw].translation);
@@ -81,8 +86,8 @@ const Rendered& rendered(const std::string& name) {
   return cache.emplace(name, std::move(r)).first->second;
 }
 
-const std::vector<std::string> kExamples = {"figure2",           "circle",   "shape_de", "early_affiliate",
-                                            "quick_succession", "symmetric_dynamic", "pointing"};
+const std::vector<std::string> kExamples = {
+    "figure2", "circle", "shape_de", "early_affiliate", "quick_succession", "symmetric_dynamic", "pointing"};
 
 double frame_time(const Rendered& r) { return 1.0 / r.timeline["fps"].get<double>(); }
 
@@ -111,7 +116,8 @@ TEST_P(Render, TheStrokeMeetsItsAffiliateOrNucleusWithinOneFrame) {
       for (const auto& w : r.timeline["words"]) {
         if (w["chunk"] == g["chunk"] && w["start"].get<double>() <= chunk["nucleus"].get<double>() + 1e-6 &&
             chunk["nucleus"].get<double>() < w["end"].get<double>()) {
-          inside = w["text"].get<std::string>().find(g["affiliate"]["focus"].get<std::string>()) != std::string::npos;
+          inside = w["text"].get<std::string>().find(g["affiliate"]["focus"].get<std::string>()) !=
+                   std::string::npos;
         }
       }
       EXPECT_TRUE(inside) << g["id"];
@@ -128,8 +134,8 @@ TEST_P(Render, StrokeAndHoldCoverTheAffiliate) {
     const json* hold = phase(g, "hold");
     ASSERT_TRUE(stroke);
     const double end = hold ? (*hold)["end"].get<double>() : (*stroke)["end"].get<double>();
-    EXPECT_LE((*stroke)["start"].get<double>(), g["affiliate"]["start"].get<double>() + 1e-6 +
-                                                    (g["affiliate"]["focus"].is_null() ? 0.0 : 0.5));
+    EXPECT_LE((*stroke)["start"].get<double>(),
+              g["affiliate"]["start"].get<double>() + 1e-6 + (g["affiliate"]["focus"].is_null() ? 0.0 : 0.5));
     EXPECT_GE(end, g["affiliate"]["end"].get<double>() - 1e-6) << g["id"];
   }
 }
@@ -156,13 +162,15 @@ TEST_P(Render, PhasesOfOneArmNeverOverlapAndComeInOrder) {
       }
     }
     std::sort(spans.begin(), spans.end());
-    for (std::size_t k = 1; k < spans.size(); ++k) EXPECT_GE(spans[k].first, spans[k - 1].second - 1e-6) << arm;
+    for (std::size_t k = 1; k < spans.size(); ++k)
+      EXPECT_GE(spans[k].first, spans[k - 1].second - 1e-6) << arm;
   }
 }
 
 TEST_P(Render, EveryChunkPassesEveryStateInOrder) {
   const Rendered& r = rendered(GetParam());
-  static const std::vector<std::string> order = {"InPrep", "Pending", "Lurking", "InExec", "Subsiding", "Done"};
+  static const std::vector<std::string> order = {"InPrep", "Pending",   "Lurking",
+                                                 "InExec", "Subsiding", "Done"};
   for (const auto& c : r.timeline["chunks"]) {
     std::vector<std::string> seen;
     double t = -1.0;
@@ -249,7 +257,8 @@ TEST_P(Render, LengthsAgree) {
     const long a = std::lround(w["start"].get<double>() * r.wav.sample_rate);
     const long b = std::lround(w["end"].get<double>() * r.wav.sample_rate);
     int peak = 0;
-    for (long k = a; k < b && k < static_cast<long>(r.wav.samples.size()); ++k) peak = std::max(peak, std::abs(int(r.wav.samples[k])));
+    for (long k = a; k < b && k < static_cast<long>(r.wav.samples.size()); ++k)
+      peak = std::max(peak, std::abs(int(r.wav.samples[k])));
     EXPECT_GT(peak, 1000) << w["text"];
   }
 }
@@ -313,8 +322,8 @@ TEST(RenderFigure2, TwoChunksTheGestureInTheSecondAtTheNucleus) {
   body::local_to_model(s, r.local[f], body::Vec3::Zero(), model);
   const body::Vec3 right_palm = model[s.require("r_wrist")].rotation * body::Vec3(1, 0, 0);
   const body::Vec3 left_palm = model[s.require("l_wrist")].rotation * body::Vec3(-1, 0, 0);
-  EXPECT_GT(right_palm.x(), 0.9f);   // the right palm faces left
-  EXPECT_LT(left_palm.x(), -0.9f);   // the left palm faces right
+  EXPECT_GT(right_palm.x(), 0.9f);  // the right palm faces left
+  EXPECT_LT(left_palm.x(), -0.9f);  // the left palm faces right
   const body::Vec3 fingers = model[s.require("r_wrist")].rotation * body::Vec3(0, -1, 0);
   EXPECT_GT(fingers.z(), 0.9f);  // extended fingers away from the body
 }
@@ -334,7 +343,8 @@ TEST(RenderExamples, QuickSuccessionCoarticulates) {
   // The next preparation due within the threshold: no retraction, the preparation starts at the hold's end.
   EXPECT_EQ(g[0]["transition"], "direct");
   EXPECT_EQ(phase(g[0], "retraction"), nullptr);
-  EXPECT_NEAR(phase(g[1], "preparation")->at("start").get<double>(), phase(g[0], "hold")->at("end").get<double>(), 1e-6);
+  EXPECT_NEAR(phase(g[1], "preparation")->at("start").get<double>(),
+              phase(g[0], "hold")->at("end").get<double>(), 1e-6);
   // The next chunk's preparation takes over the retraction in mid-movement (the hand still moving).
   EXPECT_EQ(g[1]["transition"], "direct");
   const double cut = phase(g[1], "retraction")->at("end").get<double>();
@@ -370,7 +380,8 @@ TEST(RenderCommand, AGestureThatCannotBePreparedInTimeWaitsWithAWarning) {
 TEST(RenderExamples, TheCircleHasThreeSpeedPeaks) {
   const Rendered& r = rendered("circle");
   const auto& g = r.timeline["gestures"][0];
-  const double a = phase(g, "stroke")->at("start").get<double>(), b = phase(g, "stroke")->at("end").get<double>();
+  const double a = phase(g, "stroke")->at("start").get<double>(),
+               b = phase(g, "stroke")->at("end").get<double>();
   const auto& v = r.timeline["wrist_speed"]["right"];
   int peaks = 0;
   const int fa = static_cast<int>(a * 60) + 1, fb = static_cast<int>(b * 60) - 1;
@@ -405,8 +416,9 @@ TEST(RenderCorpus, GesturesTimedInSecondsAreHonoured) {
       EXPECT_EQ(g.chunk, -1);
       if (g.arms.empty()) continue;  // gaze or face only: no arm phases
       ++gestures;
-      const auto stroke = std::find_if(g.phases.begin(), g.phases.end(),
-                                       [](const TimelinePhase& p) { return p.type == GesturePhase::kStroke; });
+      const auto stroke = std::find_if(g.phases.begin(), g.phases.end(), [](const TimelinePhase& p) {
+        return p.type == GesturePhase::kStroke;
+      });
       ASSERT_NE(stroke, g.phases.end()) << entry.path();
       if (std::abs(stroke->start - (g.affiliate_start + g.stroke_delay)) < 1.0 / 60 + 1e-6) ++on_time;
       EXPECT_GE(g.phases.back().end, g.affiliate_end - 1e-6);
@@ -414,7 +426,8 @@ TEST(RenderCorpus, GesturesTimedInSecondsAreHonoured) {
     const auto& m = r.recording.motion;
     for (int f = 0; f < m.frame_count(); f += 5) {
       const auto v = body::worst_violation(s, m.frame(f));
-      ASSERT_LE(v.radians, 1e-3f) << entry.path() << " frame " << f << " " << (v.joint >= 0 ? s.name(v.joint) : "");
+      ASSERT_LE(v.radians, 1e-3f) << entry.path() << " frame " << f << " "
+                                  << (v.joint >= 0 ? s.name(v.joint) : "");
     }
   }
   EXPECT_EQ(files, 45);
@@ -424,9 +437,12 @@ TEST(RenderCorpus, GesturesTimedInSecondsAreHonoured) {
 
 TEST(RenderCommand, SameInputSameBytes) {
   const fs::path a = scratch() / "same-a", b = scratch() / "same-b";
-  ASSERT_EQ(test::run_coverbal("render " + example("figure2").string() + " -o " + a.string() + " -q").status, 0);
-  ASSERT_EQ(test::run_coverbal("render " + example("figure2").string() + " -o " + b.string() + " -q").status, 0);
-  for (const char* f : {"speech.wav", "animation.bvh", "animation.glb", "timeline.json", "timeline.svg", "index.html"}) {
+  ASSERT_EQ(test::run_coverbal("render " + example("figure2").string() + " -o " + a.string() + " -q").status,
+            0);
+  ASSERT_EQ(test::run_coverbal("render " + example("figure2").string() + " -o " + b.string() + " -q").status,
+            0);
+  for (const char* f :
+       {"speech.wav", "animation.bvh", "animation.glb", "timeline.json", "timeline.svg", "index.html"}) {
     EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
   }
 }
@@ -442,11 +458,13 @@ TEST(RenderCommand, BadInputIsExitOneAndLeavesNothing) {
   EXPECT_NE(r.out.find("bad.xml:2:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("error:"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(out));
-  const auto usage = test::run_coverbal("render " + example("figure2").string() + " -o " + out.string() + " --voice xx");
+  const auto usage =
+      test::run_coverbal("render " + example("figure2").string() + " -o " + out.string() + " --voice xx");
   EXPECT_EQ(usage.status, 2);
   EXPECT_FALSE(fs::exists(out));
   // An output folder that cannot be written: exit 3, nothing half-written left.
-  const auto env = test::run_coverbal("render " + example("figure2").string() + " -o /proc/coverbal-no/out -q");
+  const auto env =
+      test::run_coverbal("render " + example("figure2").string() + " -o /proc/coverbal-no/out -q");
   EXPECT_EQ(env.status, 3) << env.out;
 }
 
