@@ -126,9 +126,11 @@ ArmModel ArmModel::build(const body::Skeleton& s, Side side) {
   return a;
 }
 
-float estimate_swivel(const ArmModel& arm, const ArmParameters& p, const Vec3& d, const Vec3& hand_axis) {
-  const float distance = d.norm();
-  if (distance < 1e-4f) return 0.0f;
+namespace {
+
+// Eq. 1 with the shoulder-wrist axis n = d / |d| and its swivel frame already at hand.
+float swivel_estimate(const ArmModel& arm, const ArmParameters& p, const Vec3& d, float distance, const SwivelFrame& f,
+                      const Vec3& hand_axis) {
   const Vec3 n = d / distance;
   // lambda(h): no swivel while the arm hangs, full swivel from d_max above the hanging height.
   const float h = d.y() - arm.hanging_height;
@@ -138,7 +140,6 @@ float estimate_swivel(const ArmModel& arm, const ArmParameters& p, const Vec3& d
   } else if (h < p.d_max) {
     lambda = std::sqrt((h - p.d_min) / (p.d_max - p.d_min));
   }
-  const SwivelFrame f = swivel_frame(arm, n);
   // phi_S: the elbow predicted by Soechting & Flanders' sensorimotor transformation.
   const float r_cm = distance * 100.0f;
   const float horizontal = std::sqrt(d.x() * d.x() + d.z() * d.z());
@@ -146,11 +147,10 @@ float estimate_swivel(const ArmModel& arm, const ArmParameters& p, const Vec3& d
   const float chi = body::fast_atan2(arm.outward * d.x(), d.z()) * body::kRadToDeg;
   const float theta = (p.theta_c + p.theta_R * r_cm + p.theta_psi * psi) * kDegToRad;
   const float eta = (p.eta_c + p.eta_chi * chi + p.eta_psi * psi) * kDegToRad;
-  const Vec3 upper(arm.outward * std::sin(theta) * std::sin(eta), -std::cos(theta),
-                   std::sin(theta) * std::cos(eta));
+  const float st = std::sin(theta), ct = std::cos(theta), se = std::sin(eta), ce = std::cos(eta);
+  const Vec3 upper(arm.outward * st * se, -ct, st * ce);
   const Vec3 e_perp = upper - upper.dot(n) * n;
-  const float phi_s =
-      e_perp.squaredNorm() < 1e-8f ? 0.0f : body::fast_atan2(e_perp.dot(f.v), e_perp.dot(f.u));
+  const float phi_s = e_perp.squaredNorm() < 1e-8f ? 0.0f : body::fast_atan2(e_perp.dot(f.v), e_perp.dot(f.u));
   // phi_G: the swivel that aligns the forearm best with the hand's axis (least wrist bending). Undefined
   // when the hand axis is parallel to the shoulder-wrist axis: there it fades into phi_S.
   float phi_g = phi_s;
@@ -162,6 +162,14 @@ float estimate_swivel(const ArmModel& arm, const ArmParameters& p, const Vec3& d
     phi_g = w * g + (1.0f - w) * phi_s;
   }
   return wrap_angle(p.a * lambda * (phi_s + p.b * phi_g));
+}
+
+}  // namespace
+
+float estimate_swivel(const ArmModel& arm, const ArmParameters& p, const Vec3& d, const Vec3& hand_axis) {
+  const float distance = d.norm();
+  if (distance < 1e-4f) return 0.0f;
+  return swivel_estimate(arm, p, d, distance, swivel_frame(arm, d / distance), hand_axis);
 }
 
 Quat clavicle_rotation(const ArmModel& arm, const ArmParameters& p, const body::Transform& torso,
@@ -205,13 +213,12 @@ struct Candidate {
 // then each evaluation costs a rotation about n and two limit tests.
 class ClosedForm {
  public:
-  ClosedForm(const ArmModel& arm, const Vec3& n, float cos_a, float sin_a, const Quat& elbow,
+  ClosedForm(const ArmModel& arm, const Vec3& n, const SwivelFrame& f, float cos_a, float sin_a, const Quat& elbow,
              const Quat* goal)
       : shoulder_cone_(arm.skeleton->cone(arm.shoulder)),
         wrist_cone_(arm.skeleton->cone(arm.wrist)),
         n_(n),
         goal_(goal) {
-    const SwivelFrame f = swivel_frame(arm, n);
     const Vec3 e = cos_a * n + sin_a * f.u;  // upper arm direction at phi = 0
     const Vec3 h = f.u.cross(n);             // elbow hinge axis: normal of the arm's plane
     body::Mat3 m;
@@ -232,7 +239,12 @@ class ClosedForm {
     c.shoulder_margin = shoulder_cone_.margin(c.shoulder, &shoulder_sector_);
     c.shoulder_ok = c.shoulder_margin >= 0.0f;
     c.margin = c.shoulder_margin;
-    if (goal_) {
+    if (goal_ && c.shoulder_margin < -0.05f) {
+      // Clearly outside the shoulder's cone: infeasible whatever the wrist does (and the fallbacks rank such
+      // candidates by the shoulder alone), so the wrist is not even looked at.
+      c.wrist_ok = false;
+      c.wrist_margin = -1.0f;
+    } else if (goal_) {
       c.wrist = forearm_0_inverse_ * (turn.conjugate() * *goal_);
       c.wrist_margin = wrist_cone_.margin(c.wrist, &wrist_sector_);
       c.wrist_ok = c.wrist_margin >= 0.0f;
@@ -264,7 +276,7 @@ bool better(const Candidate& a, const Candidate& b) {
 }
 
 // The limit boundary between an infeasible and a feasible swivel, by regula falsi (Illinois) on the
-// continuous limit margin; returns the feasible end, within 1e-5 rad of the boundary or after the
+// continuous limit margin; returns the feasible end, within 1e-4 rad of the boundary or after the
 // configured number of steps.
 Candidate boundary(const ClosedForm& form, const ArmParameters& p, float phi_star, Candidate out,
                    Candidate in) {
@@ -272,7 +284,7 @@ Candidate boundary(const ClosedForm& form, const ArmParameters& p, float phi_sta
   float b = in.phi - phi_star, fb = in.margin;
   int side = 0;
   Candidate c;
-  for (int k = 0; k < p.search_bisections && std::abs(b - a) > 1e-5f; ++k) {
+  for (int k = 0; k < p.search_bisections && std::abs(b - a) > 1e-4f; ++k) {
     float m = (fb - fa) != 0.0f ? b - fb * (b - a) / (fb - fa) : 0.5f * (a + b);
     // Keep the step strictly inside the bracket (regula falsi can stall on an end).
     const float lo = std::min(a, b), hi = std::max(a, b), eps = 1e-3f * (hi - lo);
@@ -430,11 +442,17 @@ ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::T
 
   // The swivel: given, or Eq. 1.
   const Vec3 hand_axis = goal.has_orientation ? Vec3(goal_local * arm.hand_axis) : Vec3::Zero();
-  const float phi_star =
-      std::isfinite(goal.swivel) ? wrap_angle(goal.swivel) : estimate_swivel(arm, p, d, hand_axis);
+  const SwivelFrame frame = swivel_frame(arm, n);
+  const float d_norm = d.norm();
+  float phi_star = 0.0f;
+  if (std::isfinite(goal.swivel)) {
+    phi_star = wrap_angle(goal.swivel);
+  } else if (d_norm >= 1e-4f) {
+    phi_star = swivel_estimate(arm, p, d, d_norm, frame, hand_axis);
+  }
   sol.requested_swivel = phi_star;
 
-  const ClosedForm form(arm, n, cos_a, sin_a, elbow, goal.has_orientation ? &goal_local : nullptr);
+  const ClosedForm form(arm, n, frame, cos_a, sin_a, elbow, goal.has_orientation ? &goal_local : nullptr);
   Candidate c = std::isfinite(goal.previous_swivel) ? track_swivel(form, p, phi_star, goal.previous_swivel,
                                                                    std::max(goal.max_swivel_step, 1e-4f))
                                                     : search_swivel(form, p, phi_star);
