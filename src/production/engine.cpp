@@ -21,7 +21,6 @@
 #include "production/chunk_plan.h"
 #include "production/params.h"
 #include "production/segmentation.h"
-#include "speech/synthesizer.h"
 
 namespace coverbal {
 
@@ -61,7 +60,6 @@ struct Engine::Impl {
     std::unique_ptr<ChunkPlan> plan;
     std::string error;
     double speech_start = 0.0, speech_end = 0.0;
-    double prep_start = 1e300;  // the earliest activation the scheduler expects
     std::vector<int> gestures;  // global gesture indices
     TimelineChunk record;
     int speech_clip = -1;
@@ -75,7 +73,6 @@ struct Engine::Impl {
     const production::GesturePlan* plan = nullptr;
     int arms_active = 0;  // arms still moving for it
     bool arm_done[2] = {false, false};
-    bool uses[2] = {false, false};
     motor::Retraction retraction[2] = {motor::Retraction::kRest, motor::Retraction::kRest};
     std::vector<TimelinePhase> arm_phases[2];  // each arm's phases; the record joins them per type
     double stroke_onset = 0.0, hold_start = 0.0, hold_end = 0.0, period = 0.0;
@@ -97,7 +94,7 @@ struct Engine::Impl {
     jaw = skeleton.require("temporomandibular");
     face::FacePlanOptions idle;
     idle.blink_seed = 0x5eedu;
-    idle.duration = 3600.0;
+    idle.duration = 3600.0 + 1.0;
     blinks = face::FacePlan::build(face_model, {}, {}, idle);
     agent.update(0.0);
     drain_motor_events();
@@ -135,9 +132,6 @@ struct Engine::Impl {
         production::VoiceOptions voice{options.voice, options.rate};
         plan = std::make_unique<ChunkPlan>(production::plan_chunk(
             u->segmentation.chunks[c->local], u->segmentation, u->by_gesture, voice, params));
-      } catch (const speech::VoiceUnavailable& e) {
-        error = e.what();
-        voice_missing = true;
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -287,7 +281,6 @@ struct Engine::Impl {
     e.chunk = c.global;
     e.text = c.error;
     events.push_back(e);
-    errors.push_back(c.error);
     Utterance& u = *utterances[c.utterance];
     for (int k = 0; k < u.chunk_count; ++k) {
       Chunk& other = *chunks[u.first_chunk + k];
@@ -364,8 +357,6 @@ struct Engine::Impl {
       for (double b : plan.breakpoints) g.record.breakpoints.push_back(g.stroke_onset + r * g.period + b);
     }
     for (const auto& a : plan.arms) {
-      const int side = a.arm == spec::Arm::kRight ? 0 : 1;
-      g.uses[side] = true;
       ++g.arms_active;
       g.record.arms.push_back(arm_name(a.arm));
     }
@@ -694,8 +685,15 @@ struct Engine::Impl {
       std::fill(face_weights.begin(), face_weights.end(), 0.0f);
       face_weights[face_model.viseme_channel(face::Viseme::kSil)] = 1.0f;
     }
-    // Blinks come from the engine's own plan, so they go on between phrases too.
-    blinks.sample(t, scratch);
+    // Blinks come from the engine's own plan, so they go on between phrases too (renewed every hour).
+    if (t > blink_epoch + blinks.duration() - 1.0) {
+      blink_epoch = std::floor(t / 3600.0) * 3600.0;
+      face::FacePlanOptions o;
+      o.blink_seed = 0x5eedu + static_cast<std::uint64_t>(blink_epoch / 3600.0);
+      o.duration = 3600.0 + 1.0;
+      blinks = face::FacePlan::build(face_model, {}, {}, o);
+    }
+    blinks.sample(t - blink_epoch, scratch);
     face_weights[face_model.blink_channel()] = scratch[face_model.blink_channel()];
     agent.mutable_pose().local[jaw] = face::jaw_rotation(skeleton, jaw_angle);
   }
@@ -821,6 +819,7 @@ struct Engine::Impl {
   std::vector<std::string> joint_names, face_names;
   int jaw = -1;
   face::FacePlan blinks;
+  double blink_epoch = 0.0;  // the engine time the blink plan starts at
   std::vector<float> face_weights, scratch;
   // Scratch for handing gestures to the MCPs (set-up path, reused).
   std::vector<motor::GuidingStroke> strokes;
@@ -835,14 +834,12 @@ struct Engine::Impl {
   std::vector<Gesture> gestures;
   std::vector<Event> events;
   std::vector<SpeechClip> clips;
-  std::vector<std::string> errors;
   std::vector<TimelineWord> timeline_words;
   std::vector<TimelineMark> timeline_marks;
   std::vector<TimelineViseme> timeline_visemes;
   std::vector<TimelineAccent> timeline_accents;
   std::vector<int> pending_words;
   std::size_t next_word = 0, next_mark = 0;
-  bool voice_missing = false;
 
   std::thread worker;
   std::mutex m;
