@@ -108,6 +108,8 @@ ReachCone::ReachCone(const Vec3& axis, const Vec3& center, AngleRange center_twi
   inscribed_cos_ = std::cos(std::max(0.0f, radius) * 0.999f);
   if (center_.dot(axis_) < -0.999f) throw Error("reach cone: the axis is opposite the center");
   center_from_axis_ = shortest_rotation(axis_, center_);
+  twist_axis_ = center_from_axis_.w() * axis_ - axis_.cross(center_from_axis_.vec());
+  twist_offset_ = center_from_axis_.vec().dot(axis_);
   if (!contains(axis_, 1e-4f)) throw Error("reach cone: the rest direction (axis) lies outside the cone");
 }
 
@@ -219,8 +221,19 @@ AngleRange ReachCone::twist_range(const Vec3& d_in) const {
 }
 
 float ReachCone::twist(const Quat& q, const Vec3& direction) const {
-  const Quat frame = shortest_rotation(center_, direction) * center_from_axis_;
-  return twist_angle(frame.conjugate() * q, axis_);
+  // The twist of frame^-1 * q about the axis, frame = S * C with S the shortest rotation from the center to
+  // the direction and C = center_from_axis_. Only the scalar part and the part along the axis of
+  // C^-1 * (S^-1 * q) are needed (twist_axis_ and twist_offset_ hold C's share of them), and the angle is
+  // scale-invariant: S is left unnormalized.
+  const float w_s = 1.0f + center_.dot(direction);
+  const Quat s = w_s < 1e-6f ? shortest_rotation(center_, direction) : [&] {
+    const Vec3 c = center_.cross(direction);
+    return Quat(w_s, c.x(), c.y(), c.z());
+  }();
+  const Quat r = s.conjugate() * q;
+  const float w = center_from_axis_.w() * r.w() + center_from_axis_.vec().dot(r.vec());
+  const float along = r.vec().dot(twist_axis_) - r.w() * twist_offset_;
+  return w >= 0.0f ? 2.0f * fast_atan2(along, w) : 2.0f * fast_atan2(-along, -w);
 }
 
 Quat ReachCone::compose(const Vec3& direction, float twist) const {

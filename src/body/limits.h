@@ -102,6 +102,10 @@ class ReachCone {
   Vec3 axis_ = -Vec3::UnitY();
   Vec3 center_ = -Vec3::UnitY();
   Quat center_from_axis_ = Quat::Identity();
+  // For twist(): (C^-1 * r) along the axis = r.vec . twist_axis_ - r.w * twist_offset_, C =
+  // center_from_axis_.
+  Vec3 twist_axis_ = -Vec3::UnitY();
+  float twist_offset_ = 0.0f;
   AngleRange center_twist_;
   int n_ = 0;
   std::array<Vec3, kMaxBoundary> boundary_{};
