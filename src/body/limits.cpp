@@ -49,12 +49,8 @@ Quat EulerLimit::rotation(std::span<const float> a) const {
 
 float EulerLimit::violation(const Quat& q) const {
   const auto a = angles(q);
-  std::array<float, 3> clamped{};
   float excess = 0.0f;
-  for (int n = 0; n < count; ++n) {
-    excess += range[n].excess(a[n]);
-    clamped[n] = range[n].clamp(a[n]);
-  }
+  for (int n = 0; n < count; ++n) excess += range[n].excess(a[n]);
   // Rotation about locked axes shows as the distance to the nearest rotation with only the free angles.
   std::array<float, 3> free{};
   for (int n = 0; n < count; ++n) free[n] = a[n];

@@ -2,6 +2,7 @@
 // shoulder and wrist (Wilhelms & Van Gelder, "Fast and easy reach-cone joint limits", 2001).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
@@ -18,8 +19,16 @@ struct AngleRange {
   bool contains(float a, float tolerance = 0.0f) const {
     return a >= min - tolerance && a <= max + tolerance;
   }
-  float clamp(float a) const { return clampf(a, min, max); }
-  float excess(float a) const { return a < min ? min - a : (a > max ? a - max : 0.0f); }
+  // Angles live on the circle: outside the range, the nearer bound is the one the shorter way round
+  // (an elbow's [0, 145] degrees clamps -179 degrees to 145, not 0). NaN stays NaN.
+  float clamp(float a) const {
+    if (contains(a)) return a;
+    return std::abs(wrap_angle(min - a)) <= std::abs(wrap_angle(a - max)) ? min : max;
+  }
+  float excess(float a) const {
+    if (contains(a)) return 0.0f;
+    return std::min(std::abs(wrap_angle(min - a)), std::abs(wrap_angle(a - max)));
+  }
 };
 
 // One rotational degree of freedom about a fixed unit axis of the joint's parent frame.

@@ -1,5 +1,8 @@
 #include "body/pose.h"
 
+#include <cmath>
+#include <limits>
+
 namespace coverbal::body {
 
 bool local_to_model(const Skeleton& skeleton, std::span<const Quat> local, const Vec3& root_translation,
@@ -45,6 +48,9 @@ PoseViolation worst_violation(const Skeleton& skeleton, std::span<const Quat> lo
   PoseViolation worst;
   for (int j = 0; j < skeleton.size() && j < static_cast<int>(local.size()); ++j) {
     const float v = skeleton.violation(j, local[j]);
+    // A rotation that is not finite violates every limit.
+    if (!std::isfinite(v) || !local[j].coeffs().allFinite())
+      return {std::numeric_limits<float>::infinity(), j};
     if (v > worst.radians) worst = {v, j};
   }
   return worst;

@@ -1,5 +1,6 @@
 #include "body/skeleton.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "common/embedded_data.h"
@@ -15,16 +16,30 @@ using nlohmann::json;
   throw Error(std::string(source) + ": " + what);
 }
 
+// A number of a body's size: lengths in metres and angles in degrees are far below 1e6.
+float read_float(const json& v, std::string_view source, const std::string& where) {
+  const double d = v.get<double>();
+  if (!(std::abs(d) < 1e6)) fail(source, where + ": number out of range");
+  return static_cast<float>(d);
+}
+
 Vec3 read_vec3(const json& v, std::string_view source, const std::string& where) {
   if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number()) {
     fail(source, where + ": expected [x, y, z]");
   }
-  return Vec3(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+  return Vec3(read_float(v[0], source, where), read_float(v[1], source, where),
+              read_float(v[2], source, where));
+}
+
+Vec3 read_direction(const json& v, std::string_view source, const std::string& where) {
+  const Vec3 d = read_vec3(v, source, where);
+  if (!(d.norm() > 1e-6f)) fail(source, where + ": expected a direction, not the zero vector");
+  return d.normalized();
 }
 
 AngleRange read_range_deg(const json& lo, const json& hi, std::string_view source, const std::string& where) {
   if (!lo.is_number() || !hi.is_number()) fail(source, where + ": expected numeric min and max (degrees)");
-  AngleRange r{lo.get<float>() * kDegToRad, hi.get<float>() * kDegToRad};
+  AngleRange r{read_float(lo, source, where) * kDegToRad, read_float(hi, source, where) * kDegToRad};
   if (r.min > r.max) fail(source, where + ": min > max");
   return r;
 }
@@ -36,7 +51,9 @@ AngleRange read_pair_deg(const json& v, std::string_view source, const std::stri
 
 }  // namespace
 
-Skeleton Skeleton::from_json(std::string_view text, std::string_view source) {
+// Wrongly typed values (a string where a number or object belongs) surface as nlohmann's exceptions from
+// value() and get(): the function-try-block turns them into the loader's own errors.
+Skeleton Skeleton::from_json(std::string_view text, std::string_view source) try {
   json doc;
   try {
     doc = json::parse(text);
@@ -47,7 +64,7 @@ Skeleton Skeleton::from_json(std::string_view text, std::string_view source) {
     fail(source, "expected an object with a \"joints\" array");
   }
   Skeleton s;
-  s.height_ = doc.value("height", 0.0f);
+  s.height_ = doc.contains("height") ? read_float(doc["height"], source, "height") : 0.0f;
   if (doc.contains("head_top")) s.head_top_ = read_vec3(doc["head_top"], source, "head_top");
   const json& joints = doc["joints"];
   if (joints.empty() || joints.size() > 512) fail(source, "expected 1 to 512 joints");
@@ -85,7 +102,7 @@ Skeleton Skeleton::from_json(std::string_view text, std::string_view source) {
       if (parent >= 0 || dof != 6) fail(source, where + ": only the root is free, with 6 DOF");
     } else if (type == "hinge") {
       HingeLimit h;
-      h.axis = read_vec3(l.value("axis", json()), source, where + " hinge axis").normalized();
+      h.axis = read_direction(l.value("axis", json()), source, where + " hinge axis");
       h.range = read_range_deg(l.value("min", json()), l.value("max", json()), source, where + " hinge");
       limit = {LimitKind::kHinge, static_cast<std::uint16_t>(s.hinges_.size())};
       s.hinges_.push_back(h);
@@ -158,6 +175,8 @@ Skeleton Skeleton::from_json(std::string_view text, std::string_view source) {
   std::vector<int> fill(s.child_begin_.begin(), s.child_begin_.end() - 1);
   for (int j = 1; j < n; ++j) s.child_list_[fill[s.parents_[j]]++] = j;
   return s;
+} catch (const nlohmann::json::exception& e) {
+  fail(source, std::string("unexpected JSON value: ") + e.what());
 }
 
 const Skeleton& Skeleton::standard() {

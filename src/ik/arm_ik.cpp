@@ -48,8 +48,14 @@ ArmParameters ArmParameters::from_json(std::string_view text, std::string_view s
   p.d_min = static_cast<float>(r.number(s, "d_min", -1.0, 2.0));
   p.d_max = static_cast<float>(r.number(s, "d_max", -1.0, 2.0));
   if (!(p.d_max > p.d_min)) r.fail("swivel.d_max", "must exceed d_min");
-  p.reference_direction = r.vec3(s, "reference_direction").cast<float>().normalized();
+  const Vec3 direction = r.vec3(s, "reference_direction").cast<float>();
+  if (!(direction.norm() > 1e-3f)) r.fail("swivel.reference_direction", "must not be the zero vector");
+  p.reference_direction = direction.normalized();
   p.reference_elbow = r.vec3(s, "reference_elbow").cast<float>();
+  if (!(p.reference_elbow.cross(p.reference_direction).norm() > 1e-3f * p.reference_elbow.norm()) ||
+      !(p.reference_elbow.norm() > 1e-3f)) {
+    r.fail("swivel.reference_elbow", "must be a direction not parallel to reference_direction");
+  }
   const auto& sf = r.object(root, "soechting_flanders");
   const auto& th = r.object(sf, "theta");
   const auto& et = r.object(sf, "eta");
@@ -66,6 +72,12 @@ ArmParameters ArmParameters::from_json(std::string_view text, std::string_view s
   p.clavicle_protraction_max = static_cast<float>(r.number(c, "protraction_max", 0.0, 90.0)) * kDegToRad;
   p.clavicle_protraction_from = static_cast<float>(r.number(c, "protraction_from", -2.0, 2.0));
   p.clavicle_protraction_to = static_cast<float>(r.number(c, "protraction_to", -2.0, 2.0));
+  if (!(p.clavicle_elevation_to > p.clavicle_elevation_from)) {
+    r.fail("clavicle.elevation_to", "must exceed elevation_from");
+  }
+  if (!(p.clavicle_protraction_to > p.clavicle_protraction_from)) {
+    r.fail("clavicle.protraction_to", "must exceed protraction_from");
+  }
   const auto& search = r.object(root, "search");
   p.search_samples = static_cast<int>(r.number(search, "samples", 8, 720));
   p.search_bisections = static_cast<int>(r.number(search, "bisections", 1, 40));
@@ -77,7 +89,7 @@ const ArmParameters& ArmParameters::standard() {
   return params;
 }
 
-ArmModel ArmModel::build(const body::Skeleton& s, Side side) {
+ArmModel ArmModel::build(const body::Skeleton& s, Side side, const ArmParameters& p) {
   const char* prefix = side == Side::kLeft ? "l_" : "r_";
   auto joint = [&](const char* name) { return s.require(std::string(prefix) + name); };
   ArmModel a;
@@ -119,7 +131,6 @@ ArmModel ArmModel::build(const body::Skeleton& s, Side side) {
   rest.col(2) = a.upper_axis.cross(a.hinge_axis);
   a.rest_frame_inverse = Quat(rest).conjugate();
   a.hanging_height = -(a.upper_length + a.forearm_length);
-  const ArmParameters& p = ArmParameters::standard();
   a.reference_direction = for_side(p.reference_direction, a.outward).normalized();
   const Vec3 e = for_side(p.reference_elbow, a.outward);
   a.reference_elbow = (e - e.dot(a.reference_direction) * a.reference_direction).normalized();
@@ -129,8 +140,8 @@ ArmModel ArmModel::build(const body::Skeleton& s, Side side) {
 namespace {
 
 // Eq. 1 with the shoulder-wrist axis n = d / |d| and its swivel frame already at hand.
-float swivel_estimate(const ArmModel& arm, const ArmParameters& p, const Vec3& d, float distance, const SwivelFrame& f,
-                      const Vec3& hand_axis) {
+float swivel_estimate(const ArmModel& arm, const ArmParameters& p, const Vec3& d, float distance,
+                      const SwivelFrame& f, const Vec3& hand_axis) {
   const Vec3 n = d / distance;
   // lambda(h): no swivel while the arm hangs, full swivel from d_max above the hanging height.
   const float h = d.y() - arm.hanging_height;
@@ -150,7 +161,8 @@ float swivel_estimate(const ArmModel& arm, const ArmParameters& p, const Vec3& d
   const float st = std::sin(theta), ct = std::cos(theta), se = std::sin(eta), ce = std::cos(eta);
   const Vec3 upper(arm.outward * st * se, -ct, st * ce);
   const Vec3 e_perp = upper - upper.dot(n) * n;
-  const float phi_s = e_perp.squaredNorm() < 1e-8f ? 0.0f : body::fast_atan2(e_perp.dot(f.v), e_perp.dot(f.u));
+  const float phi_s =
+      e_perp.squaredNorm() < 1e-8f ? 0.0f : body::fast_atan2(e_perp.dot(f.v), e_perp.dot(f.u));
   // phi_G: the swivel that aligns the forearm best with the hand's axis (least wrist bending). Undefined
   // when the hand axis is parallel to the shoulder-wrist axis: there it fades into phi_S.
   float phi_g = phi_s;
@@ -213,8 +225,8 @@ struct Candidate {
 // then each evaluation costs a rotation about n and two limit tests.
 class ClosedForm {
  public:
-  ClosedForm(const ArmModel& arm, const Vec3& n, const SwivelFrame& f, float cos_a, float sin_a, const Quat& elbow,
-             const Quat* goal)
+  ClosedForm(const ArmModel& arm, const Vec3& n, const SwivelFrame& f, float cos_a, float sin_a,
+             const Quat& elbow, const Quat* goal)
       : shoulder_cone_(arm.skeleton->cone(arm.shoulder)),
         wrist_cone_(arm.skeleton->cone(arm.wrist)),
         n_(n),
@@ -407,7 +419,12 @@ ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::T
                       const ArmGoal& goal, std::span<Quat> local) {
   ArmSolution sol;
   const body::Skeleton& s = *arm.skeleton;
-  if (static_cast<int>(local.size()) != s.size()) return sol;
+  if (static_cast<int>(local.size()) != s.size() || !goal.wrist_position.allFinite() ||
+      !goal.hand_orientation.coeffs().allFinite() || !torso.translation.allFinite() ||
+      !torso.rotation.coeffs().allFinite() || std::isinf(goal.swivel) || std::isinf(goal.previous_swivel)) {
+    sol.status = kInvalidGoal;
+    return sol;
+  }
 
   // Shoulder girdle first: it places the shoulder for the rest of the chain.
   const Quat clavicle = clavicle_rotation(arm, p, torso, goal.wrist_position);
@@ -453,9 +470,12 @@ ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::T
   sol.requested_swivel = phi_star;
 
   const ClosedForm form(arm, n, frame, cos_a, sin_a, elbow, goal.has_orientation ? &goal_local : nullptr);
-  Candidate c = std::isfinite(goal.previous_swivel) ? track_swivel(form, p, phi_star, goal.previous_swivel,
-                                                                   std::max(goal.max_swivel_step, 1e-4f))
-                                                    : search_swivel(form, p, phi_star);
+  // A step of half a turn or more allows any swivel (and keeps the tracking's walk short); NaN means that.
+  const float max_step = goal.max_swivel_step >= 1e-4f ? std::min(goal.max_swivel_step, kPi) : 1e-4f;
+  Candidate c = std::isfinite(goal.previous_swivel)
+                    ? track_swivel(form, p, phi_star, goal.previous_swivel,
+                                   std::isnan(goal.max_swivel_step) ? kPi : max_step)
+                    : search_swivel(form, p, phi_star);
   if (std::abs(wrap_angle(c.phi - phi_star)) > 1e-6f) sol.status |= kSwivelLimited;
   sol.swivel = wrap_angle(c.phi);
 

@@ -52,7 +52,9 @@ struct ArmParameters {
 
 // One arm of a skeleton: its joints and the geometry the closed form needs. Constant; shared by all agents.
 struct ArmModel {
-  static ArmModel build(const body::Skeleton& skeleton, Side side);
+  // The swivel's reference frame comes from `params` (reference_direction, reference_elbow).
+  static ArmModel build(const body::Skeleton& skeleton, Side side,
+                        const ArmParameters& params = ArmParameters::standard());
 
   const body::Skeleton* skeleton = nullptr;
   Side side = Side::kRight;
@@ -88,8 +90,11 @@ enum ArmStatus : std::uint8_t {
   kReached = 0,
   kOutOfReach = 1 << 0,          // too far (or too near) for the elbow's range: the wrist stops short
   kShoulderLimited = 1 << 1,     // no swivel keeps the shoulder within its cone: the wrist misses the goal
-  kSwivelLimited = 1 << 2,       // the requested or estimated swivel was moved to satisfy limits
+  kSwivelLimited = 1 << 2,       // the swivel differs from the requested one: moved to satisfy limits, or
+                                 // (tracking) not yet arrived at it because of max_swivel_step
   kOrientationLimited = 1 << 3,  // the wrist's limits do not allow the hand orientation: nearest one taken
+  kInvalidGoal = 1 << 4,         // nothing solved, `local` untouched: a non-finite goal or torso, or a pose
+                                 // span that does not cover the skeleton
 };
 
 struct ArmSolution {
@@ -99,7 +104,7 @@ struct ArmSolution {
   float position_error = 0.0f;     // metres between the reached and the requested wrist position
   float orientation_error = 0.0f;  // radians between the reached and the requested hand orientation
   // The wrist position was reached (the orientation may still have been limited).
-  bool reached() const { return (status & (kOutOfReach | kShoulderLimited)) == 0; }
+  bool reached() const { return (status & (kOutOfReach | kShoulderLimited | kInvalidGoal)) == 0; }
 };
 
 // Eq. 1: the swivel estimated from the wrist target d (relative to the shoulder, in the shoulder's parent

@@ -95,7 +95,21 @@ std::string bvh_text(const body::Skeleton& s, const MotionClip& clip) {
   if (static_cast<int>(clip.root_translations.size()) != frames) {
     throw Error("BVH: the clip needs one root translation per frame");
   }
-  if (!(clip.fps > 0.0f)) throw Error("BVH: the frame rate must be positive");
+  if (!(clip.fps > 0.0f) || !std::isfinite(clip.fps)) throw Error("BVH: the frame rate must be positive");
+  for (std::size_t i = 0; i < clip.local_rotations.size(); ++i) {
+    if (!clip.local_rotations[i].coeffs().allFinite()) {
+      throw Error("BVH: frame " + std::to_string(i / static_cast<std::size_t>(clip.joint_count)) +
+                  ", joint '" + s.name(static_cast<int>(i % static_cast<std::size_t>(clip.joint_count))) +
+                  "': the rotation is not finite");
+    }
+  }
+  for (int f = 0; f < frames; ++f) {
+    // Beyond 1e7 cm the fixed-point text would not fit its buffer.
+    if (!clip.root_translations[f].allFinite() || clip.root_translations[f].cwiseAbs().maxCoeff() > 1e5f) {
+      throw Error("BVH: frame " + std::to_string(f) +
+                  ": the root translation is not finite or beyond 100 km");
+    }
+  }
   std::string out = "HIERARCHY\n";
   write_joint(out, s, 0, 0);
   std::vector<int> order;
@@ -179,7 +193,16 @@ void parse_joint(Lexer& lx, BvhFile& f, int parent, int depth) {
   lx.expect("CHANNELS");
   const double n = lx.number();
   if (n != 3 && n != 6) lx.fail("expected 3 or 6 channels");
-  for (int k = 0; k < static_cast<int>(n); ++k) j.channels.emplace_back(lx.next());
+  for (int k = 0; k < static_cast<int>(n); ++k) {
+    const std::string_view c = lx.next();
+    const bool axis = c.size() == 9 && c[0] >= 'X' && c[0] <= 'Z';
+    if (axis && c.substr(1) == "position") {
+      if (parent >= 0) lx.fail("joint '" + j.name + "': only the root may have position channels");
+    } else if (!(axis && c.substr(1) == "rotation")) {
+      lx.fail("joint '" + j.name + "': unknown channel '" + std::string(c) + "'");
+    }
+    j.channels.emplace_back(c);
+  }
   const int index = static_cast<int>(f.joints.size());
   f.joints.push_back(j);
   for (;;) {
@@ -224,16 +247,22 @@ BvhFile parse_bvh(std::string_view text) {
   if (!(f.frame_time > 0.0f)) lx.fail("the frame time must be positive");
   f.motion.fps = 1.0f / f.frame_time;
   f.motion.joint_count = static_cast<int>(f.joints.size());
-  f.motion.local_rotations.reserve(static_cast<std::size_t>(frames) * f.joints.size());
+  // Each value takes at least two characters ("0 "): a frame count the text cannot hold is not reserved.
+  const std::size_t values_per_frame = std::max<std::size_t>(1, f.joints.size());
+  f.motion.local_rotations.reserve(
+      std::min(static_cast<std::size_t>(frames), text.size() / (2 * values_per_frame)) * f.joints.size());
   for (int fr = 0; fr < static_cast<int>(frames); ++fr) {
     Vec3 root = Vec3::Zero();
-    for (const BvhJoint& j : f.joints) {
+    for (std::size_t ji = 0; ji < f.joints.size(); ++ji) {
+      const BvhJoint& j = f.joints[ji];
       Quat q = Quat::Identity();
       for (const std::string& c : j.channels) {
         const double v = lx.number();
-        if (c.size() == 9 && c.substr(1) == "position") {
+        const std::string_view name(c);
+        const bool axis = c.size() == 9 && c[0] >= 'X' && c[0] <= 'Z';
+        if (axis && ji == 0 && name.substr(1) == "position") {
           root[c[0] - 'X'] = static_cast<float>(v / kCm);
-        } else if (c.size() == 9 && c.substr(1) == "rotation" && c[0] >= 'X' && c[0] <= 'Z') {
+        } else if (axis && name.substr(1) == "rotation") {
           q = q * channel_rotation(c, v);
         } else {
           lx.fail("unknown channel '" + c + "'");

@@ -247,8 +247,10 @@ void SvgDocument::band(int axes, double x0, double x1, double y0, double y1, con
   const auto& s = panel(axes).spec;
   if (!finite(x0) || !finite(x1) || !finite(y0) || !finite(y1))
     throw Error("svg: band coordinates must be finite");
-  x0 = std::clamp(std::min(x0, x1), s.x_min, s.x_max);
-  x1 = std::clamp(std::max(x0, x1), s.x_min, s.x_max);
+  const double xlo = std::clamp(std::min(x0, x1), s.x_min, s.x_max),
+               xhi = std::clamp(std::max(x0, x1), s.x_min, s.x_max);
+  x0 = xlo;
+  x1 = xhi;
   const double ylo = std::clamp(std::min(y0, y1), s.y_min, s.y_max),
                yhi = std::clamp(std::max(y0, y1), s.y_min, s.y_max);
   if (!(x1 > x0) || !(yhi > ylo)) return;

@@ -90,6 +90,11 @@ TEST(ForwardKinematics, WorstViolationFindsTheJoint) {
   const PoseViolation v = worst_violation(s, pose.local);
   EXPECT_EQ(v.joint, elbow);
   EXPECT_NEAR(v.radians, 0.5f, 1e-4f);
+  // A NaN rotation violates every limit: a test that checks poses with worst_violation must not pass it.
+  pose.local[elbow] = Quat(std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f, 0.0f);
+  const PoseViolation n = worst_violation(s, pose.local);
+  EXPECT_EQ(n.joint, elbow);
+  EXPECT_FALSE(n.radians <= 1e-4f);
 }
 
 }  // namespace

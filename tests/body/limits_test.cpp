@@ -176,6 +176,13 @@ TEST(HingeLimit, OneAxisOnly) {
   EXPECT_NEAR(h.violation(h.rotation(-0.3f)), 0.3f, 1e-4f);
   EXPECT_GT(h.violation(axis_angle(Vec3::UnitY(), 0.2f)), 0.19f);
   EXPECT_NEAR(h.angle(h.clamp(h.rotation(2.9f))), 2.5f, 1e-5f);
+  // Angles are on the circle: outside the range, the bound the shorter way round.
+  HingeLimit elbow;
+  elbow.range = {0.0f, 145.0f * kDegToRad};
+  EXPECT_NEAR(elbow.angle(elbow.clamp(elbow.rotation(-179.0f * kDegToRad))), 145.0f * kDegToRad, 1e-4f);
+  EXPECT_NEAR(elbow.angle(elbow.clamp(elbow.rotation(-20.0f * kDegToRad))), 0.0f, 1e-4f);
+  EXPECT_NEAR(elbow.violation(elbow.rotation(-179.0f * kDegToRad)), 36.0f * kDegToRad, 1e-3f);
+  EXPECT_EQ(elbow.range.excess(1.0f), 0.0f);
 }
 
 TEST(StandardLimits, InterpolationStaysWithinEveryJointsLimits) {

@@ -10,6 +10,25 @@ namespace coverbal::body {
 namespace {
 
 TEST(Skeleton, RejectsInvalidData) {
+  // Wrongly typed values, a zero hinge axis, numbers beyond any body: the loader's own error each time.
+  for (const char* text : {
+           R"({"height": "tall", "joints": [{"name": "a", "dof": 6, "limits": {"type": "free"}}]})",
+           R"({"joints": [{"name": "a", "dof": 6, "limits": {"type": 7}}]})",
+           R"({"joints": [{"name": "a", "dof": 6, "limits": {"type": "free"}},
+               {"name": "b", "parent": "a", "dof": 1, "limits": {"type": "euler", "axes": [3]}}]})",
+           R"({"joints": [{"name": "a", "dof": 6, "limits": {"type": "free"}},
+               {"name": "b", "parent": "a", "dof": 1, "limits": {"type": "hinge", "axis": [0,0,0], "min": 0, "max": 1}}]})",
+           R"({"joints": [{"name": "a", "dof": 6, "offset": [1e300, 0, 0], "limits": {"type": "free"}}]})",
+       }) {
+    try {
+      Skeleton::from_json(text, "test.json");
+      ADD_FAILURE() << text;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("test.json: ", 0), 0u) << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not a coverbal::Error: " << e.what();
+    }
+  }
   EXPECT_THROW(Skeleton::from_json(""), Error);
   EXPECT_THROW(Skeleton::from_json("[]"), Error);
   EXPECT_THROW(Skeleton::from_json(R"({"joints": []})"), Error);

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <random>
 
+#include "common/embedded_data.h"
 #include "common/error.h"
 #include "ik/arm_sampling.h"
 
@@ -60,7 +62,59 @@ TEST(ArmIk, RejectsAMismatchedPoseSpan) {
   g.wrist_position = Vec3(-0.2f, 1.2f, 0.3f);
   const ArmSolution sol = solve_arm(f.right, f.p, f.torso, g, few);
   EXPECT_EQ(few[0].coeffs(), Quat::Identity().coeffs());
-  EXPECT_EQ(sol.status, kReached);
+  EXPECT_EQ(sol.status, kInvalidGoal);
+  EXPECT_FALSE(sol.reached());
+}
+
+TEST(ArmIk, NonFiniteGoalsLeaveThePoseUntouched) {
+  Fixture f;
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const std::vector<Quat> before = f.pose.local;
+  for (int k = 0; k < 5; ++k) {
+    ArmGoal g;
+    g.wrist_position = Vec3(-0.2f, 1.2f, 0.3f);
+    g.has_orientation = true;
+    if (k == 0) g.wrist_position.x() = nan;
+    if (k == 1) g.wrist_position.z() = inf;
+    if (k == 2) g.hand_orientation = Quat(nan, 0, 0, 0);
+    if (k == 3) g.swivel = inf;
+    if (k == 4) g.previous_swivel = -inf;
+    const ArmSolution sol = solve_arm(f.right, f.p, f.torso, g, f.pose.local);
+    EXPECT_EQ(sol.status, kInvalidGoal) << k;
+    EXPECT_FALSE(sol.reached()) << k;
+    for (std::size_t j = 0; j < before.size(); ++j) ASSERT_EQ(f.pose.local[j].coeffs(), before[j].coeffs());
+  }
+  body::Transform bad = f.torso;
+  bad.translation.y() = nan;
+  ArmGoal g;
+  g.wrist_position = Vec3(-0.2f, 1.2f, 0.3f);
+  EXPECT_EQ(solve_arm(f.right, f.p, bad, g, f.pose.local).status, kInvalidGoal);
+}
+
+TEST(ArmIk, AnyMaximumSwivelStepGivesAFiniteSolveWithinLimits) {
+  // The tracking walks from the previous swivel in strides: a huge or NaN step must neither loop for long
+  // nor convert an out-of-range float to int.
+  Fixture f;
+  for (const float step : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                           1e30f, 1e3f, 0.0f, -1.0f}) {
+    ArmGoal g;
+    g.wrist_position = f.torso.translation + Vec3(-0.25f, 0.05f, 0.35f);
+    g.previous_swivel = 0.3f;
+    g.max_swivel_step = step;
+    const ArmSolution sol = solve_arm(f.right, f.p, f.torso, g, f.pose.local);
+    EXPECT_NE(sol.status & kInvalidGoal, kInvalidGoal) << step;
+    EXPECT_TRUE(std::isfinite(sol.swivel)) << step;
+    EXPECT_LE(f.worst_violation(), 1e-4f) << step;
+  }
+}
+
+TEST(ArmIk, TheModelTakesItsSwivelReferenceFromTheGivenParameters) {
+  const body::Skeleton& s = body::Skeleton::standard();
+  ArmParameters p = ArmParameters::standard();
+  p.reference_elbow = Vec3(1.0f, 0.0f, 0.0f);
+  const ArmModel standard = ArmModel::build(s, Side::kRight);
+  const ArmModel custom = ArmModel::build(s, Side::kRight, p);
+  EXPECT_GT((standard.reference_elbow - custom.reference_elbow).norm(), 0.1f);
 }
 
 TEST(ArmIk, ReachesTenThousandFeasibleGoalsWithinLimits) {
@@ -267,6 +321,25 @@ TEST(ArmIk, StandardParametersAreReadFromData) {
   EXPECT_NEAR(p.theta_R, 1.10f, 1e-6f);
   EXPECT_THROW(ArmParameters::from_json("{}"), Error);
   EXPECT_THROW(ArmParameters::from_json("not json"), Error);
+  // Values that would give NaN (0/0 in the clavicle's smoothstep, a zero or degenerate swivel reference).
+  const std::string good(data::file("ik/arm.json"));
+  EXPECT_NO_THROW(ArmParameters::from_json(good));
+  const nlohmann::json doc = nlohmann::json::parse(good);
+  nlohmann::json bad = doc;
+  bad["clavicle"]["elevation_to"] = bad["clavicle"]["elevation_from"];
+  EXPECT_THROW(ArmParameters::from_json(bad.dump()), Error);
+  bad = doc;
+  bad["clavicle"]["protraction_to"] = bad["clavicle"]["protraction_from"];
+  EXPECT_THROW(ArmParameters::from_json(bad.dump()), Error);
+  bad = doc;
+  bad["swivel"]["reference_elbow"] = {0, 0, 0};
+  EXPECT_THROW(ArmParameters::from_json(bad.dump()), Error);
+  bad = doc;
+  bad["swivel"]["reference_elbow"] = bad["swivel"]["reference_direction"];
+  EXPECT_THROW(ArmParameters::from_json(bad.dump()), Error);
+  bad = doc;
+  bad["swivel"]["reference_direction"] = {0, 0, 0};
+  EXPECT_THROW(ArmParameters::from_json(bad.dump()), Error);
 }
 
 }  // namespace

@@ -97,12 +97,58 @@ TEST(Bvh, RejectsMalformedFiles) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("line 5"), std::string::npos) << e.what();
   }
+  // Channel names are checked in the hierarchy: an unknown axis letter, and positions below the root.
+  for (const char* channels :
+       {"CHANNELS 3 Qposition Xrotation Yrotation", "CHANNELS 3 Zrotation Xrotation Wrotation",
+        "CHANNELS 3 Zrot Xrotation Yrotation"}) {
+    try {
+      parse_bvh(std::string("HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\n") + channels +
+                "\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n");
+      ADD_FAILURE() << channels;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("unknown channel"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    parse_bvh(
+        "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nJOINT b\n{\nOFFSET 0 "
+        "1 "
+        "0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n}\n}\n"
+        "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 1 2 3 0 0 0\n");
+    ADD_FAILURE() << "a position channel below the root";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("only the root"), std::string::npos) << e.what();
+  }
+  // A frame count far beyond what the text holds fails on the text, not on a giant allocation.
+  EXPECT_THROW(parse_bvh("HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\n}\n"
+                         "MOTION\nFrames: 9999999\nFrame Time: 0.1\n1 2 3\n"),
+               Error);
   const BvhFile ok = parse_bvh(
       "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Xrotation Yrotation\nEnd Site\n{\nOFFSET 0 1 "
       "0\n}\n}\n"
       "MOTION\nFrames: 1\nFrame Time: 0.1\n90 0 0\n");
   EXPECT_EQ(ok.motion.frame_count(), 1);
   EXPECT_LT((ok.motion.frame(0)[0] * Vec3::UnitX() - Vec3::UnitY()).norm(), 1e-6f);
+}
+
+TEST(Bvh, RefusesToWriteNonFiniteMotion) {
+  const body::Skeleton& s = body::Skeleton::standard();
+  MotionClip clip = random_clip(s, 3, 7);
+  EXPECT_NO_THROW(bvh_text(s, clip));
+  MotionClip nan_rotation = clip;
+  nan_rotation.local_rotations[s.size() + 5] = Quat(std::numeric_limits<float>::quiet_NaN(), 0, 0, 0);
+  try {
+    bvh_text(s, nan_rotation);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("frame 1, joint '" + s.name(5) + "'"), std::string::npos)
+        << e.what();
+  }
+  MotionClip far = clip;
+  far.root_translations[2].x() = std::numeric_limits<float>::infinity();
+  EXPECT_THROW(bvh_text(s, far), Error);
+  far.root_translations[2].x() = 1e9f;
+  EXPECT_THROW(bvh_text(s, far), Error);
 }
 
 TEST(Bvh, TextIsDeterministicAndLocaleFree) {

@@ -127,6 +127,7 @@ TEST(Svg, GapsMarkersRulesBandsAndEscapedText) {
   doc.marker(a, 0.2, 0.2, SvgMarker::kCross, 6, SvgStyle::line("#123456"));
   doc.vertical_rule(a, 0.25, SvgStyle::line("#999999", 1.0, "3 2"), "u1");
   doc.band(a, 0.1, 0.4, 0.0, 0.2, SvgStyle::area("#cccccc"), "stroke");
+  doc.band(a, 0.4, 0.1, 0.2, 0.0, SvgStyle::area("#abcdef"));
   doc.legend(a, "wrist speed", SvgStyle::line("#00ff00"));
   const auto x = parse(doc);
   const auto svg = x.child("svg");
@@ -138,6 +139,10 @@ TEST(Svg, GapsMarkersRulesBandsAndEscapedText) {
   EXPECT_EQ(circles, 1);
   EXPECT_TRUE(svg.find_child_by_attribute("line", "stroke-dasharray", "3 2"));
   EXPECT_TRUE(svg.find_child_by_attribute("rect", "fill", "#cccccc"));
+  // A band given right to left is the same band.
+  EXPECT_TRUE(svg.find_child_by_attribute("rect", "fill", "#abcdef"));
+  EXPECT_EQ(std::string(svg.find_child_by_attribute("rect", "fill", "#abcdef").attribute("width").value()),
+            std::string(svg.find_child_by_attribute("rect", "fill", "#cccccc").attribute("width").value()));
   bool title = false, label = false, legend = false;
   for (auto t : svg.children("text")) {
     title |= std::string(t.child_value()) == "speed <m/s> & \"time\"";
