@@ -1,4 +1,5 @@
-// coverbal check FILE...: reads and resolves each MURML file and prints every problem as
+// coverbal check FILE...: reads, segments into chunks and resolves each MURML file as render does, and
+// prints every problem as
 // FILE:LINE:COLUMN: severity: message. Exit 0 when all files are valid, 1 otherwise.
 #include <iostream>
 #include <string>
@@ -7,6 +8,7 @@
 #include "cli/command.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
+#include "production/segmentation.h"
 
 namespace coverbal::cli {
 namespace {
@@ -40,6 +42,9 @@ int run() {
     diagnostics = std::move(read.diagnostics);
     murml::ResolveResult resolved;
     if (!spec::has_errors(diagnostics)) {
+      // What render checks before performing: chunks, affiliates within a chunk, foci, timings.
+      const production::Segmentation seg = production::segment(read.utterance);
+      diagnostics.insert(diagnostics.end(), seg.diagnostics.begin(), seg.diagnostics.end());
       resolved = murml::resolve(read.utterance);
       diagnostics.insert(diagnostics.end(), resolved.diagnostics.begin(), resolved.diagnostics.end());
     }

@@ -55,8 +55,10 @@ struct Engine::Impl {
     int utterance = 0;  // index into utterances
     int local = 0;
     ChunkState state = ChunkState::kInPrep;
-    bool planning = false;  // handed to the planner
-    bool planned = false;   // the planner finished (plan or error)
+    bool planning = false;  // handed to the planner (main thread)
+    bool dropped = false;   // its utterance failed: never performed (main thread)
+    // Written by the planner thread under the mutex; read by the main thread once `planned` was seen.
+    bool planned = false;  // the planner finished (plan or error)
     std::unique_ptr<ChunkPlan> plan;
     std::string error;
     double speech_start = 0.0, speech_end = 0.0;
@@ -219,8 +221,7 @@ struct Engine::Impl {
     for (auto& c : chunks) {
       if (c->planning) continue;
       const int k = c->global;
-      const bool first =
-          k == 0 || chunks[k - 1]->state >= ChunkState::kInExec || !chunks[k - 1]->error.empty();
+      const bool first = k == 0 || chunks[k - 1]->state >= ChunkState::kInExec || chunks[k - 1]->dropped;
       if (first) start_planning(*c);
       break;
     }
@@ -282,16 +283,29 @@ struct Engine::Impl {
     e.text = c.error;
     events.push_back(e);
     Utterance& u = *utterances[c.utterance];
+    // The utterance's chunks not yet uttered are dropped (one still with the planner finishes there, its
+    // result unused); those already lurking or executing play to their end.
     for (int k = 0; k < u.chunk_count; ++k) {
       Chunk& other = *chunks[u.first_chunk + k];
       if (other.state < ChunkState::kLurking) {
-        other.error = other.error.empty() ? "dropped: " + c.error : other.error;
-        other.planned = true;
+        other.dropped = true;
         other.planning = true;
         set_state(other, ChunkState::kDone, t);
       }
     }
-    u.done = true;
+    // Nothing of it performed yet: it is over. Otherwise it is over when what plays has ended (progress()),
+    // and only then may the next utterance begin.
+    if (!u.started) u.done = true;
+  }
+
+  // The end of the speech last uttered before chunk `c` (skipping dropped chunks), or -1e300.
+  double previous_speech_end(const Chunk& c) const {
+    for (int k = c.global - 1; k >= 0; --k) {
+      const Chunk& p = *chunks[k];
+      // (A dropped chunk's plan may still be written by the planner: it is not looked at.)
+      if (!p.dropped && p.state >= ChunkState::kLurking && p.plan) return p.speech_end;
+    }
+    return -1e300;
   }
 
   // The chunk before `c` in performance order, or null.
@@ -518,8 +532,7 @@ struct Engine::Impl {
       set_state(c, ChunkState::kLurking, t);
       const ChunkPlan& plan = *c.plan;
       double earliest = t + (c.local == 0 ? params.lead_in : 0.0);
-      double prev_end = -1e300;
-      if (prev && prev->plan) prev_end = prev->speech_end;
+      const double prev_end = previous_speech_end(c);
       const double normal = std::max(earliest, prev_end + params.pause);
       double start = normal;
       for (const auto& pg : plan.gestures) {
@@ -672,7 +685,7 @@ struct Engine::Impl {
     const ChunkPlan* speaking = nullptr;
     double offset = 0.0;
     for (auto& c : chunks) {
-      if (c->state < ChunkState::kLurking || !c->plan) continue;
+      if (c->dropped || c->state < ChunkState::kLurking || !c->plan) continue;
       if (c->speech_start <= t && t <= c->speech_end + 1.0) {
         speaking = c->plan.get();
         offset = c->speech_start;

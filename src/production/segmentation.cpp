@@ -62,6 +62,13 @@ Segmentation segment(const spec::Utterance& u) {
     } else {
       tags[t.text] = {static_cast<int>(s.chunks.size()), words, static_cast<int>(i)};
     }
+    if (t.chunkborder && words == 0) {
+      // A border with no words before it (at the start, or right after another border) would end an
+      // empty chunk, which nobody can utter: the tag stays and opens the next chunk's words instead.
+      s.diagnostics.push_back({spec::Severity::kWarning, t.where,
+                               "chunk border at time tag '" + t.text + "' ends no words: ignored"});
+      continue;
+    }
     if (t.chunkborder) {
       current.index = static_cast<int>(s.chunks.size());
       s.chunks.push_back(std::move(current));

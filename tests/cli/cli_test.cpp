@@ -30,6 +30,39 @@ std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
+TEST(Cli, CheckRefusesWhatRenderWouldRefuse) {
+  // Valid MURML that cannot be performed: the affiliate crosses the chunk border at t1. check says so at
+  // the affiliate, as render does, instead of passing it.
+  const auto dir = scratch_dir("check");
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "across.xml";
+  std::ofstream(file) << "<definition><utterance>\n"
+                         "<specification>And now <time id=\"t0\"/> take the bar <time id=\"t1\" "
+                         "chunkborder=\"true\"/>\n"
+                         "and make it this big. <time id=\"t3\"/></specification>\n"
+                         "<behaviorspec id=\"g\"><gesture>\n"
+                         "  <affiliate onset=\"t0\" end=\"t3\"/>\n"
+                         "  <constraints><static slot=\"HandShape\" value=\"BSfist\"/></constraints>\n"
+                         "</gesture></behaviorspec></utterance></definition>\n";
+  const auto r = run_coverbal("check " + file.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find(file.string() + ":5:3: error: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("crosses a chunk border"), std::string::npos) << r.out;
+  const auto out = dir / "out";
+  const auto rendered = run_coverbal("render " + file.string() + " -o " + out.string());
+  EXPECT_EQ(rendered.status, 1) << rendered.out;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // A border with no words before it is ignored with a warning: the file stays valid.
+  const auto lead = dir / "leading.xml";
+  std::ofstream(lead) << "<definition><utterance><specification><time id=\"a\" chunkborder=\"true\"/>"
+                         "Hello there.</specification></utterance></definition>\n";
+  const auto w = run_coverbal("check " + lead.string());
+  EXPECT_EQ(w.status, 0) << w.out;
+  EXPECT_NE(w.out.find("warning: chunk border at time tag 'a' ends no words: ignored"), std::string::npos)
+      << w.out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run_coverbal("").status, 2);
   EXPECT_EQ(run_coverbal("no-such-command").status, 2);

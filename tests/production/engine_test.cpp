@@ -42,6 +42,46 @@ TEST(Engine, BadInputIsRefusedWithDiagnosticsAndQueuesNothing) {
   EXPECT_FALSE(e.submit_murml("", "empty.xml").ok());
 }
 
+TEST(Engine, AChunkThatCannotBePlannedDropsTheRestOfItsUtteranceOnly) {
+  // The second chunk holds a word no voice can speak (U+2603, a snowman): its planning fails while the
+  // first chunk is being uttered. The first plays to its end; the next utterance waits for it, then plays.
+  Engine e;
+  ASSERT_TRUE(e.submit_murml("<definition><utterance><specification>Hello there, my friend. "
+                             "<time id=\"b\" chunkborder=\"true\"/> and \u2603 here.</specification>"
+                             "</utterance></definition>",
+                             "failing.xml")
+                  .ok());
+  ASSERT_TRUE(e.submit_murml("<definition><utterance><specification>Next one.</specification>"
+                             "</utterance></definition>",
+                             "next.xml")
+                  .ok());
+  const auto events = run_to_idle(e);
+  ASSERT_TRUE(e.idle());
+  int errors = 0, done = 0;
+  double first_speech_start = -1.0, second_speech_start = -1.0, first_words_end = -1.0;
+  std::vector<std::string> words;
+  for (const Event& ev : events) {
+    if (ev.kind == Event::Kind::kError) {
+      ++errors;
+      EXPECT_EQ(ev.utterance, 0);
+      EXPECT_EQ(ev.chunk, 1);
+      EXPECT_NE(ev.text.find("cannot be spoken"), std::string::npos) << ev.text;
+    }
+    if (ev.kind == Event::Kind::kUtteranceDone) ++done;
+    if (ev.kind == Event::Kind::kWord) words.push_back(ev.text);
+    if (ev.kind == Event::Kind::kSpeechStart && ev.utterance == 0) first_speech_start = ev.time;
+    if (ev.kind == Event::Kind::kSpeechStart && ev.utterance == 1) second_speech_start = ev.time;
+    if (ev.kind == Event::Kind::kWord && ev.utterance == 0) first_words_end = ev.time;
+  }
+  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(done, 2);
+  EXPECT_EQ(words, (std::vector<std::string>{"Hello", "there,", "my", "friend.", "Next", "one."}));
+  ASSERT_GE(first_speech_start, 0.0);
+  ASSERT_GE(second_speech_start, 0.0);
+  // "friend." began before the second utterance's speech, which waits until the first phrase has ended.
+  EXPECT_GT(second_speech_start, first_words_end + 0.2);
+}
+
 TEST(Engine, Figure2ProducesItsEventsInOrder) {
   Engine e;
   const std::vector<JointRotation> at_rest(e.joint_rotations().begin(), e.joint_rotations().end());
