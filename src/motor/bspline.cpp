@@ -146,6 +146,10 @@ bool CubicBSpline::interpolate(std::span<const double> knots, std::span<const Sp
     Vec3d v = rhs_[i];
     for (int j = i + 1; j <= std::min(count - 1, i + kLower + kUpper); ++j) v -= at(i, j) * controls_[j];
     controls_[i] = v / at(i, i);
+    if (!controls_[i].allFinite()) {  // non-finite constraints (the pivots alone do not show them)
+      controls_.clear();
+      return false;
+    }
   }
   knots_.assign(knots.begin(), knots.end());
 

@@ -44,7 +44,8 @@ class CubicBSpline {
   // Solves for the control points that make the curve over `knots` (clamped: first and last four equal,
   // nondecreasing, no interior knot of multiplicity above 3) meet every constraint. The constraints must be
   // as many as the control points (knots.size() - 4), sorted by time, each inside the domain. Returns false
-  // (the curve left empty) when the counts do not match or the system is singular.
+  // (the curve left empty) when the counts do not match, the system is singular or the solution is not
+  // finite (a non-finite constraint value).
   bool interpolate(std::span<const double> knots, std::span<const SplineConstraint> constraints);
 
   bool empty() const { return span_start_.empty(); }

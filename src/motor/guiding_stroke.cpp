@@ -13,7 +13,6 @@ constexpr double kPi = std::numbers::pi;
 
 // A curvilinear stroke's normal must keep this much of its length after removing its chord component.
 constexpr double kMinNormalSine = 0.1;
-constexpr double kMinCurveChord = 1e-4;  // metres
 
 // Shape constants of curvilinear strokes, chosen so that every curve of the parameter range keeps one
 // bell-shaped speed profile (docs/motor.md shows the measurements).
@@ -144,8 +143,7 @@ bool strokes_valid(const HandState& start, std::span<const GuidingStroke> stroke
         return fail(i + 1, "a curvilinear stroke needs distinct start and end");
       if (!s.normal.allFinite() || s.normal.norm() < 1e-9)
         return fail(i + 1, "movement plane normal is zero");
-      const double sine = s.normal.normalized().cross(chord.normalized()).norm();
-      if (sine < kMinNormalSine)
+      if (!curve_well_posed(from, s))
         return fail(i + 1, "movement plane normal is parallel to the stroke's chord");
       if (!std::isnan(s.curvature) && !(s.curvature > 0.0 && s.curvature <= 1.0)) {
         return fail(i + 1, "curvature must lie in (0, 1]");
@@ -166,9 +164,22 @@ std::string validate_strokes(const HandState& start, std::span<const GuidingStro
   return strokes_valid(start, strokes, &why) ? std::string() : why;
 }
 
+bool curve_well_posed(const Vec3d& start, const GuidingStroke& stroke) {
+  const Vec3d chord = stroke.end_position - start;
+  const double length = chord.norm();
+  const double normal = stroke.normal.norm();
+  if (!(length >= kMinCurveChord) || !std::isfinite(length) || !(normal >= 1e-9) || !std::isfinite(normal)) {
+    return false;
+  }
+  return (stroke.normal / normal).cross(chord / length).norm() >= kMinNormalSine;
+}
+
 std::array<Vec3d, 2> curve_inner_points(const Vec3d& start, const GuidingStroke& stroke, double curvature) {
   const Vec3d chord = stroke.end_position - start;
   const double length = chord.norm();
+  if (!curve_well_posed(start, stroke)) {
+    return {start + kInnerArcFraction * chord, start + (1.0 - kInnerArcFraction) * chord};
+  }
   const Vec3d along = chord / length;
   const Vec3d normal = (stroke.normal - stroke.normal.dot(along) * along).normalized();
   const Vec3d left = normal.cross(along);  // the mover's left, seen from the normal's side

@@ -88,6 +88,12 @@ std::string validate_strokes(const HandState& start, std::span<const GuidingStro
 bool strokes_valid(const HandState& start, std::span<const GuidingStroke> strokes,
                    std::string* why = nullptr);
 
+// Whether a curvilinear stroke from `start` to stroke.end_position has a curve: a chord of at least
+// kMinCurveChord and a plane normal not (nearly) parallel to it. Moving stroke ends (the torso avoidance of
+// trajectory formation) can make a valid curvilinear stroke degenerate.
+inline constexpr double kMinCurveChord = 1e-4;  // metres
+bool curve_well_posed(const Vec3d& start, const GuidingStroke& stroke);
+
 // The share of a curvilinear stroke's length covered at its first inner point (and left at its second):
 // the inner points' times are 2/5 and 3/5 of the stroke (the paper), and a cubic B-spline through points at
 // these shares of the path gives one bell-shaped speed profile over the whole stroke.
@@ -99,7 +105,8 @@ inline constexpr double kInnerArcFraction = 0.36;
 // for a C (a semicircle at 1); for an S, two arcs of half the chord and curvature * 0.45 pi each, bulging
 // to opposite sides. Roundness blends the arc towards a squarish superellipse (-1) or a triangle (+1) of
 // the same height; skewness slides the bulge towards the start (+1, flattening the end) or the end (-1).
-// `curvature` is the one to use (the stroke's or the default).
+// `curvature` is the one to use (the stroke's or the default). A stroke that is not curve_well_posed()
+// gets the points of a straight line at those shares of its chord (finite for every finite input).
 std::array<Vec3d, 2> curve_inner_points(const Vec3d& start, const GuidingStroke& stroke, double curvature);
 
 }  // namespace coverbal::motor

@@ -114,6 +114,8 @@ const char* to_string(FormStatus status) {
       return "too many guiding strokes for the trajectory's capacity";
     case FormStatus::kSingular:
       return "the trajectory's constraints have no unique solution";
+    case FormStatus::kNonFinite:
+      return "the trajectory's constraints are not finite";
   }
   return "?";
 }
@@ -286,12 +288,17 @@ class Former {
   bool overflow() const { return overflow_; }
   int displaced() const { return displaced_; }
 
-  // Stroke starts and curvilinear inner points from the current strokes.
+  // Stroke starts and curvilinear inner points from the current strokes. A curvilinear stroke whose ends
+  // the torso avoidance moved together (or made its chord parallel to its plane normal) has no curve any
+  // more: it becomes a linear stroke.
   void update_geometry() {
     starts_.resize(strokes_.size());
     inner_.resize(strokes_.size());
     for (std::size_t i = 0; i < strokes_.size(); ++i) {
       starts_[i] = i == 0 ? start_.position : strokes_[i - 1].end_position;
+      if (strokes_[i].kind == StrokeKind::kCurvilinear && !curve_well_posed(starts_[i], strokes_[i])) {
+        strokes_[i].kind = StrokeKind::kLinear;
+      }
       if (strokes_[i].kind == StrokeKind::kCurvilinear) {
         inner_[i] = curve_inner_points(starts_[i], strokes_[i], strokes_[i].curvature);
       }
@@ -432,6 +439,12 @@ FormStatus form_trajectory(const TrajectoryParams& params, const HandState& star
       out.rows_.push_back({s[i].end_time, 0, s[i].end_position});
       out.rows_.push_back({s[i].end_time, 1, out.velocities_[i + 1].velocity});
       ++pi;
+    }
+    for (const SplineConstraint& row : out.rows_) {
+      if (!row.value.allFinite()) {
+        out.spline_.interpolate({}, {});
+        return FormStatus::kNonFinite;
+      }
     }
     if (!out.spline_.interpolate(out.knots_, out.rows_)) return FormStatus::kSingular;
 

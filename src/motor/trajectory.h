@@ -90,6 +90,7 @@ enum class FormStatus : std::uint8_t {
   kInvalidStrokes,  // validate_strokes() fails, or no stroke
   kTooManyStrokes,  // more than the Trajectory's capacity (given strokes plus circumventing ones)
   kSingular,        // the constraint system has no unique solution (should not happen for valid strokes)
+  kNonFinite,       // a constraint is not finite (should not happen for valid strokes)
 };
 const char* to_string(FormStatus status);
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -213,6 +214,7 @@ TEST(Trajectory, MeetsEveryConstraintAndIsC1) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0), dur(0.15, 0.6);
   const CurveForm forms[] = {CurveForm::kLeftC, CurveForm::kRightC, CurveForm::kLeftS, CurveForm::kRightS};
+  int run = 0;
   for (int trial = 0; trial < 30; ++trial) {
     HandState start{u(rng), kChestRight, Vec3d(u(rng), u(rng), u(rng)) * 0.3};
     std::vector<GuidingStroke> strokes;
@@ -229,6 +231,7 @@ TEST(Trajectory, MeetsEveryConstraintAndIsC1) {
       }
     }
     if (!validate_strokes(start, strokes).empty()) continue;
+    ++run;
     const Trajectory tr = form(start, strokes);
     for (const auto& p : tr.position_constraints())
       EXPECT_LT((tr.position(p.time) - p.position).norm(), 1e-4);
@@ -245,6 +248,51 @@ TEST(Trajectory, MeetsEveryConstraintAndIsC1) {
       EXPECT_LT((tr.spline().evaluate(b - 1e-9, 1) - tr.spline().evaluate(b + 1e-9, 1)).norm(), 1e-5);
     }
   }
+  EXPECT_GE(run, 20);  // the random sequences are mostly valid: the test checks something
+}
+
+TEST(Trajectory, CurveWhoseEndsTheTorsoAvoidanceMergesBecomesLinear) {
+  // Two stroke ends inside the torso box, apart only in depth near its front face: the avoidance moves both
+  // to the same point in front of it, leaving the curvilinear second stroke without a chord. Its inner
+  // points would be NaN (chord / length); the curve must stay finite instead.
+  const TorsoBox& box = params().torso;
+  const Vec3d c = 0.5 * (box.min + box.max);
+  const Vec3d p1(c.x(), c.y(), box.max.z() - 0.01), p2(c.x(), c.y(), box.max.z() - 0.02);
+  ASSERT_EQ(box.push_out(p1, params().clearance), box.push_out(p2, params().clearance));
+  const HandState start{0.0, kChestRight + Vec3d(0.0, 0.0, 0.3), Vec3d::Zero()};
+  const std::vector<GuidingStroke> strokes = {
+      GuidingStroke::linear(p1, 0.5), GuidingStroke::curve(p2, 1.0, Vec3d::UnitY(), CurveForm::kLeftC)};
+  ASSERT_EQ(validate_strokes(start, strokes), "");
+  Trajectory t;
+  ASSERT_EQ(form_trajectory(params(), start, strokes, t), FormStatus::kOk);
+  ASSERT_EQ(t.strokes().size(), 2u);
+  EXPECT_EQ(t.strokes()[1].kind, StrokeKind::kLinear);
+  for (const auto& p : t.position_constraints()) EXPECT_TRUE(p.position.allFinite());
+  for (double x = t.start_time(); x <= t.end_time() + 0.1; x += 0.01) {
+    Vec3d pos, vel;
+    t.evaluate(x, &pos, &vel);
+    ASSERT_TRUE(pos.allFinite() && vel.allFinite()) << x;
+  }
+}
+
+TEST(Trajectory, DegenerateCurvesHaveFiniteInnerPoints) {
+  const GuidingStroke s = GuidingStroke::curve(Vec3d(0.1, 0.2, 0.3), 1.0, Vec3d::UnitY(), CurveForm::kLeftS);
+  EXPECT_FALSE(curve_well_posed(s.end_position, s));
+  for (const Vec3d& q : curve_inner_points(s.end_position, s, 0.6)) EXPECT_EQ(q, s.end_position);
+  const GuidingStroke along = GuidingStroke::curve(Vec3d(0, 0.2, 0), 1.0, Vec3d::UnitY(), CurveForm::kLeftC);
+  EXPECT_FALSE(curve_well_posed(Vec3d::Zero(), along));
+  for (const Vec3d& q : curve_inner_points(Vec3d::Zero(), along, 0.6)) EXPECT_TRUE(q.allFinite());
+}
+
+TEST(Trajectory, NonFiniteConstraintsAreRejected) {
+  CubicBSpline spline;
+  const double knots[] = {0, 0, 0, 0, 1, 1, 1, 1};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const SplineConstraint rows[] = {
+      {0.0, 0, Vec3d::Zero()}, {0.0, 1, Vec3d::Zero()}, {1.0, 0, Vec3d(nan, 0, 0)}, {1.0, 1, Vec3d::Zero()}};
+  EXPECT_FALSE(spline.interpolate(knots, rows));
+  EXPECT_TRUE(spline.empty());
+  EXPECT_STRNE(to_string(FormStatus::kNonFinite), "?");
 }
 
 TEST(Trajectory, InteriorVelocitiesFollowEquations2To4) {
