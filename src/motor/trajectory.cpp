@@ -13,7 +13,8 @@ namespace coverbal::motor {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kTinyLength = 1e-9;  // metres
+constexpr double kTinyLength = 1e-9;                           // metres
+constexpr double kMinPreparation = 10.0 * kMinStrokeDuration;  // seconds: log_law.min_duration at least
 
 // The times of a curvilinear stroke's two inner data points (the paper's t_1 and t_2).
 std::array<double, 2> inner_times(double ts, double te) {
@@ -31,6 +32,12 @@ TrajectoryParams TrajectoryParams::from_json(std::string_view text, const body::
   const auto& law = r.object(r.root(), "log_law");
   p.log_law_c = r.number(law, "c", 0.0, 100.0);
   p.min_preparation = r.number(law, "min_duration", 0.0, 10.0);
+  // Shorter preparations would fall below the shortest stroke trajectory formation accepts (the gesture
+  // would fail to form, or be dropped as already at its start).
+  if (p.min_preparation < kMinPreparation) {
+    static_assert(kMinPreparation == 0.01, "the message below names it");
+    r.fail("log_law.min_duration", "must be at least 0.01 s (10 times the shortest stroke duration)");
+  }
   p.velocity_gain = r.number(r.root(), "velocity_gain", 1e-3, 100.0);
   p.curvature = r.number(r.root(), "curvature", 1e-3, 1.0);
   p.clearance = r.number(r.root(), "clearance", 0.0, 1.0);

@@ -506,6 +506,21 @@ TEST(TrajectoryParams, ReadsAndChecksItsFile) {
       Tangent::kChord);
   EXPECT_THROW(TrajectoryParams::from_json(broken("[0.125, 0.0, 0.07]", "[0.125, 0.0]"), s), Error);
   EXPECT_THROW(TrajectoryParams::from_json(broken("[0.125, 0.0, 0.07]", "[-0.2, 0.0, 0.07]"), s), Error);
+  // A zero (or too short) shortest preparation could drop gestures as already at their start.
+  for (const char* d : {"0", "0.005"}) {
+    try {
+      TrajectoryParams::from_json(broken("\"min_duration\": 0.12", std::string("\"min_duration\": ") + d), s,
+                                  "x.json");
+      ADD_FAILURE() << d;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("x.json: log_law.min_duration: must be at least 0.01 s"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(TrajectoryParams::from_json(broken("\"min_duration\": 0.12", "\"min_duration\": 0.01"), s)
+                .min_preparation,
+            0.01);
   try {
     TrajectoryParams::from_json(broken("\"curvature\": 0.6", "\"curvature\": 3"), s, "x.json");
     FAIL();
