@@ -106,8 +106,9 @@ class Trajectory {
   double start_time() const { return spline_.start_time(); }
   double end_time() const { return spline_.end_time(); }
 
-  // The wrist's position and velocity at time t; before the start, the start position; after the end, the
-  // end position (with the end velocity, zero for a movement that comes to rest).
+  // The wrist's position and velocity at time t; before the start, the start position, after the end, the
+  // end position, both with zero velocity: outside the curve the wrist holds still (ArmMcp forms the next
+  // movement from this state, so a velocity there would not match the held position).
   void evaluate(double t, Vec3d* position, Vec3d* velocity) const;
   Vec3d position(double t) const { return spline_.evaluate(t, 0); }
   Vec3d velocity(double t) const;
