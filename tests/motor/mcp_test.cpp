@@ -397,9 +397,11 @@ TEST(ArmMcp, HandShapeAndSwivelLmps) {
   agent.arm(Side::kRight).add(g);
   float swivel_at_1 = 0.0f, swivel_at_18 = 0.0f;
   float worst = 0.0f;
+  int hits = 0;  // frames on the keys: the checks below ran
   for (double t = 0.0; t <= 3.5 + 1e-9; t += kDt) {
     agent.update(t);
     if (std::abs(t - 1.0) < 1e-9) {
+      ++hits;
       swivel_at_1 = agent.arm(Side::kRight).last_solution().swivel;
       for (int j = 0; j < kHandJoints; ++j) {
         const int joint = s.require("r_" + std::string(kHandJointNames[j]));
@@ -407,9 +409,13 @@ TEST(ArmMcp, HandShapeAndSwivelLmps) {
             << kHandJointNames[j];
       }
     }
-    if (std::abs(t - 1.8) < 1e-9) swivel_at_18 = agent.arm(Side::kRight).last_solution().swivel;
+    if (std::abs(t - 1.8) < 1e-9) {
+      ++hits;
+      swivel_at_18 = agent.arm(Side::kRight).last_solution().swivel;
+    }
     worst = std::max(worst, body::worst_violation(s, agent.pose().local).radians);
   }
+  EXPECT_EQ(hits, 2);
   EXPECT_NEAR(swivel_at_1, 0.5f, 1e-3f);
   EXPECT_NEAR(swivel_at_18, 0.2f, 1e-3f);
   // The retraction relaxed the fingers and the wrist to rest.
@@ -430,18 +436,22 @@ TEST(ArmMcp, OrientationLmpReachesItsKeysAndStaysContinuous) {
   const int wrist = agent.arm(Side::kRight).arm().wrist;
   Quat previous = Quat::Identity();
   float worst_step = 0.0f;
+  int hits = 0;  // frames on the keys: the checks below ran
   for (double t = 0.0; t <= 4.5; t += kDt) {
     agent.update(t);
     const Quat hand = agent.model()[wrist].rotation;
     if (t > 0.0) worst_step = std::max(worst_step, body::rotation_distance(previous, hand));
     previous = hand;
     if (std::abs(t - 1.0) < 1e-9) {
+      ++hits;
       EXPECT_LT(body::rotation_distance(hand, k0), 2e-3f);
     }
     if (std::abs(t - 2.5) < 1e-9) {
+      ++hits;
       EXPECT_LT(body::rotation_distance(hand, k1), 2e-3f);
     }
   }
+  EXPECT_EQ(hits, 2);
   // No jump of the hand's orientation between frames (about 3 degrees at most at 240 Hz).
   EXPECT_LT(worst_step, 0.05f);
   EXPECT_LT(body::rotation_distance(agent.pose().local[wrist], Quat::Identity()), 1e-4f);  // retracted
@@ -460,16 +470,19 @@ TEST(HeadMcp, GazeKeysWithinLimits) {
   EXPECT_THROW(agent.head().add(HeadGesture{6, 3.0, {}}), Error);
   const int l_eye = s.require("l_eyeball_joint");
   float worst = 0.0f;
+  int hits = 0;  // frames on the keys: the checks below ran
   for (double t = 0.0; t <= 3.0; t += kDt) {
     agent.update(t);
     worst = std::max(worst, body::worst_violation(s, agent.pose().local).radians);
     if (std::abs(t - 1.0) < 1e-9 || std::abs(t - 1.6) < 1e-9) {
+      ++hits;
       // The eye looks along the gaze (these gazes are within the joints' reach).
       const Vec3 gaze = keys[std::abs(t - 1.0) < 1e-9 ? 0 : 1].gaze.normalized();
       const Vec3 eye = agent.model()[l_eye].rotation * Vec3::UnitZ();
       EXPECT_LT(body::angle_between(eye, gaze), 0.02f) << t;
     }
   }
+  EXPECT_EQ(hits, 2);
   EXPECT_LE(worst, 1e-3f);
   std::vector<std::string> phases;
   MotorEvent e;
