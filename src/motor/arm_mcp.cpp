@@ -25,10 +25,19 @@ JointChannels finger_channels(const body::Skeleton& skeleton, ik::Side side) {
   return JointChannels(skeleton, views);
 }
 
-// The rotation vector taking `from` to `to` per second, in the outer frame (to = exp(w dt) from).
+// Joint states are differenced over frames at least this far apart (seconds): over shorter gaps float
+// noise (and any small jump) divided by the gap gives absurd rates.
+constexpr double kMinRateInterval = 1e-3;
+// The fastest joint rotation a rate estimate may give (rad/s; human joints stay far below).
+constexpr float kMaxJointRate = 40.0f;
+
+// The rotation vector taking `from` to `to` per second, in the outer frame (to = exp(w dt) from), at most
+// kMaxJointRate.
 Vec3 rate(const Quat& from, const Quat& to, double dt) {
-  if (!(dt > 0.0)) return Vec3::Zero();
-  return log_map(to * from.conjugate()) / static_cast<float>(dt);
+  if (!(dt >= kMinRateInterval)) return Vec3::Zero();
+  const Vec3 w = log_map(to * from.conjugate()) / static_cast<float>(dt);
+  const float n = w.norm();
+  return n > kMaxJointRate ? Vec3(w * (kMaxJointRate / n)) : w;
 }
 
 bool keys_increase(auto keys) {
@@ -173,8 +182,9 @@ void ArmMcp::chain(const body::Transform& torso, std::span<const Quat> local, Ve
 }
 
 void ArmMcp::record_frame(double t, const body::Transform& torso, std::span<const Quat> local) {
-  // A new frame replaces the older of the two; a second update at the same time overwrites the latest.
-  if (frame_count_ == 0 || t > frames_[latest_].time) {
+  // A new frame replaces the older of the two; an update less than kMinRateInterval after the latest
+  // overwrites the latest (the older frame is kept, so the rates stay differenced over a long enough gap).
+  if (frame_count_ == 0 || t - frames_[latest_].time >= kMinRateInterval) {
     if (frame_count_ > 0) latest_ ^= 1;
     ++frame_count_;
   }
@@ -413,7 +423,15 @@ void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> loca
       goal.max_swivel_step = static_cast<float>(std::max(1e-4, params_.max_swivel_rate * dt));
     }
     solution_ = ik::solve_arm(arm_, ik_params_, torso, goal, local);
-    swivel_rate_ = dt > 0.0 ? static_cast<float>(body::wrap_angle(solution_.swivel - swivel_) / dt) : 0.0f;
+    // The swivel's rate from the last IK step, when that spans long enough (else the previous estimate),
+    // at most the swivel's limit.
+    if (!ik_ran_ || dt >= kMinRateInterval) {
+      const float limit = static_cast<float>(params_.max_swivel_rate);
+      swivel_rate_ = ik_ran_ && dt > 0.0
+                         ? std::clamp(static_cast<float>(body::wrap_angle(solution_.swivel - swivel_) / dt),
+                                      -limit, limit)
+                         : 0.0f;
+    }
     swivel_ = solution_.swivel;
     ik_ran_ = true;
   }

@@ -89,6 +89,7 @@ void HeadMcp::update(double t, std::span<Quat> local, EventQueue& events) {
     }
     next->track.start(t, std::span<const float>(angles_.data(), n), std::span<const float>(rates_.data(), n));
     next->started = true;
+    next->activated = t;
     events.push(motor_event(t, next->id, Limb::kHead, Phase::kPreparation, true));
     current_ = static_cast<int>(next - slots_.data());
   }
@@ -98,13 +99,15 @@ void HeadMcp::update(double t, std::span<Quat> local, EventQueue& events) {
   }
   Slot& c = slots_[current_];
   const double first = c.track.key_time(0), last = c.track.end_time();
+  // Phase boundaries at the keys' times, but never before the activation (a frame after a late start).
   if (!c.stroke_started && t >= first) {
-    events.push(motor_event(std::max(first, c.start), c.id, Limb::kHead, Phase::kPreparation, false));
-    events.push(motor_event(std::max(first, c.start), c.id, Limb::kHead, Phase::kStroke, true));
+    const double at = std::max(first, c.activated);
+    events.push(motor_event(at, c.id, Limb::kHead, Phase::kPreparation, false));
+    events.push(motor_event(at, c.id, Limb::kHead, Phase::kStroke, true));
     c.stroke_started = true;
   }
   if (!c.ended && t >= last) {
-    events.push(motor_event(last, c.id, Limb::kHead, Phase::kStroke, false));
+    events.push(motor_event(std::max(last, c.activated), c.id, Limb::kHead, Phase::kStroke, false));
     c.ended = true;
   }
   std::array<float, kMaxChannels> a, r;

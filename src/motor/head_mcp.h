@@ -51,6 +51,7 @@ class HeadMcp {
     bool used = false, started = false, stroke_started = false, ended = false;
     int id = 0;
     double start = 0.0;
+    double activated = 0.0;  // the frame time it started at (at or after `start`)
     AngleTrack track;
   };
 

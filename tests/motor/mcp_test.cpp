@@ -492,6 +492,54 @@ TEST(HeadMcp, GazeKeysWithinLimits) {
   EXPECT_EQ(phases, (std::vector<std::string>{"preparation+", "preparation-", "stroke+", "stroke-"}));
 }
 
+TEST(HeadMcp, LateActivationKeepsItsEventsInOrder) {
+  // Frames far apart: the gesture (start 0.6, first key 1.0) activates only at 1.2, past its first key.
+  // Its preparation cannot end before it started.
+  Agent agent;
+  const std::vector<HeadKey> keys = {{1.0, Vec3(0.3f, 0.1f, 1.0f)}, {1.1, Vec3(-0.2f, 0.0f, 1.0f)}};
+  agent.head().add(HeadGesture{7, 0.6, keys});
+  agent.update(0.0);
+  agent.update(1.2);
+  agent.update(1.3);
+  std::vector<MotorEvent> head;
+  MotorEvent e;
+  while (agent.events().pop(&e)) {
+    if (e.limb == Limb::kHead) head.push_back(e);
+  }
+  ASSERT_EQ(head.size(), 4u);
+  EXPECT_EQ(head[0].phase, Phase::kPreparation);
+  EXPECT_TRUE(head[0].start);
+  EXPECT_EQ(head[0].time, 1.2);
+  for (std::size_t i = 1; i < head.size(); ++i) EXPECT_GE(head[i].time, head[i - 1].time) << i;
+}
+
+TEST(ArmMcp, FramesAMicrosecondApartGiveNoRateSpike) {
+  // The body turns 0.01 rad between two frames 1 us apart. Differenced over that gap the hand would turn at
+  // 10^4 rad/s, and the orientation LMP activating next would start from that rate: the hand would jump.
+  Agent agent;
+  Recording warmup;
+  record(agent, 0.0, 0.5, warmup);
+  agent.mutable_pose().local[0] = body::axis_angle(Vec3::UnitY(), 0.01f) * agent.pose().local[0];
+  agent.update(0.5 + 1e-6);
+  auto c = circle_gesture(1, 0.7, 1.5);
+  const std::vector<OrientationKey> orientation = {{0.7, kFingersAhead}};
+  c.gesture.orientation = orientation;
+  agent.arm(Side::kRight).add(c.gesture);
+  const ik::ArmModel& a = agent.arm(Side::kRight).arm();
+  std::vector<Quat> previous = agent.pose().local;
+  float worst_step = 0.0f;
+  for (int k = 1; k <= 120; ++k) {
+    agent.update(0.5 + k * kDt);
+    for (int j : {a.clavicle, a.shoulder, a.elbow, a.wrist})
+      worst_step = std::max(worst_step, body::rotation_distance(previous[j], agent.pose().local[j]));
+    previous = agent.pose().local;
+    if (k == 1) {
+      EXPECT_NE(agent.arm(Side::kRight).state(1), GestureState::kPending);  // activated at once
+    }
+  }
+  EXPECT_LT(worst_step, 0.05f);
+}
+
 TEST(Agent, RandomGesturesStayWithinLimitsAndOutOfTheTorso) {
   // Random gestures on both arms, some aimed into the torso, at irregular frame times: nothing breaks, no
   // joint leaves its limits, the wrist never enters the torso box, and every gesture's events come in the
