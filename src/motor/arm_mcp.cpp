@@ -327,30 +327,35 @@ void ArmMcp::activate(Slot& s, double t, EventQueue& events) {
 }
 
 void ArmMcp::start_retraction(Slot& s, double t, EventQueue& events) {
-  const Vec3d target = params_.retraction_target(arm_.side, s.retraction, position_);
-  const double end = t + params_.retraction_duration(position_, target);
+  // The retraction starts at the hold's exact end (the frame at t comes after it), from the wrist's state
+  // there on the gesture's trajectory; not before the last frame, which the hold already drove.
+  const double t0 = std::clamp(s.hold_until, std::max(time_, s.stroke_end), t);
+  Vec3d from, from_velocity;
+  s.trajectory.evaluate(t0, &from, &from_velocity);
+  const Vec3d target = params_.retraction_target(arm_.side, s.retraction, from);
+  const double end = t0 + params_.retraction_duration(from, target);
   scratch_.clear();
   scratch_.push_back(GuidingStroke::linear(target, end, trajectory_params_.velocity_gain));
-  if (form_trajectory(trajectory_params_, {t, position_, velocity_}, scratch_, retraction_) !=
+  if (form_trajectory(trajectory_params_, {t0, from, from_velocity}, scratch_, retraction_) !=
       FormStatus::kOk) {
     return;  // stays in its hold (cannot happen for a valid target)
   }
-  events.push(motor_event(t, s.id, limb(), Phase::kHold, false));
-  events.push(motor_event(t, s.id, limb(), Phase::kRetraction, true));
+  events.push(motor_event(t0, s.id, limb(), Phase::kHold, false));
+  events.push(motor_event(t0, s.id, limb(), Phase::kRetraction, true));
   s.state = GestureState::kRetraction;
   source_ = Source::kRetraction;
   // Joint space: the wrist and the fingers back to their rest posture over the same time.
   Quat wrist;
   Vec3 wrist_rate;
-  wrist_state_at(t, &wrist, &wrist_rate);
+  wrist_state_at(t0, &wrist, &wrist_rate);
   wrist_retraction_.reset();
   wrist_retraction_.add_key(end, Quat::Identity());
-  wrist_retraction_.start(t, wrist, wrist_rate);
+  wrist_retraction_.start(t0, wrist, wrist_rate);
   std::array<float, kMaxChannels> fingers;
-  finger_state_at(t, fingers);
+  finger_state_at(t0, fingers);
   relax_.reset(fingers_.channels());
   relax_.add_key(end, zeros_);
-  relax_.start(t, std::span<const float>(fingers.data(), fingers_.channels()),
+  relax_.start(t0, std::span<const float>(fingers.data(), fingers_.channels()),
                std::span<const float>(finger_rates_.data(), fingers_.channels()));
 }
 
@@ -392,6 +397,7 @@ void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> loca
     phase_events(s, t, events);
     if (s.state == GestureState::kHold && t >= s.hold_until && s.retraction != Retraction::kNone) {
       start_retraction(s, t, events);
+      commanded();  // this frame already on the retraction
     }
   }
   if (source_ == Source::kRetraction && current_ >= 0 && t >= retraction_.end_time()) {

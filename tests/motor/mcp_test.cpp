@@ -198,7 +198,7 @@ TEST(ArmMcp, GestureRunsThroughItsPhasesFromRest) {
   // Stroke onset and end at their planned times (exactly: they are the trajectory's breakpoints).
   EXPECT_DOUBLE_EQ(find(r, 1, Phase::kStroke, true)->time, 1.0);
   EXPECT_DOUBLE_EQ(find(r, 1, Phase::kStroke, false)->time, 2.5);
-  EXPECT_DOUBLE_EQ(find(r, 1, Phase::kRetraction, true)->time, r.right.time(r.right.index(2.8)));
+  EXPECT_DOUBLE_EQ(find(r, 1, Phase::kRetraction, true)->time, 2.8);
   EXPECT_EQ(find(r, 1, Phase::kPreparation, true)->delay, 0.0);
   EXPECT_EQ(agent.arm(Side::kRight).state(1), GestureState::kDone);
   // The wrist where the strokes put it, at their times (frames fall on them).
@@ -221,6 +221,22 @@ TEST(ArmMcp, GestureRunsThroughItsPhasesFromRest) {
   // the first frame, which puts the arms from the skeleton's rest pose into the IK's rest posture.
   for (const auto& x : r.left.x) EXPECT_LT((x - r.left.x.front()).norm(), 1e-6);
   EXPECT_LT(r.worst_joint_step, 0.03f);
+}
+
+TEST(ArmMcp, RetractionStartsAtTheExactHoldEnd) {
+  // The hold ends between two frames: hold end and retraction start are stamped at its exact time, and the
+  // retraction runs from the held position at rest from then on (C1 with the hold).
+  Agent agent;
+  const double hold = 2.8 + 0.4 * kDt;
+  auto c = circle_gesture(1, 1.0, hold);
+  agent.arm(Side::kRight).add(c.gesture);
+  Recording r;
+  record(agent, 0.0, 4.5, r);
+  ASSERT_NE(find(r, 1, Phase::kHold, false), nullptr);
+  ASSERT_NE(find(r, 1, Phase::kRetraction, true), nullptr);
+  EXPECT_EQ(find(r, 1, Phase::kHold, false)->time, hold);
+  EXPECT_EQ(find(r, 1, Phase::kRetraction, true)->time, hold);
+  EXPECT_LE(testing::max_velocity_step(r.right), r.max_acceleration * kDt * 1.02 + 1e-3);
 }
 
 TEST(ArmMcp, PositionConstraintsMetAtTheirTimesThroughIkAndFk) {
