@@ -20,6 +20,9 @@ class Agent {
                  const MotorParams& params = MotorParams::standard(),
                  const TrajectoryParams& trajectory = TrajectoryParams::standard(),
                  const ik::ArmParameters& ik = ik::ArmParameters::standard());
+  // Not copyable (as its ArmMcps).
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
 
   ArmMcp& arm(ik::Side side) { return side == ik::Side::kRight ? right_ : left_; }
   const ArmMcp& arm(ik::Side side) const { return side == ik::Side::kRight ? right_ : left_; }

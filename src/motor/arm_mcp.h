@@ -84,6 +84,9 @@ class ArmMcp {
   ArmMcp(const body::Skeleton& skeleton, ik::Side side, const MotorParams& params = MotorParams::standard(),
          const TrajectoryParams& trajectory = TrajectoryParams::standard(),
          const ik::ArmParameters& ik = ik::ArmParameters::standard());
+  // Not copyable: copies would lose the reserved storage of the trajectories (allocations per frame).
+  ArmMcp(const ArmMcp&) = delete;
+  ArmMcp& operator=(const ArmMcp&) = delete;
 
   // Adds a gesture's LMPs (set-up path: throws coverbal::Error naming the problem when the gesture is
   // invalid, starts before a gesture added earlier, or no slot is free). They activate themselves.

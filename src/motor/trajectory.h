@@ -100,6 +100,11 @@ class Trajectory {
 
   // Storage for movement phases of up to `max_strokes` guiding strokes, circumventing ones included.
   explicit Trajectory(int max_strokes = kDefaultCapacity);
+  // Not copyable: a copy would not keep the reserved storage (and allocate when formed again).
+  Trajectory(const Trajectory&) = delete;
+  Trajectory& operator=(const Trajectory&) = delete;
+  Trajectory(Trajectory&&) = default;
+  Trajectory& operator=(Trajectory&&) = default;
 
   int capacity() const { return capacity_; }
   bool empty() const { return spline_.empty(); }
