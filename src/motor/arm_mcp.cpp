@@ -25,10 +25,19 @@ JointChannels finger_channels(const body::Skeleton& skeleton, ik::Side side) {
   return JointChannels(skeleton, views);
 }
 
-// The rotation vector taking `from` to `to` per second, in the outer frame (to = exp(w dt) from).
+// Joint states are differenced over frames at least this far apart (seconds): over shorter gaps float
+// noise (and any small jump) divided by the gap gives absurd rates.
+constexpr double kMinRateInterval = 1e-3;
+// The fastest joint rotation a rate estimate may give (rad/s; human joints stay far below).
+constexpr float kMaxJointRate = 40.0f;
+
+// The rotation vector taking `from` to `to` per second, in the outer frame (to = exp(w dt) from), at most
+// kMaxJointRate.
 Vec3 rate(const Quat& from, const Quat& to, double dt) {
-  if (!(dt > 0.0)) return Vec3::Zero();
-  return log_map(to * from.conjugate()) / static_cast<float>(dt);
+  if (!(dt >= kMinRateInterval)) return Vec3::Zero();
+  const Vec3 w = log_map(to * from.conjugate()) / static_cast<float>(dt);
+  const float n = w.norm();
+  return n > kMaxJointRate ? Vec3(w * (kMaxJointRate / n)) : w;
 }
 
 bool keys_increase(auto keys) {
@@ -173,8 +182,9 @@ void ArmMcp::chain(const body::Transform& torso, std::span<const Quat> local, Ve
 }
 
 void ArmMcp::record_frame(double t, const body::Transform& torso, std::span<const Quat> local) {
-  // A new frame replaces the older of the two; a second update at the same time overwrites the latest.
-  if (frame_count_ == 0 || t > frames_[latest_].time) {
+  // A new frame replaces the older of the two; an update less than kMinRateInterval after the latest
+  // overwrites the latest (the older frame is kept, so the rates stay differenced over a long enough gap).
+  if (frame_count_ == 0 || t - frames_[latest_].time >= kMinRateInterval) {
     if (frame_count_ > 0) latest_ ^= 1;
     ++frame_count_;
   }
@@ -317,30 +327,35 @@ void ArmMcp::activate(Slot& s, double t, EventQueue& events) {
 }
 
 void ArmMcp::start_retraction(Slot& s, double t, EventQueue& events) {
-  const Vec3d target = params_.retraction_target(arm_.side, s.retraction, position_);
-  const double end = t + params_.retraction_duration(position_, target);
+  // The retraction starts at the hold's exact end (the frame at t comes after it), from the wrist's state
+  // there on the gesture's trajectory; not before the last frame, which the hold already drove.
+  const double t0 = std::clamp(s.hold_until, std::max(time_, s.stroke_end), t);
+  Vec3d from, from_velocity;
+  s.trajectory.evaluate(t0, &from, &from_velocity);
+  const Vec3d target = params_.retraction_target(arm_.side, s.retraction, from);
+  const double end = t0 + params_.retraction_duration(from, target);
   scratch_.clear();
   scratch_.push_back(GuidingStroke::linear(target, end, trajectory_params_.velocity_gain));
-  if (form_trajectory(trajectory_params_, {t, position_, velocity_}, scratch_, retraction_) !=
+  if (form_trajectory(trajectory_params_, {t0, from, from_velocity}, scratch_, retraction_) !=
       FormStatus::kOk) {
     return;  // stays in its hold (cannot happen for a valid target)
   }
-  events.push(motor_event(t, s.id, limb(), Phase::kHold, false));
-  events.push(motor_event(t, s.id, limb(), Phase::kRetraction, true));
+  events.push(motor_event(t0, s.id, limb(), Phase::kHold, false));
+  events.push(motor_event(t0, s.id, limb(), Phase::kRetraction, true));
   s.state = GestureState::kRetraction;
   source_ = Source::kRetraction;
   // Joint space: the wrist and the fingers back to their rest posture over the same time.
   Quat wrist;
   Vec3 wrist_rate;
-  wrist_state_at(t, &wrist, &wrist_rate);
+  wrist_state_at(t0, &wrist, &wrist_rate);
   wrist_retraction_.reset();
   wrist_retraction_.add_key(end, Quat::Identity());
-  wrist_retraction_.start(t, wrist, wrist_rate);
+  wrist_retraction_.start(t0, wrist, wrist_rate);
   std::array<float, kMaxChannels> fingers;
-  finger_state_at(t, fingers);
+  finger_state_at(t0, fingers);
   relax_.reset(fingers_.channels());
   relax_.add_key(end, zeros_);
-  relax_.start(t, std::span<const float>(fingers.data(), fingers_.channels()),
+  relax_.start(t0, std::span<const float>(fingers.data(), fingers_.channels()),
                std::span<const float>(finger_rates_.data(), fingers_.channels()));
 }
 
@@ -382,6 +397,7 @@ void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> loca
     phase_events(s, t, events);
     if (s.state == GestureState::kHold && t >= s.hold_until && s.retraction != Retraction::kNone) {
       start_retraction(s, t, events);
+      commanded();  // this frame already on the retraction
     }
   }
   if (source_ == Source::kRetraction && current_ >= 0 && t >= retraction_.end_time()) {
@@ -413,7 +429,15 @@ void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> loca
       goal.max_swivel_step = static_cast<float>(std::max(1e-4, params_.max_swivel_rate * dt));
     }
     solution_ = ik::solve_arm(arm_, ik_params_, torso, goal, local);
-    swivel_rate_ = dt > 0.0 ? static_cast<float>(body::wrap_angle(solution_.swivel - swivel_) / dt) : 0.0f;
+    // The swivel's rate from the last IK step, when that spans long enough (else the previous estimate),
+    // at most the swivel's limit.
+    if (!ik_ran_ || dt >= kMinRateInterval) {
+      const float limit = static_cast<float>(params_.max_swivel_rate);
+      swivel_rate_ = ik_ran_ && dt > 0.0
+                         ? std::clamp(static_cast<float>(body::wrap_angle(solution_.swivel - swivel_) / dt),
+                                      -limit, limit)
+                         : 0.0f;
+    }
     swivel_ = solution_.swivel;
     ik_ran_ = true;
   }

@@ -13,7 +13,8 @@ namespace coverbal::motor {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kTinyLength = 1e-9;  // metres
+constexpr double kTinyLength = 1e-9;                           // metres
+constexpr double kMinPreparation = 10.0 * kMinStrokeDuration;  // seconds: log_law.min_duration at least
 
 // The times of a curvilinear stroke's two inner data points (the paper's t_1 and t_2).
 std::array<double, 2> inner_times(double ts, double te) {
@@ -31,6 +32,12 @@ TrajectoryParams TrajectoryParams::from_json(std::string_view text, const body::
   const auto& law = r.object(r.root(), "log_law");
   p.log_law_c = r.number(law, "c", 0.0, 100.0);
   p.min_preparation = r.number(law, "min_duration", 0.0, 10.0);
+  // Shorter preparations would fall below the shortest stroke trajectory formation accepts (the gesture
+  // would fail to form, or be dropped as already at its start).
+  if (p.min_preparation < kMinPreparation) {
+    static_assert(kMinPreparation == 0.01, "the message below names it");
+    r.fail("log_law.min_duration", "must be at least 0.01 s (10 times the shortest stroke duration)");
+  }
   p.velocity_gain = r.number(r.root(), "velocity_gain", 1e-3, 100.0);
   p.curvature = r.number(r.root(), "curvature", 1e-3, 1.0);
   p.clearance = r.number(r.root(), "clearance", 0.0, 1.0);
@@ -114,6 +121,8 @@ const char* to_string(FormStatus status) {
       return "too many guiding strokes for the trajectory's capacity";
     case FormStatus::kSingular:
       return "the trajectory's constraints have no unique solution";
+    case FormStatus::kNonFinite:
+      return "the trajectory's constraints are not finite";
   }
   return "?";
 }
@@ -286,12 +295,17 @@ class Former {
   bool overflow() const { return overflow_; }
   int displaced() const { return displaced_; }
 
-  // Stroke starts and curvilinear inner points from the current strokes.
+  // Stroke starts and curvilinear inner points from the current strokes. A curvilinear stroke whose ends
+  // the torso avoidance moved together (or made its chord parallel to its plane normal) has no curve any
+  // more: it becomes a linear stroke.
   void update_geometry() {
     starts_.resize(strokes_.size());
     inner_.resize(strokes_.size());
     for (std::size_t i = 0; i < strokes_.size(); ++i) {
       starts_[i] = i == 0 ? start_.position : strokes_[i - 1].end_position;
+      if (strokes_[i].kind == StrokeKind::kCurvilinear && !curve_well_posed(starts_[i], strokes_[i])) {
+        strokes_[i].kind = StrokeKind::kLinear;
+      }
       if (strokes_[i].kind == StrokeKind::kCurvilinear) {
         inner_[i] = curve_inner_points(starts_[i], strokes_[i], strokes_[i].curvature);
       }
@@ -432,6 +446,12 @@ FormStatus form_trajectory(const TrajectoryParams& params, const HandState& star
       out.rows_.push_back({s[i].end_time, 0, s[i].end_position});
       out.rows_.push_back({s[i].end_time, 1, out.velocities_[i + 1].velocity});
       ++pi;
+    }
+    for (const SplineConstraint& row : out.rows_) {
+      if (!row.value.allFinite()) {
+        out.spline_.interpolate({}, {});
+        return FormStatus::kNonFinite;
+      }
     }
     if (!out.spline_.interpolate(out.knots_, out.rows_)) return FormStatus::kSingular;
 

@@ -90,6 +90,7 @@ enum class FormStatus : std::uint8_t {
   kInvalidStrokes,  // validate_strokes() fails, or no stroke
   kTooManyStrokes,  // more than the Trajectory's capacity (given strokes plus circumventing ones)
   kSingular,        // the constraint system has no unique solution (should not happen for valid strokes)
+  kNonFinite,       // a constraint is not finite (should not happen for valid strokes)
 };
 const char* to_string(FormStatus status);
 
@@ -99,14 +100,20 @@ class Trajectory {
 
   // Storage for movement phases of up to `max_strokes` guiding strokes, circumventing ones included.
   explicit Trajectory(int max_strokes = kDefaultCapacity);
+  // Not copyable: a copy would not keep the reserved storage (and allocate when formed again).
+  Trajectory(const Trajectory&) = delete;
+  Trajectory& operator=(const Trajectory&) = delete;
+  Trajectory(Trajectory&&) = default;
+  Trajectory& operator=(Trajectory&&) = default;
 
   int capacity() const { return capacity_; }
   bool empty() const { return spline_.empty(); }
   double start_time() const { return spline_.start_time(); }
   double end_time() const { return spline_.end_time(); }
 
-  // The wrist's position and velocity at time t; before the start, the start position; after the end, the
-  // end position (with the end velocity, zero for a movement that comes to rest).
+  // The wrist's position and velocity at time t; before the start, the start position, after the end, the
+  // end position, both with zero velocity: outside the curve the wrist holds still (ArmMcp forms the next
+  // movement from this state, so a velocity there would not match the held position).
   void evaluate(double t, Vec3d* position, Vec3d* velocity) const;
   Vec3d position(double t) const { return spline_.evaluate(t, 0); }
   Vec3d velocity(double t) const;

@@ -198,7 +198,7 @@ TEST(ArmMcp, GestureRunsThroughItsPhasesFromRest) {
   // Stroke onset and end at their planned times (exactly: they are the trajectory's breakpoints).
   EXPECT_DOUBLE_EQ(find(r, 1, Phase::kStroke, true)->time, 1.0);
   EXPECT_DOUBLE_EQ(find(r, 1, Phase::kStroke, false)->time, 2.5);
-  EXPECT_DOUBLE_EQ(find(r, 1, Phase::kRetraction, true)->time, r.right.time(r.right.index(2.8)));
+  EXPECT_DOUBLE_EQ(find(r, 1, Phase::kRetraction, true)->time, 2.8);
   EXPECT_EQ(find(r, 1, Phase::kPreparation, true)->delay, 0.0);
   EXPECT_EQ(agent.arm(Side::kRight).state(1), GestureState::kDone);
   // The wrist where the strokes put it, at their times (frames fall on them).
@@ -221,6 +221,22 @@ TEST(ArmMcp, GestureRunsThroughItsPhasesFromRest) {
   // the first frame, which puts the arms from the skeleton's rest pose into the IK's rest posture.
   for (const auto& x : r.left.x) EXPECT_LT((x - r.left.x.front()).norm(), 1e-6);
   EXPECT_LT(r.worst_joint_step, 0.03f);
+}
+
+TEST(ArmMcp, RetractionStartsAtTheExactHoldEnd) {
+  // The hold ends between two frames: hold end and retraction start are stamped at its exact time, and the
+  // retraction runs from the held position at rest from then on (C1 with the hold).
+  Agent agent;
+  const double hold = 2.8 + 0.4 * kDt;
+  auto c = circle_gesture(1, 1.0, hold);
+  agent.arm(Side::kRight).add(c.gesture);
+  Recording r;
+  record(agent, 0.0, 4.5, r);
+  ASSERT_NE(find(r, 1, Phase::kHold, false), nullptr);
+  ASSERT_NE(find(r, 1, Phase::kRetraction, true), nullptr);
+  EXPECT_EQ(find(r, 1, Phase::kHold, false)->time, hold);
+  EXPECT_EQ(find(r, 1, Phase::kRetraction, true)->time, hold);
+  EXPECT_LE(testing::max_velocity_step(r.right), r.max_acceleration * kDt * 1.02 + 1e-3);
 }
 
 TEST(ArmMcp, PositionConstraintsMetAtTheirTimesThroughIkAndFk) {
@@ -397,9 +413,11 @@ TEST(ArmMcp, HandShapeAndSwivelLmps) {
   agent.arm(Side::kRight).add(g);
   float swivel_at_1 = 0.0f, swivel_at_18 = 0.0f;
   float worst = 0.0f;
+  int hits = 0;  // frames on the keys: the checks below ran
   for (double t = 0.0; t <= 3.5 + 1e-9; t += kDt) {
     agent.update(t);
     if (std::abs(t - 1.0) < 1e-9) {
+      ++hits;
       swivel_at_1 = agent.arm(Side::kRight).last_solution().swivel;
       for (int j = 0; j < kHandJoints; ++j) {
         const int joint = s.require("r_" + std::string(kHandJointNames[j]));
@@ -407,9 +425,13 @@ TEST(ArmMcp, HandShapeAndSwivelLmps) {
             << kHandJointNames[j];
       }
     }
-    if (std::abs(t - 1.8) < 1e-9) swivel_at_18 = agent.arm(Side::kRight).last_solution().swivel;
+    if (std::abs(t - 1.8) < 1e-9) {
+      ++hits;
+      swivel_at_18 = agent.arm(Side::kRight).last_solution().swivel;
+    }
     worst = std::max(worst, body::worst_violation(s, agent.pose().local).radians);
   }
+  EXPECT_EQ(hits, 2);
   EXPECT_NEAR(swivel_at_1, 0.5f, 1e-3f);
   EXPECT_NEAR(swivel_at_18, 0.2f, 1e-3f);
   // The retraction relaxed the fingers and the wrist to rest.
@@ -430,18 +452,22 @@ TEST(ArmMcp, OrientationLmpReachesItsKeysAndStaysContinuous) {
   const int wrist = agent.arm(Side::kRight).arm().wrist;
   Quat previous = Quat::Identity();
   float worst_step = 0.0f;
+  int hits = 0;  // frames on the keys: the checks below ran
   for (double t = 0.0; t <= 4.5; t += kDt) {
     agent.update(t);
     const Quat hand = agent.model()[wrist].rotation;
     if (t > 0.0) worst_step = std::max(worst_step, body::rotation_distance(previous, hand));
     previous = hand;
     if (std::abs(t - 1.0) < 1e-9) {
+      ++hits;
       EXPECT_LT(body::rotation_distance(hand, k0), 2e-3f);
     }
     if (std::abs(t - 2.5) < 1e-9) {
+      ++hits;
       EXPECT_LT(body::rotation_distance(hand, k1), 2e-3f);
     }
   }
+  EXPECT_EQ(hits, 2);
   // No jump of the hand's orientation between frames (about 3 degrees at most at 240 Hz).
   EXPECT_LT(worst_step, 0.05f);
   EXPECT_LT(body::rotation_distance(agent.pose().local[wrist], Quat::Identity()), 1e-4f);  // retracted
@@ -460,16 +486,19 @@ TEST(HeadMcp, GazeKeysWithinLimits) {
   EXPECT_THROW(agent.head().add(HeadGesture{6, 3.0, {}}), Error);
   const int l_eye = s.require("l_eyeball_joint");
   float worst = 0.0f;
+  int hits = 0;  // frames on the keys: the checks below ran
   for (double t = 0.0; t <= 3.0; t += kDt) {
     agent.update(t);
     worst = std::max(worst, body::worst_violation(s, agent.pose().local).radians);
     if (std::abs(t - 1.0) < 1e-9 || std::abs(t - 1.6) < 1e-9) {
+      ++hits;
       // The eye looks along the gaze (these gazes are within the joints' reach).
       const Vec3 gaze = keys[std::abs(t - 1.0) < 1e-9 ? 0 : 1].gaze.normalized();
       const Vec3 eye = agent.model()[l_eye].rotation * Vec3::UnitZ();
       EXPECT_LT(body::angle_between(eye, gaze), 0.02f) << t;
     }
   }
+  EXPECT_EQ(hits, 2);
   EXPECT_LE(worst, 1e-3f);
   std::vector<std::string> phases;
   MotorEvent e;
@@ -477,6 +506,54 @@ TEST(HeadMcp, GazeKeysWithinLimits) {
     if (e.limb == Limb::kHead) phases.push_back(std::string(to_string(e.phase)) + (e.start ? "+" : "-"));
   }
   EXPECT_EQ(phases, (std::vector<std::string>{"preparation+", "preparation-", "stroke+", "stroke-"}));
+}
+
+TEST(HeadMcp, LateActivationKeepsItsEventsInOrder) {
+  // Frames far apart: the gesture (start 0.6, first key 1.0) activates only at 1.2, past its first key.
+  // Its preparation cannot end before it started.
+  Agent agent;
+  const std::vector<HeadKey> keys = {{1.0, Vec3(0.3f, 0.1f, 1.0f)}, {1.1, Vec3(-0.2f, 0.0f, 1.0f)}};
+  agent.head().add(HeadGesture{7, 0.6, keys});
+  agent.update(0.0);
+  agent.update(1.2);
+  agent.update(1.3);
+  std::vector<MotorEvent> head;
+  MotorEvent e;
+  while (agent.events().pop(&e)) {
+    if (e.limb == Limb::kHead) head.push_back(e);
+  }
+  ASSERT_EQ(head.size(), 4u);
+  EXPECT_EQ(head[0].phase, Phase::kPreparation);
+  EXPECT_TRUE(head[0].start);
+  EXPECT_EQ(head[0].time, 1.2);
+  for (std::size_t i = 1; i < head.size(); ++i) EXPECT_GE(head[i].time, head[i - 1].time) << i;
+}
+
+TEST(ArmMcp, FramesAMicrosecondApartGiveNoRateSpike) {
+  // The body turns 0.01 rad between two frames 1 us apart. Differenced over that gap the hand would turn at
+  // 10^4 rad/s, and the orientation LMP activating next would start from that rate: the hand would jump.
+  Agent agent;
+  Recording warmup;
+  record(agent, 0.0, 0.5, warmup);
+  agent.mutable_pose().local[0] = body::axis_angle(Vec3::UnitY(), 0.01f) * agent.pose().local[0];
+  agent.update(0.5 + 1e-6);
+  auto c = circle_gesture(1, 0.7, 1.5);
+  const std::vector<OrientationKey> orientation = {{0.7, kFingersAhead}};
+  c.gesture.orientation = orientation;
+  agent.arm(Side::kRight).add(c.gesture);
+  const ik::ArmModel& a = agent.arm(Side::kRight).arm();
+  std::vector<Quat> previous = agent.pose().local;
+  float worst_step = 0.0f;
+  for (int k = 1; k <= 120; ++k) {
+    agent.update(0.5 + k * kDt);
+    for (int j : {a.clavicle, a.shoulder, a.elbow, a.wrist})
+      worst_step = std::max(worst_step, body::rotation_distance(previous[j], agent.pose().local[j]));
+    previous = agent.pose().local;
+    if (k == 1) {
+      EXPECT_NE(agent.arm(Side::kRight).state(1), GestureState::kPending);  // activated at once
+    }
+  }
+  EXPECT_LT(worst_step, 0.05f);
 }
 
 TEST(Agent, RandomGesturesStayWithinLimitsAndOutOfTheTorso) {
