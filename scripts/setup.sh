@@ -36,6 +36,12 @@ else
   echo "setup: all Debian packages present" >&2
 fi
 
-if [ -x scripts/setup-web.sh ]; then
-  scripts/setup-web.sh
+# The browser tests' playwright-core needs Node.js 20 or newer (Debian 12's own nodejs is 18; the machines
+# coverbal is built on carry 20): said now, not only when the browser tests fail.
+node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
+if [ "$node_major" -lt 20 ]; then
+  echo "setup: warning: Node.js $(node --version 2>/dev/null || echo missing) found; the viewer builds," \
+    "but its browser tests (playwright-core) need Node.js 20 or newer" >&2
 fi
+
+bash scripts/setup-web.sh

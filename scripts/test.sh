@@ -6,9 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 
-scripts/setup.sh
-scripts/build.sh
-(cd build && ctest --output-on-failure -j "$jobs")
+bash scripts/setup.sh
+bash scripts/build.sh
+# --no-tests=error: a build without tests (or a broken label) fails instead of passing with nothing run.
+(cd build && ctest --output-on-failure --no-tests=error -j "$jobs")
 # The benchmarks must run (their numbers are not judged here; see docs/benchmarks.md).
 ./build/bench/coverbal-bench --benchmark_min_time=0.001 >/dev/null
 
@@ -19,9 +20,7 @@ if [ ! -f build-asan/build.ninja ]; then
 fi
 cmake --build build-asan
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --output-on-failure -j "$jobs" -L unit)
+  ctest --output-on-failure --no-tests=error -j "$jobs" -L unit)
 
-if [ -x scripts/fuzz.sh ]; then
-  scripts/fuzz.sh "${COVERBAL_FUZZ_SECONDS:-60}"
-fi
+bash scripts/fuzz.sh "${COVERBAL_FUZZ_SECONDS:-60}"
 echo "coverbal: all tests passed"

@@ -37,8 +37,9 @@ RenderResult perform(const fs::path& input, const RenderOptions& options) {
     r.message = e.what();
     return r;
   } catch (const Error& e) {
-    r.status = 1;
-    r.message = e.what();
+    // One word of the voice's own language failed: espeak-ng itself, not the input.
+    r.status = 3;
+    r.message = std::string("coverbal: error: the speech synthesizer failed: ") + e.what();
     return r;
   }
   EngineOptions eo;
@@ -74,13 +75,15 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
   RenderResult r = perform(input, options);
   if (r.status != 0) return r;
   const Recording& rec = r.recording;
-  // Stage everything beside the output folder, then move it in.
-  const fs::path target = fs::absolute(outdir);
+  // Stage everything beside the output folder, then move it in. ("out/" names the folder out.)
+  fs::path target = fs::absolute(outdir).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();
   const fs::path parent = target.parent_path();
   std::error_code ec;
   fs::create_directories(parent, ec);
-  const fs::path staging =
-      parent / (".coverbal-render-" + std::to_string(::getpid()) + "-" + target.filename().string());
+  const std::string tag = std::to_string(::getpid()) + "-" + target.filename().string();
+  const fs::path staging = parent / (".coverbal-render-" + tag);
+  const fs::path previous = parent / (".coverbal-previous-" + tag);
   fs::remove_all(staging, ec);
   try {
     if (!fs::create_directories(staging, ec) && ec)
@@ -108,8 +111,29 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
     if (!fs::exists(target)) {
       fs::rename(staging, target);
     } else {
+      // Into an existing folder: its files of the same names are moved aside first and put back if any
+      // step fails, so the folder holds either the old render or the new one; other files stay.
       if (!fs::is_directory(target)) throw Error(target.string() + " exists and is not a folder");
-      for (const auto& n : names) fs::rename(staging / n, target / n);
+      fs::remove_all(previous, ec);
+      fs::create_directories(previous);
+      std::vector<std::string> moved_aside, moved_in;
+      try {
+        for (const auto& n : names) {
+          if (!fs::exists(fs::symlink_status(target / n))) continue;
+          fs::rename(target / n, previous / n);
+          moved_aside.push_back(n);
+        }
+        for (const auto& n : names) {
+          fs::rename(staging / n, target / n);
+          moved_in.push_back(n);
+        }
+      } catch (...) {
+        for (const auto& n : moved_in) fs::remove_all(target / n, ec);
+        for (const auto& n : moved_aside) fs::rename(previous / n, target / n, ec);
+        fs::remove_all(previous, ec);
+        throw;
+      }
+      fs::remove_all(previous, ec);
       fs::remove_all(staging, ec);
     }
     r.files = names;

@@ -447,6 +447,27 @@ TEST(RenderCommand, SameInputSameBytes) {
   }
 }
 
+TEST(RenderCommand, IntoAnExistingFolderReplacesItsOwnFilesOnly) {
+  const fs::path parent = scratch() / "existing";
+  const fs::path out = parent / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "timeline.json") << "stale";
+  std::ofstream(out / "notes.txt") << "mine";
+  // "out/" with its trailing slash names the folder out, not a folder inside it.
+  const auto r = test::run_coverbal("render " + example("figure2").string() + " -o " + out.string() + "/ -q");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(slurp(out / "timeline.json"), "stale");
+  EXPECT_TRUE(nlohmann::json::accept(slurp(out / "timeline.json")));
+  EXPECT_EQ(slurp(out / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::exists(out / "animation.glb"));
+  std::vector<std::string> beside;
+  for (const auto& e : fs::directory_iterator(parent)) beside.push_back(e.path().filename().string());
+  EXPECT_EQ(beside, std::vector<std::string>{"out"});
+  std::vector<std::string> inside;
+  for (const auto& e : fs::directory_iterator(out)) inside.push_back(e.path().filename().string());
+  for (const auto& n : inside) EXPECT_EQ(n.find(".coverbal"), std::string::npos) << n;
+}
+
 TEST(RenderCommand, BadInputIsExitOneAndLeavesNothing) {
   const fs::path bad = scratch() / "bad.xml";
   std::ofstream(bad) << R"(<definition><utterance><specification>Hello <time id="t1"/> there.</specification>

@@ -22,6 +22,6 @@ for (const m of messages) console.log(`${['error', 'warning', 'info', 'hint'][m.
 const info = report.info || {};
 console.log(`${file}: ${numErrors} errors, ${numWarnings} warnings, ${numInfos} infos, ${numHints} hints; ` +
   `${info.animationCount} animation(s), ${info.skinCount ?? '?'} skin(s), ${info.totalVertexCount} vertices, ${info.maxAttributes} attributes`);
-const ok = numErrors === 0 && info.animationCount === 1;
+const ok = numErrors === 0 && numWarnings === 0 && info.animationCount === 1;
 console.log(ok ? '1 passed, 0 failed' : '0 passed, 1 failed');
 process.exit(ok ? 0 : 1);

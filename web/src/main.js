@@ -122,7 +122,13 @@ async function main() {
   const audio = new Audio();
   let audioOk = false;
   audio.preload = 'auto';
-  audio.addEventListener('canplay', () => (audioOk = true));
+  // Play pressed before the audio was ready: the sound joins in at the current time once it can.
+  let startAudio = () => {};
+  audio.addEventListener('canplay', () => {
+    const first = !audioOk;
+    audioOk = true;
+    if (first) startAudio();
+  });
   audio.addEventListener('error', () => console.warn('coverbal viewer: no speech.wav; playing without sound'));
   audio.src = 'speech.wav';
 
@@ -135,6 +141,13 @@ async function main() {
   scrub.max = String(duration);
   scrub.step = String(Math.max(duration / 2000, 0.001));
 
+  startAudio = () => {
+    if (!st.playing) return;
+    audio.playbackRate = st.speed;
+    audio.currentTime = Math.min(st.t, audio.duration || st.t);
+    audio.play().catch((e) => console.warn(`coverbal viewer: audio did not start (${e.message})`));
+  };
+
   function setPlaying(on) {
     if (on && st.t >= duration - 1e-3) st.t = 0;
     st.playing = on;
@@ -143,9 +156,7 @@ async function main() {
     playButton.innerHTML = on ? '&#10074;&#10074;' : '&#9654;';
     playButton.setAttribute('aria-label', on ? 'Pause' : 'Play');
     if (on && audioOk) {
-      audio.playbackRate = st.speed;
-      audio.currentTime = Math.min(st.t, audio.duration || st.t);
-      audio.play().catch((e) => console.warn(`coverbal viewer: audio did not start (${e.message})`));
+      startAudio();
     } else {
       audio.pause();
     }
