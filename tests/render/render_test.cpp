@@ -404,7 +404,8 @@ TEST(RenderExamples, TheGermanExampleSpeaksGerman) {
 // the timing's onset (unless its arm was busy: then it waits, with a warning), within the limits.
 TEST(RenderCorpus, GesturesTimedInSecondsAreHonoured) {
   const fs::path dir = fs::path(COVERBAL_SHARED_DIR) / "corpus/asap-murml/examples";
-  int files = 0, gestures = 0, on_time = 0;
+  int files = 0, gestures = 0, on_time = 0, undelayed = 0;
+  double max_delay = 0.0;
   const body::Skeleton& s = body::Skeleton::standard();
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() != ".us") continue;
@@ -421,6 +422,8 @@ TEST(RenderCorpus, GesturesTimedInSecondsAreHonoured) {
       });
       ASSERT_NE(stroke, g.phases.end()) << entry.path();
       if (std::abs(stroke->start - (g.affiliate_start + g.stroke_delay)) < 1.0 / 60 + 1e-6) ++on_time;
+      if (g.stroke_delay < 1e-6) ++undelayed;
+      max_delay = std::max(max_delay, g.stroke_delay);
       EXPECT_GE(g.phases.back().end, g.affiliate_end - 1e-6);
     }
     const auto& m = r.recording.motion;
@@ -433,6 +436,11 @@ TEST(RenderCorpus, GesturesTimedInSecondsAreHonoured) {
   EXPECT_EQ(files, 45);
   EXPECT_GE(gestures, 40);  // 43 of the 45 files move the arms
   EXPECT_EQ(on_time, gestures);
+  // "On time" above allows the engine's own delay; the delays themselves are bounded too: measured 33 of 43
+  // gestures undelayed, the longest wait 0.241 s (an arm busy with the gesture before, or a timing that
+  // leaves less than the log law's preparation time).
+  EXPECT_GE(undelayed, 30);
+  EXPECT_LE(max_delay, 0.3);
 }
 
 TEST(RenderCommand, SameInputSameBytes) {
