@@ -93,6 +93,17 @@ ReachCone::ReachCone(const Vec3& axis, const Vec3& center, AngleRange center_twi
     m.col(2) = b;
     sector_inverse_[i] = m.inverse();
   }
+  // Each step is counter-clockwise; together they must go round the center once (a star polygon, such as a
+  // pentagram's order, goes round twice and its sectors overlap).
+  float turn = 0.0f;
+  for (int i = 0; i < n_; ++i) {
+    const Vec3 a = boundary_[i] - boundary_[i].dot(center_) * center_;
+    const Vec3 b = boundary_[(i + 1) % n_] - boundary_[(i + 1) % n_].dot(center_) * center_;
+    turn += std::atan2(center_.dot(a.cross(b)), a.dot(b));
+  }
+  if (std::abs(turn - 2.0f * kPi) > 1e-2f) {
+    throw Error("reach cone: the boundary directions must go round the center exactly once");
+  }
   // The cap about the center that no edge's great circle cuts lies inside the polygon.
   float radius = kPi;
   common_twist_ = center_twist_;

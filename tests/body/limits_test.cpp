@@ -50,6 +50,16 @@ TEST(ReachCone, RejectsBadPolygons) {
   // An axis outside the cone is rejected.
   std::reverse(b.begin(), b.end());
   EXPECT_THROW(ReachCone(Vec3(1, 0, 0), Vec3(0, -1, 0), {}, b, t4), Error);
+  EXPECT_NO_THROW(ReachCone(Vec3(0, -1, 0), Vec3(0, -1, 0), {}, b, t4));
+  // A pentagram's order: every step counter-clockwise, but twice round the center.
+  const float sense = ccw ? 1.0f : -1.0f;
+  std::array<Vec3, 5> star{};
+  for (int i = 0; i < 5; ++i) star[i] = tilt_dir(30, sense * 144.0f * static_cast<float>(i));
+  const std::array<AngleRange, 5> t5{};
+  EXPECT_THROW(ReachCone(Vec3(0, -1, 0), Vec3(0, -1, 0), {}, star, t5), Error);
+  std::array<Vec3, 5> pentagon{};
+  for (int i = 0; i < 5; ++i) pentagon[i] = tilt_dir(30, sense * 72.0f * static_cast<float>(i));
+  EXPECT_NO_THROW(ReachCone(Vec3(0, -1, 0), Vec3(0, -1, 0), {}, pentagon, t5));
 }
 
 TEST(ReachCone, DirectionsInsideOutsideAndOnTheBoundary) {
