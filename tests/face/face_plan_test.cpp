@@ -8,23 +8,10 @@
 #include <cstdlib>
 #include <new>
 
+#include "../support/alloc_counter.h"
 #include "body/skeleton.h"
 #include "common/error.h"
 #include "speech/synthesizer.h"
-
-// Counts allocations, to show that sampling allocates nothing. (GCC takes the malloc/free pair inside a
-// replaced operator new/delete for a mismatch.)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace coverbal::face {
 namespace {
@@ -254,12 +241,12 @@ TEST(FacePlan, SamplingAllocatesNothing) {
   const FacePlan plan = FacePlan::build(FaceModel::standard(), placed, e);
   std::vector<float> w(plan.channel_count());
   float jaw = 0.0f, sum = 0.0f;
-  const long before = g_allocations.load();
+  const coverbal::testing::AllocationCounter allocations;
   for (int f = 0; f < 600; ++f) {
     plan.sample(f / 60.0, w, &jaw);
     sum += w[0] + jaw;
   }
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(allocations.count(), 0u);
   EXPECT_GT(sum, 0.0f);
 }
 

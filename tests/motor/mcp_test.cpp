@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "alloc_counter.h"
+#include "../support/alloc_counter.h"
 #include "common/error.h"
 #include "kinematics.h"
 #include "motor/agent.h"
@@ -661,11 +661,11 @@ TEST(Agent, FramesAllocateNothing) {
   agent.arm(Side::kLeft).add(left);
   agent.head().add(HeadGesture{4, 0.5, keys});
   agent.update(0.0);
-  testing::AllocationCounter counter;
+  coverbal::testing::AllocationCounter counter;
   for (double t = kDt; t < 2.75; t += kDt) agent.update(t);
   const auto during_first = counter.count();
   agent.arm(Side::kRight).add(b.gesture);  // set-up: may allocate (it does not need to)
-  testing::AllocationCounter second;
+  coverbal::testing::AllocationCounter second;
   for (double t = 2.75; t < 6.5; t += kDt) agent.update(t);
   EXPECT_EQ(during_first, 0u);
   EXPECT_EQ(second.count(), 0u);

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "alloc_counter.h"
+#include "../support/alloc_counter.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 #include "kinematics.h"
@@ -463,7 +463,7 @@ TEST(Trajectory, FormingAgainAllocatesNothing) {
   const auto strokes = mixed(6, 6);
   const HandState start{0.0, kChestRight, Vec3d::Zero()};
   ASSERT_EQ(form_trajectory(params(), start, strokes, t), FormStatus::kOk);
-  testing::AllocationCounter counter;
+  coverbal::testing::AllocationCounter counter;
   for (int i = 0; i < 10; ++i) {
     ASSERT_EQ(form_trajectory(params(), start, strokes, t), FormStatus::kOk);
     ASSERT_EQ(form_trajectory(params(), circle.start, circle.strokes, t), FormStatus::kOk);

@@ -1,11 +1,10 @@
-// Counts heap allocations (the test executable replaces the global operator new), so tests can assert
-// that a frame or a formation allocates nothing.
+// Counts heap allocations (a test executable linking alloc_counter.cpp replaces the global operator new),
+// so tests can assert that a frame, a formation or a sampling allocates nothing.
 #pragma once
 
-#include <atomic>
 #include <cstddef>
 
-namespace coverbal::motor::testing {
+namespace coverbal::testing {
 
 std::size_t allocation_count();
 
@@ -19,4 +18,4 @@ class AllocationCounter {
   std::size_t start_;
 };
 
-}  // namespace coverbal::motor::testing
+}  // namespace coverbal::testing
