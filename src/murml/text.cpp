@@ -234,8 +234,11 @@ spec::SourceLocation LineIndex::at(std::size_t offset) const {
 bool parse_number(std::string_view token, double& out) {
   token = trim(token);
   if (token.empty()) return false;
-  if (token.front() == '+') token.remove_prefix(1);
-  if (token.empty() || token.front() == '+') return false;
+  if (token.front() == '+') {
+    token.remove_prefix(1);
+    // One sign only: "+-1" and "++1" are not numbers.
+    if (token.empty() || token.front() == '+' || token.front() == '-') return false;
+  }
   // Only decimal notation: digits, one point, an exponent (no hex, inf or nan).
   for (char c : token) {
     if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == 'e' || c == 'E')) {
