@@ -81,17 +81,19 @@ enum class Slot : std::uint8_t {
 
 enum class Arm : std::uint8_t { kRight, kLeft };
 
-// MURML's symmetries: the non-dominant arm's constraints are the dominant arm's, mirrored left/right (S),
-// front/back (T) and/or up/down (F); Sym alone copies them without mirroring (translated by the center's
-// offset, if one is given).
+// MURML's symmetries: the non-dominant arm's constraints are the dominant arm's mirrored at the sagittal
+// plane (S: left/right, x), the transversal plane (T: up/down, y) and/or the frontal plane (F: front/back,
+// z); Sym alone copies them without mirroring (translated by the center's offset, if one is given).
 enum class Symmetry : std::uint8_t { kSym, kSymMS, kSymMT, kSymMF, kSymMST, kSymMSF, kSymMTF, kSymMSTF };
 inline bool mirrors_left_right(Symmetry s) {
   return s == Symmetry::kSymMS || s == Symmetry::kSymMST || s == Symmetry::kSymMSF || s == Symmetry::kSymMSTF;
 }
-inline bool mirrors_front_back(Symmetry s) {
+// The transversal (horizontal) plane: SymMT.
+inline bool mirrors_up_down(Symmetry s) {
   return s == Symmetry::kSymMT || s == Symmetry::kSymMST || s == Symmetry::kSymMTF || s == Symmetry::kSymMSTF;
 }
-inline bool mirrors_up_down(Symmetry s) {
+// The frontal plane: SymMF.
+inline bool mirrors_front_back(Symmetry s) {
   return s == Symmetry::kSymMF || s == Symmetry::kSymMSF || s == Symmetry::kSymMTF || s == Symmetry::kSymMSTF;
 }
 

@@ -127,9 +127,18 @@ int period_of(const std::vector<Key>& keys) {
 
 // How a symmetry maps the dominant arm's constraints onto the other arm.
 struct Mirror {
-  std::array<bool, 3> flip{};  // x (SymMS), y (SymMF), z (SymMT)
+  std::array<bool, 3> flip{};  // x (SymMS), y (SymMT), z (SymMF)
   Vec3 center = Vec3::Zero();
   Vec3 offset = Vec3::Zero();
+  spec::Symmetry symmetry = spec::Symmetry::kSym;
+  bool any() const { return flip[0] || flip[1] || flip[2]; }
+  // The mirror of locations: as ASAP does, every mirror symmetry also mirrors locations left/right, so the
+  // other hand stays on its own side of the body (directions are mirrored as written).
+  Mirror for_locations() const {
+    Mirror m = *this;
+    if (any()) m.flip[0] = true;
+    return m;
+  }
   // An odd number of reflections turns left-handed curves into right-handed ones.
   bool swaps_handedness() const {
     return ((flip[0] ? 1 : 0) + (flip[1] ? 1 : 0) + (flip[2] ? 1 : 0)) % 2 == 1;
@@ -206,6 +215,7 @@ class GestureResolver {
   std::optional<Vec3> direction_value(std::string_view text, const SourceLocation& where, bool point_to,
                                       spec::Arm arm);
   ResolvedConstraint mirror(const ResolvedConstraint& c, int index, spec::Arm to, const Mirror& m);
+  void mirror_keyframes(ResolvedConstraint& r, const Mirror& m);
   void compare_explicit(const ResolvedConstraint& mirrored, const ResolvedConstraint& given);
   void curve_inner_points(LocationSegment& s) const;
 
@@ -327,7 +337,8 @@ int GestureResolver::leaf(const spec::Constraint& c, int parent, Context ctx) {
 }
 
 const Vec3* GestureResolver::parameter(std::string_view name) const {
-  const std::string_view bare = name.substr(name.find_first_not_of('$'));
+  const std::string_view bare = name.substr(std::min(name.find_first_not_of('$'), name.size()));
+  if (bare.empty()) return nullptr;
   for (const auto& [n, v] : options_.parameters) {
     const std::string_view key = std::string_view(n).substr(std::min(n.find_first_not_of('$'), n.size()));
     if (key == bare) return &v;
@@ -361,6 +372,10 @@ bool GestureResolver::resolve_static(const spec::Constraint& c, ResolvedConstrai
   const std::string_view value = trim(c.value);
   const spec::Arm arm = arm_of(rc.part);
   if (!value.empty() && value.front() == '$') {
+    if (value.find_first_not_of('$') == std::string_view::npos) {
+      error(c.value_where, "expected a parameter name after '$'");
+      return false;
+    }
     rc.parameter = std::string(value);
     const Vec3* bound = parameter(value);
     rc.parameter_bound = bound != nullptr;
@@ -893,6 +908,7 @@ int GestureResolver::walk_symmetrical(const spec::Constraint& c, int parent, Con
   Mirror m;
   m.flip = {spec::mirrors_left_right(c.symmetry), spec::mirrors_up_down(c.symmetry),
             spec::mirrors_front_back(c.symmetry)};
+  m.symmetry = c.symmetry;
   m.center = bv_.origin();
   if (c.center.size() >= 3)
     m.center += 0.01f * Vec3(static_cast<float>(c.center[0]), static_cast<float>(c.center[1]),
@@ -917,6 +933,7 @@ int GestureResolver::walk_symmetrical(const spec::Constraint& c, int parent, Con
     const ResolvedConstraint& d = out_.constraints[i];
     if (d.part != part_of(dominant)) continue;
     ResolvedConstraint copy = mirror(d, static_cast<int>(i), to, m);
+    if (!d.keyframes.empty() && copy.keyframes.empty()) continue;  // keyframes this symmetry cannot mirror
     if (explicit_slots.count(d.slot) != 0) {
       const auto given = given_static.find(d.slot);
       if (!d.dynamic && given != given_static.end()) compare_explicit(copy, out_.constraints[given->second]);
@@ -961,20 +978,22 @@ int GestureResolver::clone_mirrored(int node, int parent, const std::map<int, in
 }
 
 ResolvedConstraint GestureResolver::mirror(const ResolvedConstraint& c, int index, spec::Arm to,
-                                           const Mirror& m) {
+                                           const Mirror& direction_mirror) {
   ResolvedConstraint r = c;
   r.part = part_of(to);
   r.mirrored_from = index;
+  const Mirror m = direction_mirror.for_locations();
   for (auto& s : r.locations) {
     if (s.relative) {
       s.start = m.vector(s.start);
       s.end = m.vector(s.end);
     } else {
-      s.start = m.point(s.start);
+      // A segment without a start has no start point to mirror (or to clamp).
+      if (s.has_start) s.start = m.point(s.start);
       s.end = m.point(s.end);
       if (options_.clamp_to_reach) {
         bool a = false, b = false;
-        s.start = bv_.within_reach(s.start, to, &a);
+        if (s.has_start) s.start = bv_.within_reach(s.start, to, &a);
         s.end = bv_.within_reach(s.end, to, &b);
         s.reach_clamped = s.reach_clamped || a || b;
       }
@@ -996,13 +1015,14 @@ ResolvedConstraint GestureResolver::mirror(const ResolvedConstraint& c, int inde
   }
   for (auto& d : r.directions) {
     if (c.point_to) {
-      d.start = m.point(d.start);
-      d.end = m.point(d.end);
+      d.start = direction_mirror.point(d.start);
+      d.end = direction_mirror.point(d.end);
     } else {
-      d.start = m.vector(d.start);
-      d.end = m.vector(d.end);
+      d.start = direction_mirror.vector(d.start);
+      d.end = direction_mirror.vector(d.end);
     }
   }
+  if (!r.keyframes.empty()) mirror_keyframes(r, direction_mirror);
   for (auto& h : r.hand_shapes) {
     // A hand shape names the hand's own form: the same symbols on the other hand.
     SymbolProblems problems;
@@ -1010,6 +1030,41 @@ ResolvedConstraint GestureResolver::mirror(const ResolvedConstraint& c, int inde
     h.end = *bv_.hand_shape(h.end_symbol, to, problems);
   }
   return r;
+}
+
+// Keyframes of the dominant arm onto the other: each sided joint (r_..., l_...) becomes its counterpart with
+// the rotation mirrored at the sagittal plane (the skeleton's two sides are mirror images, so a local
+// rotation (w, x, y, z) becomes (w, x, -y, -z)). Joints without a counterpart and face channels stay the
+// dominant copy's. Only SymMS is mirrored: the skeleton's rest pose is not symmetric up/down or front/back,
+// so other symmetries have no joint-space mirror; their keyframes are left out of the copy with a warning.
+void GestureResolver::mirror_keyframes(ResolvedConstraint& r, const Mirror& m) {
+  if (m.symmetry != spec::Symmetry::kSymMS) {
+    diag_.warning(r.where, "keyframes inside a symmetry other than SymMS are not mirrored: the " +
+                               std::string(part_name(r.part)) + " copy leaves them out");
+    r.keyframes.clear();
+    return;
+  }
+  const body::Skeleton& skeleton = bv_.skeleton();
+  const auto counterpart = [&](int joint) {
+    const std::string& name = skeleton.name(joint);
+    if (name.size() < 2 || name[1] != '_' || (name[0] != 'r' && name[0] != 'l')) return -1;
+    return skeleton.find(std::string(name[0] == 'r' ? "l" : "r") + name.substr(1));
+  };
+  for (auto& k : r.keyframes) {
+    for (auto& phase : k.phases) {
+      for (auto& frame : phase.frames) {
+        std::vector<JointRotation> joints;
+        for (const auto& jr : frame.joints) {
+          const int j = counterpart(jr.joint);
+          if (j < 0) continue;
+          const Quat q(jr.rotation.w(), jr.rotation.x(), -jr.rotation.y(), -jr.rotation.z());
+          joints.push_back({j, skeleton.clamp(j, q)});
+        }
+        frame.joints = std::move(joints);
+        frame.face.clear();
+      }
+    }
+  }
 }
 
 void GestureResolver::compare_explicit(const ResolvedConstraint& mirrored, const ResolvedConstraint& given) {

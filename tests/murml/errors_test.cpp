@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "murml/text.h"
 #include "test_util.h"
 
 namespace coverbal::murml {
@@ -140,6 +141,17 @@ TEST(Errors, AbsurdNumbers) {
 </gesture></behaviorspec></utterance></definition>)";
   expect_error_at(check(seconds).all, "end of <timing> is 1e308 seconds: expected 0 to 3600", seconds,
                   "1e308");
+  // One sign at most: "+-1" is not -1.
+  const std::string signs = description(R"(<static slot="GazeDirection" value="+-1 0 +1"/>)");
+  expect_error_at(check(signs).all, "expected a number, found '+-1'", signs, "+-1");
+  double parsed = 0.0;
+  EXPECT_FALSE(parse_number("+-1", parsed));
+  EXPECT_FALSE(parse_number("++1", parsed));
+  EXPECT_FALSE(parse_number("+", parsed));
+  EXPECT_TRUE(parse_number("+1.5", parsed));
+  EXPECT_EQ(parsed, 1.5);
+  EXPECT_TRUE(parse_number("-2", parsed));
+  EXPECT_EQ(parsed, -2.0);
   const std::string nan = description(R"(<static slot="HandLocation" value="nan 0 0"/>)");
   EXPECT_NE(find(check(nan).all, "unknown location symbol 'nan'"), nullptr);
   const std::string angle = description(R"(<dynamic><keyframing><phase><frame ftime="0">
@@ -238,6 +250,19 @@ TEST(Errors, BoundedInputAndDiagnostics) {
   EXPECT_EQ(w.read.utterance.gestures.at(0).constraints->children.size(), 60000u);
   EXPECT_LE(w.read.diagnostics.size(), 301u);
   EXPECT_NE(find(w.read.diagnostics, "more warnings follow", spec::Severity::kNote), nullptr);
+}
+
+TEST(Errors, ParameterWithoutName) {
+  const std::string text = description(
+      "<parallel>\n<static slot=\"HandLocation\" value=\"$\"/>\n"
+      "<static slot=\"PalmOrientation\" value=\"$$$\"/>\n</parallel>");
+  const auto c = check(text, "param.xml");
+  const spec::Diagnostic* d = find(c.all, "expected a parameter name after '$'");
+  ASSERT_NE(d, nullptr) << test::dump(c.all);
+  const auto [line, column] = where_of(text, "$");
+  EXPECT_EQ(spec::to_string(*d), "param.xml:" + std::to_string(line) + ":" + std::to_string(column) +
+                                     ": error: expected a parameter name after '$'");
+  EXPECT_EQ(test::errors(c.all), 2) << test::dump(c.all);
 }
 
 TEST(Errors, StructuralProblems) {

@@ -65,6 +65,9 @@ TEST(Resolver, Figure2MirrorsTheRightArmOntoTheLeft) {
   EXPECT_TRUE(right.isApprox(location("LocChest LocCenterRight LocNorm")));
   EXPECT_LT(right.x(), 0.0f);
   EXPECT_TRUE(left.isApprox(mirror_x(right)));
+  // Both targets are within reach: the mirrored one is not flagged as clamped.
+  EXPECT_FALSE(constraint(g, Part::kRightArm, spec::Slot::kHandLocation).locations[0].reach_clamped);
+  EXPECT_FALSE(constraint(g, Part::kLeftArm, spec::Slot::kHandLocation).locations[0].reach_clamped);
   // Palms face each other: the right palm faces left (+x), the left palm right (-x).
   const Vec3 right_palm = constraint(g, Part::kRightArm, spec::Slot::kPalmOrientation).directions[0].end;
   const Vec3 left_palm = constraint(g, Part::kLeftArm, spec::Slot::kPalmOrientation).directions[0].end;
@@ -115,12 +118,15 @@ TEST(Resolver, SymmetriesMirrorTheirAxesAndCompose) {
   };
   const Case cases[] = {
       {"Sym", p, d},
+      // S mirrors at the sagittal plane (x), T at the transversal plane (y), F at the frontal plane (z).
+      // Locations are also mirrored left/right by every mirror symmetry (as ASAP does): the other hand stays
+      // on its own side of the body. Directions are mirrored as written.
       {"SymMS", Vec3(2 * c.x() - p.x(), p.y(), p.z()), Vec3(-d.x(), d.y(), d.z())},
-      {"SymMT", Vec3(p.x(), p.y(), 2 * c.z() - p.z()), Vec3(d.x(), d.y(), -d.z())},
-      {"SymMF", Vec3(p.x(), 2 * c.y() - p.y(), p.z()), Vec3(d.x(), -d.y(), d.z())},
-      {"SymMST", Vec3(2 * c.x() - p.x(), p.y(), 2 * c.z() - p.z()), Vec3(-d.x(), d.y(), -d.z())},
-      {"SymMSF", Vec3(2 * c.x() - p.x(), 2 * c.y() - p.y(), p.z()), Vec3(-d.x(), -d.y(), d.z())},
-      {"SymMTF", Vec3(p.x(), 2 * c.y() - p.y(), 2 * c.z() - p.z()), Vec3(d.x(), -d.y(), -d.z())},
+      {"SymMT", Vec3(2 * c.x() - p.x(), 2 * c.y() - p.y(), p.z()), Vec3(d.x(), -d.y(), d.z())},
+      {"SymMF", Vec3(2 * c.x() - p.x(), p.y(), 2 * c.z() - p.z()), Vec3(d.x(), d.y(), -d.z())},
+      {"SymMST", Vec3(2 * c.x() - p.x(), 2 * c.y() - p.y(), p.z()), Vec3(-d.x(), -d.y(), d.z())},
+      {"SymMSF", Vec3(2 * c.x() - p.x(), p.y(), 2 * c.z() - p.z()), Vec3(-d.x(), d.y(), -d.z())},
+      {"SymMTF", 2 * c - p, Vec3(d.x(), -d.y(), -d.z())},
       {"SymMSTF", 2 * c - p, -d},
   };
   ResolveOptions options;
@@ -131,12 +137,31 @@ TEST(Resolver, SymmetriesMirrorTheirAxesAndCompose) {
     EXPECT_TRUE(loc.end.isApprox(k.position, 1e-5f)) << k.symmetry << ": " << loc.end.transpose();
     const auto& palm = constraint(g, Part::kLeftArm, spec::Slot::kPalmOrientation).directions[0];
     EXPECT_TRUE(palm.end.isApprox(k.direction, 1e-5f)) << k.symmetry;
-    // A curve keeps its handedness under an even number of reflections.
+    // Never both wrists at the same lateral position: a mirrored location is on the other side.
+    if (k.symmetry != "Sym") {
+      const float right_x = constraint(g, Part::kRightArm, spec::Slot::kHandLocation).locations[0].end.x();
+      EXPECT_LT((loc.end.x() - c.x()) * (right_x - c.x()), 0.0f) << k.symmetry;
+    }
+    // A curve (a location path) keeps its handedness under an even number of reflections, counting the
+    // left/right reflection every mirror symmetry applies to locations.
     const auto& curve = constraint(g, Part::kLeftArm, spec::Slot::kHandLocation, 1).locations[0].curve;
-    const int flips = (k.symmetry.find('S', 3) != std::string::npos) +
-                      (k.symmetry.find('T', 3) != std::string::npos) +
+    const bool mirrored = k.symmetry != "Sym";
+    const int flips = mirrored + (k.symmetry.find('T', 3) != std::string::npos) +
                       (k.symmetry.find('F', 3) != std::string::npos);
     EXPECT_EQ(curve.shape, flips % 2 == 1 ? "RightC" : "LeftC") << k.symmetry;
+  }
+}
+
+TEST(Resolver, MirroredTargetsWithoutAStartAreNotClamped) {
+  // A target (no start) within reach: its mirror is within reach too, and its unset start stays unset.
+  for (const std::string symmetry : {"Sym", "SymMS"}) {
+    const ResolvedGesture g = resolve_one(symmetric(symmetry));
+    const auto& right = constraint(g, Part::kRightArm, spec::Slot::kHandLocation).locations[0];
+    const auto& left = constraint(g, Part::kLeftArm, spec::Slot::kHandLocation).locations[0];
+    ASSERT_FALSE(left.has_start);
+    EXPECT_FALSE(right.reach_clamped) << symmetry;
+    EXPECT_FALSE(left.reach_clamped) << symmetry;
+    EXPECT_TRUE(left.start.isApprox(right.start)) << symmetry << ": " << left.start.transpose();
   }
 }
 
@@ -157,7 +182,7 @@ TEST(Resolver, SymmetryCenterMovesTheMirrorAndOffsetsTheCopy) {
 TEST(Resolver, ExplicitNonDominantConstraintsWin) {
   std::vector<spec::Diagnostic> ds;
   const ResolvedGesture g =
-      resolve_one(description(R"(<symmetrical dominant="right_arm" symmetry="SymMST"><parallel>
+      resolve_one(description(R"(<symmetrical dominant="right_arm" symmetry="SymMSF"><parallel>
 <static scope="right_arm" slot="PalmOrientation" value="DirA"/>
 <static scope="left_arm" slot="PalmOrientation" value="DirT"/>
 <static scope="right_arm" slot="ExtFingerOrientation" value="DirU"/>
@@ -257,6 +282,60 @@ TEST(Resolver, FindsRepetitions) {
   EXPECT_EQ(movement.period, 2);
   EXPECT_EQ(movement.repetitions, 2);
   EXPECT_EQ(g.stroke_count(Part::kRightArm), 4);
+}
+
+std::string symmetric_keyframes(const std::string& symmetry) {
+  return description("<symmetrical dominant=\"right_arm\" symmetry=\"" + symmetry + "\">" +
+                     R"(<dynamic><keyframing scope="right_arm"><phase>
+<frame ftime="1"><posture>(r_shoulder 3 -60 20 10) (r_elbow 3 0 80 0)</posture></frame>
+</phase></keyframing></dynamic></symmetrical>)");
+}
+
+TEST(Resolver, SagittalSymmetryMirrorsKeyframesOntoTheOtherArm) {
+  const body::Skeleton& s = body::Skeleton::standard();
+  const ResolvedGesture g = resolve_one(symmetric_keyframes("SymMS"));
+  ASSERT_EQ(g.constraints.size(), 2u);
+  const ResolvedConstraint& right = g.constraints[0];
+  const ResolvedConstraint& left = g.constraints[1];
+  EXPECT_EQ(right.part, Part::kRightArm);
+  EXPECT_EQ(left.part, Part::kLeftArm);
+  EXPECT_EQ(left.mirrored_from, 0);
+  const Keyframe& rf = right.keyframes.at(0).phases.at(0).frames.at(0);
+  const Keyframe& lf = left.keyframes.at(0).phases.at(0).frames.at(0);
+  ASSERT_EQ(lf.joints.size(), rf.joints.size());
+  for (const auto& j : lf.joints) EXPECT_EQ(s.name(j.joint).rfind("l_", 0), 0u) << s.name(j.joint);
+  // The left arm's pose is the right arm's mirror image: every left joint at the mirrored right position.
+  body::Pose pose(s);
+  for (const auto* f : {&rf, &lf}) {
+    for (const auto& j : f->joints) pose.local[j.joint] = j.rotation;
+  }
+  std::vector<body::Transform> model(s.size());
+  ASSERT_TRUE(body::local_to_model(s, pose, model));
+  const float mid = 0.5f * (s.rest_positions()[s.require("r_shoulder")].x() +
+                            s.rest_positions()[s.require("l_shoulder")].x());
+  for (const char* side : {"shoulder", "elbow", "wrist"}) {
+    const Vec3 r = model[s.require(std::string("r_") + side)].translation;
+    const Vec3 l = model[s.require(std::string("l_") + side)].translation;
+    EXPECT_TRUE(l.isApprox(Vec3(2 * mid - r.x(), r.y(), r.z()), 1e-3f))
+        << side << ": " << l.transpose() << " vs " << r.transpose();
+  }
+  // The elbow is actually moved (not the rest pose mirrored onto itself).
+  const Vec3 rest_elbow = s.rest_positions()[s.require("r_elbow")];
+  EXPECT_GT((model[s.require("r_elbow")].translation - rest_elbow).norm(), 0.05f);
+}
+
+TEST(Resolver, KeyframesInOtherSymmetriesAreLeftOutWithAWarning) {
+  for (const std::string symmetry : {"Sym", "SymMT", "SymMSF"}) {
+    std::vector<spec::Diagnostic> ds;
+    const ResolvedGesture g = resolve_one(symmetric_keyframes(symmetry), {}, &ds);
+    EXPECT_EQ(g.uses(Part::kLeftArm), false) << symmetry;
+    EXPECT_TRUE(g.uses(Part::kRightArm)) << symmetry;
+    EXPECT_NE(
+        find(ds, "keyframes inside a symmetry other than SymMS are not mirrored", spec::Severity::kWarning),
+        nullptr)
+        << symmetry << "\n"
+        << test::dump(ds);
+  }
 }
 
 TEST(Resolver, KeyframesDriveJointsWithinLimitsAndFaceChannels) {

@@ -1,0 +1,6 @@
+<murml-description>
+  <parallel>
+    <static slot="HandLocation" value="$"/>
+    <static slot="PalmOrientation" value="$$$"/>
+  </parallel>
+</murml-description>
