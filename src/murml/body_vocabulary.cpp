@@ -187,11 +187,24 @@ std::optional<Vec3> BodyVocabulary::location(std::string_view text, spec::Arm ar
   int h = -1, l = -1, d = -1;
   std::array<std::string, 3> given;
   bool ok = true;
+  // Past kMaxProblemsPerValue problems the words are still read, but their problems only counted (no
+  // messages, no suggestions): linear time on values of thousands of bad words.
+  std::size_t more = 0;
+  SymbolProblems scratch;
+  const auto full = [&] { return problems.size() - before >= kMaxProblemsPerValue; };
+  const auto add = [&](std::size_t offset, const auto& message) {
+    if (full()) {
+      ++more;
+    } else {
+      problems.push_back({offset, message()});
+    }
+  };
   for (const Word& w : words) {
-    const std::string name = canonical(w.text, w.offset, problems);
+    scratch.clear();
+    const std::string name = canonical(w.text, w.offset, full() ? scratch : problems);
     const auto take = [&](int& slot, int index, int cls, const char* what) {
       if (slot >= 0) {
-        problems.push_back({w.offset, std::string("two ") + what + ": " + given[cls] + " and " + name});
+        add(w.offset, [&] { return std::string("two ") + what + ": " + given[cls] + " and " + name; });
         ok = false;
       }
       slot = index;
@@ -217,7 +230,9 @@ std::optional<Vec3> BodyVocabulary::location(std::string_view text, spec::Arm ar
     }
     ok = false;
     double number = 0.0;
-    if (parse_number(w.text, number)) {
+    if (full()) {
+      ++more;
+    } else if (parse_number(w.text, number)) {
       problems.push_back({w.offset, "a location is three symbols or three numbers, not a mix"});
     } else if (is_direction_symbol(w.text)) {
       problems.push_back(
@@ -227,6 +242,13 @@ std::optional<Vec3> BodyVocabulary::location(std::string_view text, spec::Arm ar
       problems.push_back({w.offset, "unknown location symbol '" + std::string(w.text) + "'" +
                                         suggest(w.text, location_names_)});
     }
+  }
+  if (more > 0) {
+    problems.push_back({words.back().offset,
+                        "... and " + std::to_string(more) + " more problem" + (more == 1 ? "" : "s") +
+                            " in this location (the first " + std::to_string(kMaxProblemsPerValue) +
+                            " are reported)",
+                        false, true});
   }
   if (!ok) return std::nullopt;
   std::string missing;

@@ -24,7 +24,10 @@ struct SymbolProblem {
   std::size_t offset = 0;
   std::string message;
   bool warning = false;  // an alias was read (the value is usable)
+  bool note = false;     // a remark on the problems before it (how many more were left out)
 };
+// The problems recorded per value; the rest are counted in one note (linear time on hostile values).
+inline constexpr std::size_t kMaxProblemsPerValue = 8;
 using SymbolProblems = std::vector<SymbolProblem>;
 
 class BodyVocabulary {

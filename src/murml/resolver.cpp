@@ -182,17 +182,38 @@ class GestureResolver {
     ok_ = false;
   }
 
-  // Reports the problems of a symbol value; true when there was no error.
+  // Reports the problems of a symbol value; true when there was no error. Positions are found in one forward
+  // pass over the value (the problems come in the order of their offsets; one out of order restarts the
+  // pass), and nothing is composed once the diagnostics are full.
   bool report(const SymbolProblems& problems, const SourceLocation& base, std::string_view text,
               std::string_view what) {
     bool clean = true;
+    SourceLocation where = base;
+    std::size_t at = 0;
     for (const auto& p : problems) {
-      const SourceLocation where = shifted(base, text, p.offset);
-      if (p.warning) {
+      const bool remark = p.warning || p.note;
+      if (!remark) clean = false;
+      if (diag_.saturated()) {
+        if (!remark) ok_ = false;
+        continue;
+      }
+      if (remark && diag_.remarks_full()) {
+        diag_.warning(base, std::string());  // counted (and dropped) without finding its position
+        continue;
+      }
+      const std::size_t offset = std::min(p.offset, text.size());
+      if (offset < at) {
+        where = base;
+        at = 0;
+      }
+      where = shifted(where, text.substr(at), offset - at);
+      at = offset;
+      if (p.note) {
+        diag_.note(where, p.message);
+      } else if (p.warning) {
         diag_.warning(where, p.message);
       } else {
         error(where, std::string(what) + ": " + p.message);
-        clean = false;
       }
     }
     return clean;
@@ -817,8 +838,13 @@ bool GestureResolver::resolve_keyframes(const spec::Keyframing& k, ResolvedConst
         }
         const FaceControl* fc = bv_.face_control(e.name);
         if (fc == nullptr) {
-          error(e.where, "unknown joint or face control '" + e.name + "' in the posture" +
-                             suggest(e.name, bv_.posture_names()));
+          // Once the diagnostics are full, no message (and no suggestion) is composed.
+          if (diag_.saturated()) {
+            ok_ = false;
+          } else {
+            error(e.where, "unknown joint or face control '" + e.name + "' in the posture" +
+                               suggest(e.name, bv_.posture_names()));
+          }
           good = false;
           continue;
         }

@@ -1,8 +1,8 @@
 // The resolver: a spec::Utterance's gestures placed on a body (murml/resolved.h). Symbols are looked up in
 // the BodyVocabulary; symmetrical constraints get the non-dominant arm's mirror image (SymMS mirrors x, SymMT
-// z, SymMF y, about the shoulder midpoint or the center attribute; constraints given explicitly for the
-// non-dominant arm inside the symmetry win over the mirrored ones). Unknown or malformed values become
-// diagnostics at the value's line and column; nothing throws on bad input.
+// y, SymMF z, locations always x too; about the shoulder midpoint or the center attribute; constraints given
+// explicitly for the non-dominant arm inside the symmetry win over the mirrored ones). Unknown or malformed
+// values become diagnostics at the value's line and column; nothing throws on bad input.
 #pragma once
 
 #include <coverbal/spec.h>

@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "murml/body_vocabulary.h"
 #include "murml/text.h"
 #include "test_util.h"
 
@@ -263,6 +264,39 @@ TEST(Errors, ParameterWithoutName) {
   EXPECT_EQ(spec::to_string(*d), "param.xml:" + std::to_string(line) + ":" + std::to_string(column) +
                                      ": error: expected a parameter name after '$'");
   EXPECT_EQ(test::errors(c.all), 2) << test::dump(c.all);
+}
+
+TEST(Errors, ValuesOfManyBadWordsAreReportedInLinearTime) {
+  // Nearly 4 MiB (the input limit) of unknown words in one location, over many lines: the first
+  // kMaxProblemsPerValue are reported at their own line and column, the rest counted in one note.
+  std::string words;
+  std::size_t count = 0;
+  while (words.size() < (std::size_t{4} << 20) - 4096) {
+    words += (count % 10 == 9) ? "LocBogus\n" : "LocBogus ";
+    ++count;
+  }
+  const std::string text = description("<static slot=\"HandLocation\" value=\"" + words + "\"/>");
+  const auto start = std::chrono::steady_clock::now();
+  const auto c = check(text, "many_words.xml");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(c.read.ok()) << test::dump(c.all);
+  EXPECT_EQ(test::errors(c.all), static_cast<int>(kMaxProblemsPerValue)) << test::dump(c.all);
+  int unknown = 0;
+  for (const auto& d : c.all) {
+    if (d.severity != spec::Severity::kError) continue;
+    EXPECT_NE(d.message.find("HandLocation: unknown location symbol 'LocBogus'"), std::string::npos)
+        << d.message;
+    // Words 1..9 are on line 2 (the value's line), 9 characters apart; then line 3.
+    const int word = unknown++;
+    EXPECT_EQ(d.where.line, 2 + word / 10) << spec::to_string(d);
+    EXPECT_EQ(d.where.column, static_cast<int>(where_of(text, "LocBogus").second + 9 * (word % 10)))
+        << spec::to_string(d);
+  }
+  const std::string more = "... and " + std::to_string(count - kMaxProblemsPerValue) + " more problems";
+  const spec::Diagnostic* note = find(c.all, more, spec::Severity::kNote);
+  ASSERT_NE(note, nullptr) << test::dump(c.all);
+  EXPECT_GE(note->where.line, 2);
+  EXPECT_LT(seconds, 30.0);  // a hang guard only
 }
 
 TEST(Errors, StructuralProblems) {
