@@ -1185,6 +1185,83 @@ void Reader::check_affiliates(spec::Utterance& out) {
   out.gestures = std::move(kept);
 }
 
+// The innermost element still open at byte `end` of `text` (its local name), or "" if none: one forward
+// pass over the tags, skipping comments, CDATA sections, processing instructions, declarations and quoted
+// attribute values.
+std::string innermost_open(std::string_view text, std::size_t end) {
+  end = std::min(end, text.size());
+  const std::string_view t = text.substr(0, end);
+  constexpr std::size_t npos = std::string_view::npos;
+  std::vector<std::string_view> stack;
+  std::size_t i = 0;
+  const auto skip_to = [&](std::size_t from, std::string_view terminator) {
+    const std::size_t k = t.find(terminator, from);
+    return k == npos ? npos : k + terminator.size();
+  };
+  while (i < t.size()) {
+    const std::size_t lt = t.find('<', i);
+    if (lt == npos) break;
+    const std::string_view rest = t.substr(lt);
+    if (rest.starts_with("<!--")) {
+      i = skip_to(lt + 4, "-->");
+    } else if (rest.starts_with("<![CDATA[")) {
+      i = skip_to(lt + 9, "]]>");
+    } else if (rest.starts_with("<?")) {
+      i = skip_to(lt + 2, "?>");
+    } else if (rest.starts_with("<!")) {
+      // A DOCTYPE or other declaration: up to its '>', past an internal subset in brackets and quotes.
+      std::size_t k = lt + 2;
+      int depth = 0;
+      char quote = 0;
+      for (; k < t.size(); ++k) {
+        const char c = t[k];
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '[') {
+          ++depth;
+        } else if (c == ']') {
+          --depth;
+        } else if (c == '>' && depth <= 0) {
+          break;
+        }
+      }
+      i = k < t.size() ? k + 1 : npos;
+    } else if (rest.starts_with("</")) {
+      if (!stack.empty()) stack.pop_back();
+      i = skip_to(lt + 2, ">");
+    } else {
+      std::size_t k = lt + 1;
+      while (k < t.size() && !std::isspace(static_cast<unsigned char>(t[k])) && t[k] != '>' && t[k] != '/')
+        ++k;
+      const std::string_view name = t.substr(lt + 1, k - lt - 1);
+      char quote = 0;
+      bool closed = false;
+      for (; k < t.size(); ++k) {
+        const char c = t[k];
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          closed = true;
+          break;
+        }
+      }
+      if (!name.empty()) {
+        // A start tag cut off by the end still names the element being opened.
+        if (!closed || t[k - 1] != '/') stack.push_back(name);
+      }
+      i = closed ? k + 1 : npos;
+    }
+  }
+  if (stack.empty()) return "";
+  const std::string_view name = stack.back();
+  const std::size_t colon = name.rfind(':');
+  return std::string(colon == npos ? name : name.substr(colon + 1));
+}
+
 std::string xml_error(const pugi::xml_parse_result& r, std::string_view text,
                       const std::string& open_element) {
   const std::size_t at = static_cast<std::size_t>(std::max<std::ptrdiff_t>(r.offset, 0));
@@ -1262,11 +1339,8 @@ ReadResult parse(std::string_view text, std::string_view file_name, const ReadOp
         std::string_view(decoded.utf8).substr(at - 2, 2) == "</") {
       at -= 2;
     }
-    // The element left open: the innermost element pugixml had started when it stopped.
-    std::string open;
-    for (pugi::xml_node n = doc.last_child(); n; n = n.last_child()) {
-      if (n.type() == pugi::node_element) open = std::string(local_name(n.name()));
-    }
+    // The element left open: the innermost one still open before the error.
+    const std::string open = innermost_open(decoded.utf8, at);
     diag.error(lines.at(at), xml_error(r, decoded.utf8, open));
     return result;
   }

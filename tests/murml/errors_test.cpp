@@ -51,8 +51,25 @@ TEST(Errors, MalformedXmlNamesTheTag) {
       "  </sequence>\n</murml-description>\n";
   const auto c = check(text, "bad.xml");
   expect_error_at(c.all, "closing tag </sequence> does not match", text, "</sequence>");
-  const std::string unclosed = "<murml-description>\n<parallel>\n";
-  EXPECT_NE(find(check(unclosed).all, "ends before all elements are closed"), nullptr);
+  EXPECT_EQ(find(c.all, "closing tag")->message,
+            "malformed XML: closing tag </sequence> does not match the open element <parallel>");
+  // The innermost element still open, not the last one started (<b/> is closed).
+  const auto abc = check("<a><b/></c>");
+  ASSERT_FALSE(abc.all.empty());
+  EXPECT_EQ(abc.all[0].message, "malformed XML: closing tag </c> does not match the open element <a>");
+  // Comments, CDATA, declarations and quoted '>' do not confuse the open elements.
+  const auto tricky = check(
+      "<?xml version=\"1.0\"?><!DOCTYPE m [<!ELEMENT m ANY>]><m:murml-description><!-- <x> -->"
+      "<parallel a=\"/>\"><![CDATA[<y>]]><static slot=\"HandShape\" value=\"ASL5\"/></sequence>");
+  ASSERT_FALSE(tricky.all.empty());
+  EXPECT_EQ(tricky.all[0].message,
+            "malformed XML: closing tag </sequence> does not match the open element <parallel>");
+  const std::string unclosed =
+      "<murml-description>\n<parallel>\n<static slot=\"HandShape\" value=\"ASL5\"/>\n";
+  const auto u = check(unclosed);
+  ASSERT_NE(find(u.all, "ends before all elements are closed"), nullptr) << test::dump(u.all);
+  EXPECT_EQ(find(u.all, "ends before")->message,
+            "malformed XML: the file ends before all elements are closed (<parallel> is open)");
   const std::string attribute =
       "<murml-description>\n<static slot=HandShape value=\"ASL5\"/>\n</murml-description>";
   EXPECT_NE(find(check(attribute).all, "bad attribute"), nullptr);
