@@ -45,6 +45,25 @@ class Check : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
+// The exit statuses docs/murml.md's "Errors" section documents.
+TEST_F(Check, ExitStatusesAreTheDocumentedOnes) {
+  EXPECT_EQ(run("check --help").status, 0);
+  EXPECT_EQ(run("check").status, 2);                         // no file
+  EXPECT_EQ(run("check --no-such-option x.xml").status, 2);  // wrong usage
+  const Outcome missing = run("check " + (dir_ / "missing.xml").string());
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.output.find("error: cannot open the file"), std::string::npos) << missing.output;
+  EXPECT_EQ(run("check " + dir_.string()).status, 1);  // a directory
+  const Outcome dollar =
+      run("check " + write("dollar.xml",
+                           "<murml-description>\n<static slot=\"HandLocation\" value=\"$\"/>\n"
+                           "</murml-description>\n"));
+  EXPECT_EQ(dollar.status, 1);
+  EXPECT_NE(dollar.output.find("dollar.xml:2:36: error: expected a parameter name after '$'"),
+            std::string::npos)
+      << dollar.output;
+}
+
 TEST_F(Check, ValidFilesExitZero) {
   const std::string figure2 = (test::test_dir() / "data" / "figure2.xml").string();
   const Outcome r = run("check " + figure2);
