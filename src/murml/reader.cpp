@@ -132,9 +132,22 @@ class Reader {
   SourceLocation value_at(const pugi::xml_node& n, std::string_view name) const {
     const std::size_t o = attribute_offset(n, name, true);
     if (o == std::string_view::npos) return at(n);
-    const std::string_view raw = attribute(n, name).value();
+    const std::string raw = source_value(n, name, attribute(n, name).value());
     const std::size_t lead = raw.find_first_not_of(" \t\r\n");
     return lines_.at(o + (lead == std::string_view::npos ? 0 : lead));
+  }
+  // An attribute's value as written in the file when it has no references (&...;): pugixml turns its line
+  // breaks and tabs into spaces (a CR LF into one), which would shift the lines and columns of the symbols in
+  // it. White space is white space to every consumer, so the written form reads the same. With references,
+  // pugixml's `converted` value.
+  std::string source_value(const pugi::xml_node& n, std::string_view name, std::string_view converted) const {
+    const std::size_t o = attribute_offset(n, name, true);
+    if (o == std::string_view::npos || o == 0) return std::string(converted);
+    const std::size_t close = text_.find(text_[o - 1], o);
+    if (close == std::string_view::npos) return std::string(converted);
+    const std::string_view raw = text_.substr(o, close - o);
+    if (raw.find('&') != std::string_view::npos) return std::string(converted);
+    return std::string(raw);
   }
 
   // --- attributes ------------------------------------------------------------------------------------------
@@ -747,7 +760,8 @@ std::optional<spec::Constraint> Reader::read_constraint(const pugi::xml_node& n,
     ok = enumeration(n, "dominant", kArms, "", c.dominant, true) && ok;
     ok = enumeration(n, "symmetry", kSymmetries, "", c.symmetry, true) && ok;
     if (const auto center = attr(n, "center")) {
-      for (const Word& w : split_words(*center)) {
+      const std::string written = source_value(n, "center", *center);
+      for (const Word& w : split_words(written)) {
         double v = 0.0;
         const SourceLocation where = lines_.at(attribute_offset(n, "center", true) + w.offset);
         if (!parse_number(w.text, v)) {
@@ -803,7 +817,7 @@ bool Reader::read_static(const pugi::xml_node& n, spec::Constraint& c) {
   ok = enumeration(n, "mode", kModes, "", c.mode, false) && ok;
   const auto value = required(n, "value", "the slot's value");
   if (!value) return false;
-  c.value = *value;
+  c.value = source_value(n, "value", *value);
   c.value_where = value_at(n, "value");
   return ok;
 }
@@ -850,7 +864,7 @@ bool Reader::read_dynamic(const pugi::xml_node& n, spec::Constraint& c) {
                                  "\"> without dynamicElements is read as a <static> (" +
                                  (a != nullptr ? a->reason : std::string("no movement given")) + ")");
       c.kind = spec::NodeKind::kStatic;
-      c.value = std::string(trim(*value));
+      c.value = std::string(trim(source_value(n, "value", *value)));
       c.value_where = value_at(n, "value");
       return true;
     }
@@ -892,7 +906,8 @@ std::optional<spec::DynamicElement> Reader::read_element(const pugi::xml_node& n
       ok = false;
       continue;
     }
-    v.name = *name;
+    // Trimmed, so that offsets into it count from name_where (its first symbol).
+    v.name = std::string(trim(source_value(k, "name", *name)));
     v.name_where = value_at(k, "name");
     e.values.push_back(std::move(v));
   }

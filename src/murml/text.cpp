@@ -78,14 +78,15 @@ std::string latin1_to_utf8(std::string_view s) {
   return out;
 }
 
-// Line and column of a byte offset in undecoded input (columns count bytes there).
+// Line and column of a byte offset in undecoded input; columns count characters as UTF-8 would (every byte
+// but continuation bytes), as the decoded text's LineIndex does.
 spec::SourceLocation raw_location(std::string_view bytes, std::size_t offset, const std::string& file) {
   spec::SourceLocation at{file, 1, 1};
   for (std::size_t i = 0; i < offset && i < bytes.size(); ++i) {
     if (bytes[i] == '\n') {
       ++at.line;
       at.column = 1;
-    } else {
+    } else if ((static_cast<unsigned char>(bytes[i]) & 0xC0) != 0x80) {
       ++at.column;
     }
   }

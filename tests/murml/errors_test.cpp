@@ -312,8 +312,40 @@ TEST(Errors, ValuesOfManyBadWordsAreReportedInLinearTime) {
   const std::string more = "... and " + std::to_string(count - kMaxProblemsPerValue) + " more problems";
   const spec::Diagnostic* note = find(c.all, more, spec::Severity::kNote);
   ASSERT_NE(note, nullptr) << test::dump(c.all);
-  EXPECT_GE(note->where.line, 2);
-  EXPECT_LT(seconds, 30.0);  // a hang guard only
+  EXPECT_EQ(note->where.line, static_cast<int>(2 + (count - 1) / 10));  // at the value's last word
+  EXPECT_LT(seconds, 30.0);                                             // a hang guard only
+}
+
+TEST(Errors, LinesAndColumnsInsideMultiLineValuesAndAfterUtf8) {
+  // Symbols on the second and third line of a value: pugixml turns the line breaks into spaces, the reported
+  // position is still where the symbol is written (LF and CR LF alike).
+  for (const std::string eol : {"\n", "\r\n"}) {
+    const std::string text = "<murml-description scope=\"hand\">" + eol +
+                             "<dynamic slot=\"HandLocation\"><dynamicElement type=\"linear\">" + eol +
+                             "<value type=\"start\" name=\"LocChest" + eol + "  LocBogus LocNorm\"/>" + eol +
+                             "<value type=\"end\" name=\"" + eol + "  LocChest LocCCenter" + eol +
+                             "    LocFarr\"/></dynamicElement></dynamic>" + eol + "</murml-description>" +
+                             eol;
+    const auto c = check(text);
+    const spec::Diagnostic* bogus = find(c.all, "unknown location symbol 'LocBogus'");
+    ASSERT_NE(bogus, nullptr) << test::dump(c.all);
+    EXPECT_EQ(bogus->where.line, 4);
+    EXPECT_EQ(bogus->where.column, 3);
+    const auto s = check(description("<static slot=\"HandLocation\" value=\"LocChest" + eol + "\tLocCCenter" +
+                                     eol + "   LocNorn\"/>"));
+    const spec::Diagnostic* norn = find(s.all, "unknown location symbol 'LocNorn'");
+    ASSERT_NE(norn, nullptr) << test::dump(s.all);
+    EXPECT_EQ(norn->where.line, 4);
+    EXPECT_EQ(norn->where.column, 4);
+  }
+  // A byte that is not UTF-8 after multi-byte characters: the column counts characters.
+  const std::string utf8 =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a b=\"\xc3\xa4\xc3\xa4\xe2\x82\xac\">\xff</a>";
+  const auto r = parse(utf8, "utf8.xml");
+  const spec::Diagnostic* bad = find(r.diagnostics, "is not valid UTF-8");
+  ASSERT_NE(bad, nullptr) << test::dump(r.diagnostics);
+  EXPECT_EQ(bad->where.line, 2);
+  EXPECT_EQ(bad->where.column, 12);  // <a b="ää€"> is 11 characters
 }
 
 TEST(Errors, StructuralProblems) {
