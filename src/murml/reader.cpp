@@ -132,9 +132,22 @@ class Reader {
   SourceLocation value_at(const pugi::xml_node& n, std::string_view name) const {
     const std::size_t o = attribute_offset(n, name, true);
     if (o == std::string_view::npos) return at(n);
-    const std::string_view raw = attribute(n, name).value();
+    const std::string raw = source_value(n, name, attribute(n, name).value());
     const std::size_t lead = raw.find_first_not_of(" \t\r\n");
     return lines_.at(o + (lead == std::string_view::npos ? 0 : lead));
+  }
+  // An attribute's value as written in the file when it has no references (&...;): pugixml turns its line
+  // breaks and tabs into spaces (a CR LF into one), which would shift the lines and columns of the symbols in
+  // it. White space is white space to every consumer, so the written form reads the same. With references,
+  // pugixml's `converted` value.
+  std::string source_value(const pugi::xml_node& n, std::string_view name, std::string_view converted) const {
+    const std::size_t o = attribute_offset(n, name, true);
+    if (o == std::string_view::npos || o == 0) return std::string(converted);
+    const std::size_t close = text_.find(text_[o - 1], o);
+    if (close == std::string_view::npos) return std::string(converted);
+    const std::string_view raw = text_.substr(o, close - o);
+    if (raw.find('&') != std::string_view::npos) return std::string(converted);
+    return std::string(raw);
   }
 
   // --- attributes ------------------------------------------------------------------------------------------
@@ -747,7 +760,8 @@ std::optional<spec::Constraint> Reader::read_constraint(const pugi::xml_node& n,
     ok = enumeration(n, "dominant", kArms, "", c.dominant, true) && ok;
     ok = enumeration(n, "symmetry", kSymmetries, "", c.symmetry, true) && ok;
     if (const auto center = attr(n, "center")) {
-      for (const Word& w : split_words(*center)) {
+      const std::string written = source_value(n, "center", *center);
+      for (const Word& w : split_words(written)) {
         double v = 0.0;
         const SourceLocation where = lines_.at(attribute_offset(n, "center", true) + w.offset);
         if (!parse_number(w.text, v)) {
@@ -803,7 +817,7 @@ bool Reader::read_static(const pugi::xml_node& n, spec::Constraint& c) {
   ok = enumeration(n, "mode", kModes, "", c.mode, false) && ok;
   const auto value = required(n, "value", "the slot's value");
   if (!value) return false;
-  c.value = *value;
+  c.value = source_value(n, "value", *value);
   c.value_where = value_at(n, "value");
   return ok;
 }
@@ -850,7 +864,7 @@ bool Reader::read_dynamic(const pugi::xml_node& n, spec::Constraint& c) {
                                  "\"> without dynamicElements is read as a <static> (" +
                                  (a != nullptr ? a->reason : std::string("no movement given")) + ")");
       c.kind = spec::NodeKind::kStatic;
-      c.value = std::string(trim(*value));
+      c.value = std::string(trim(source_value(n, "value", *value)));
       c.value_where = value_at(n, "value");
       return true;
     }
@@ -892,7 +906,8 @@ std::optional<spec::DynamicElement> Reader::read_element(const pugi::xml_node& n
       ok = false;
       continue;
     }
-    v.name = *name;
+    // Trimmed, so that offsets into it count from name_where (its first symbol).
+    v.name = std::string(trim(source_value(k, "name", *name)));
     v.name_where = value_at(k, "name");
     e.values.push_back(std::move(v));
   }
@@ -1185,6 +1200,83 @@ void Reader::check_affiliates(spec::Utterance& out) {
   out.gestures = std::move(kept);
 }
 
+// The innermost element still open at byte `end` of `text` (its local name), or "" if none: one forward
+// pass over the tags, skipping comments, CDATA sections, processing instructions, declarations and quoted
+// attribute values.
+std::string innermost_open(std::string_view text, std::size_t end) {
+  end = std::min(end, text.size());
+  const std::string_view t = text.substr(0, end);
+  constexpr std::size_t npos = std::string_view::npos;
+  std::vector<std::string_view> stack;
+  std::size_t i = 0;
+  const auto skip_to = [&](std::size_t from, std::string_view terminator) {
+    const std::size_t k = t.find(terminator, from);
+    return k == npos ? npos : k + terminator.size();
+  };
+  while (i < t.size()) {
+    const std::size_t lt = t.find('<', i);
+    if (lt == npos) break;
+    const std::string_view rest = t.substr(lt);
+    if (rest.starts_with("<!--")) {
+      i = skip_to(lt + 4, "-->");
+    } else if (rest.starts_with("<![CDATA[")) {
+      i = skip_to(lt + 9, "]]>");
+    } else if (rest.starts_with("<?")) {
+      i = skip_to(lt + 2, "?>");
+    } else if (rest.starts_with("<!")) {
+      // A DOCTYPE or other declaration: up to its '>', past an internal subset in brackets and quotes.
+      std::size_t k = lt + 2;
+      int depth = 0;
+      char quote = 0;
+      for (; k < t.size(); ++k) {
+        const char c = t[k];
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '[') {
+          ++depth;
+        } else if (c == ']') {
+          --depth;
+        } else if (c == '>' && depth <= 0) {
+          break;
+        }
+      }
+      i = k < t.size() ? k + 1 : npos;
+    } else if (rest.starts_with("</")) {
+      if (!stack.empty()) stack.pop_back();
+      i = skip_to(lt + 2, ">");
+    } else {
+      std::size_t k = lt + 1;
+      while (k < t.size() && !std::isspace(static_cast<unsigned char>(t[k])) && t[k] != '>' && t[k] != '/')
+        ++k;
+      const std::string_view name = t.substr(lt + 1, k - lt - 1);
+      char quote = 0;
+      bool closed = false;
+      for (; k < t.size(); ++k) {
+        const char c = t[k];
+        if (quote != 0) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          closed = true;
+          break;
+        }
+      }
+      if (!name.empty()) {
+        // A start tag cut off by the end still names the element being opened.
+        if (!closed || t[k - 1] != '/') stack.push_back(name);
+      }
+      i = closed ? k + 1 : npos;
+    }
+  }
+  if (stack.empty()) return "";
+  const std::string_view name = stack.back();
+  const std::size_t colon = name.rfind(':');
+  return std::string(colon == npos ? name : name.substr(colon + 1));
+}
+
 std::string xml_error(const pugi::xml_parse_result& r, std::string_view text,
                       const std::string& open_element) {
   const std::size_t at = static_cast<std::size_t>(std::max<std::ptrdiff_t>(r.offset, 0));
@@ -1262,11 +1354,8 @@ ReadResult parse(std::string_view text, std::string_view file_name, const ReadOp
         std::string_view(decoded.utf8).substr(at - 2, 2) == "</") {
       at -= 2;
     }
-    // The element left open: the innermost element pugixml had started when it stopped.
-    std::string open;
-    for (pugi::xml_node n = doc.last_child(); n; n = n.last_child()) {
-      if (n.type() == pugi::node_element) open = std::string(local_name(n.name()));
-    }
+    // The element left open: the innermost one still open before the error.
+    const std::string open = innermost_open(decoded.utf8, at);
     diag.error(lines.at(at), xml_error(r, decoded.utf8, open));
     return result;
   }

@@ -78,14 +78,15 @@ std::string latin1_to_utf8(std::string_view s) {
   return out;
 }
 
-// Line and column of a byte offset in undecoded input (columns count bytes there).
+// Line and column of a byte offset in undecoded input; columns count characters as UTF-8 would (every byte
+// but continuation bytes), as the decoded text's LineIndex does.
 spec::SourceLocation raw_location(std::string_view bytes, std::size_t offset, const std::string& file) {
   spec::SourceLocation at{file, 1, 1};
   for (std::size_t i = 0; i < offset && i < bytes.size(); ++i) {
     if (bytes[i] == '\n') {
       ++at.line;
       at.column = 1;
-    } else {
+    } else if ((static_cast<unsigned char>(bytes[i]) & 0xC0) != 0x80) {
       ++at.column;
     }
   }
@@ -234,8 +235,11 @@ spec::SourceLocation LineIndex::at(std::size_t offset) const {
 bool parse_number(std::string_view token, double& out) {
   token = trim(token);
   if (token.empty()) return false;
-  if (token.front() == '+') token.remove_prefix(1);
-  if (token.empty() || token.front() == '+') return false;
+  if (token.front() == '+') {
+    token.remove_prefix(1);
+    // One sign only: "+-1" and "++1" are not numbers.
+    if (token.empty() || token.front() == '+' || token.front() == '-') return false;
+  }
   // Only decimal notation: digits, one point, an exponent (no hex, inf or nan).
   for (char c : token) {
     if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == 'e' || c == 'E')) {

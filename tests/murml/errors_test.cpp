@@ -4,6 +4,8 @@
 
 #include <chrono>
 
+#include "murml/body_vocabulary.h"
+#include "murml/text.h"
 #include "test_util.h"
 
 namespace coverbal::murml {
@@ -49,8 +51,25 @@ TEST(Errors, MalformedXmlNamesTheTag) {
       "  </sequence>\n</murml-description>\n";
   const auto c = check(text, "bad.xml");
   expect_error_at(c.all, "closing tag </sequence> does not match", text, "</sequence>");
-  const std::string unclosed = "<murml-description>\n<parallel>\n";
-  EXPECT_NE(find(check(unclosed).all, "ends before all elements are closed"), nullptr);
+  EXPECT_EQ(find(c.all, "closing tag")->message,
+            "malformed XML: closing tag </sequence> does not match the open element <parallel>");
+  // The innermost element still open, not the last one started (<b/> is closed).
+  const auto abc = check("<a><b/></c>");
+  ASSERT_FALSE(abc.all.empty());
+  EXPECT_EQ(abc.all[0].message, "malformed XML: closing tag </c> does not match the open element <a>");
+  // Comments, CDATA, declarations and quoted '>' do not confuse the open elements.
+  const auto tricky = check(
+      "<?xml version=\"1.0\"?><!DOCTYPE m [<!ELEMENT m ANY>]><m:murml-description><!-- <x> -->"
+      "<parallel a=\"/>\"><![CDATA[<y>]]><static slot=\"HandShape\" value=\"ASL5\"/></sequence>");
+  ASSERT_FALSE(tricky.all.empty());
+  EXPECT_EQ(tricky.all[0].message,
+            "malformed XML: closing tag </sequence> does not match the open element <parallel>");
+  const std::string unclosed =
+      "<murml-description>\n<parallel>\n<static slot=\"HandShape\" value=\"ASL5\"/>\n";
+  const auto u = check(unclosed);
+  ASSERT_NE(find(u.all, "ends before all elements are closed"), nullptr) << test::dump(u.all);
+  EXPECT_EQ(find(u.all, "ends before")->message,
+            "malformed XML: the file ends before all elements are closed (<parallel> is open)");
   const std::string attribute =
       "<murml-description>\n<static slot=HandShape value=\"ASL5\"/>\n</murml-description>";
   EXPECT_NE(find(check(attribute).all, "bad attribute"), nullptr);
@@ -140,6 +159,17 @@ TEST(Errors, AbsurdNumbers) {
 </gesture></behaviorspec></utterance></definition>)";
   expect_error_at(check(seconds).all, "end of <timing> is 1e308 seconds: expected 0 to 3600", seconds,
                   "1e308");
+  // One sign at most: "+-1" is not -1.
+  const std::string signs = description(R"(<static slot="GazeDirection" value="+-1 0 +1"/>)");
+  expect_error_at(check(signs).all, "expected a number, found '+-1'", signs, "+-1");
+  double parsed = 0.0;
+  EXPECT_FALSE(parse_number("+-1", parsed));
+  EXPECT_FALSE(parse_number("++1", parsed));
+  EXPECT_FALSE(parse_number("+", parsed));
+  EXPECT_TRUE(parse_number("+1.5", parsed));
+  EXPECT_EQ(parsed, 1.5);
+  EXPECT_TRUE(parse_number("-2", parsed));
+  EXPECT_EQ(parsed, -2.0);
   const std::string nan = description(R"(<static slot="HandLocation" value="nan 0 0"/>)");
   EXPECT_NE(find(check(nan).all, "unknown location symbol 'nan'"), nullptr);
   const std::string angle = description(R"(<dynamic><keyframing><phase><frame ftime="0">
@@ -238,6 +268,84 @@ TEST(Errors, BoundedInputAndDiagnostics) {
   EXPECT_EQ(w.read.utterance.gestures.at(0).constraints->children.size(), 60000u);
   EXPECT_LE(w.read.diagnostics.size(), 301u);
   EXPECT_NE(find(w.read.diagnostics, "more warnings follow", spec::Severity::kNote), nullptr);
+}
+
+TEST(Errors, ParameterWithoutName) {
+  const std::string text = description(
+      "<parallel>\n<static slot=\"HandLocation\" value=\"$\"/>\n"
+      "<static slot=\"PalmOrientation\" value=\"$$$\"/>\n</parallel>");
+  const auto c = check(text, "param.xml");
+  const spec::Diagnostic* d = find(c.all, "expected a parameter name after '$'");
+  ASSERT_NE(d, nullptr) << test::dump(c.all);
+  const auto [line, column] = where_of(text, "$");
+  EXPECT_EQ(spec::to_string(*d), "param.xml:" + std::to_string(line) + ":" + std::to_string(column) +
+                                     ": error: expected a parameter name after '$'");
+  EXPECT_EQ(test::errors(c.all), 2) << test::dump(c.all);
+}
+
+TEST(Errors, ValuesOfManyBadWordsAreReportedInLinearTime) {
+  // Nearly 4 MiB (the input limit) of unknown words in one location, over many lines: the first
+  // kMaxProblemsPerValue are reported at their own line and column, the rest counted in one note.
+  std::string words;
+  std::size_t count = 0;
+  while (words.size() < (std::size_t{4} << 20) - 4096) {
+    words += (count % 10 == 9) ? "LocBogus\n" : "LocBogus ";
+    ++count;
+  }
+  const std::string text = description("<static slot=\"HandLocation\" value=\"" + words + "\"/>");
+  const auto start = std::chrono::steady_clock::now();
+  const auto c = check(text, "many_words.xml");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(c.read.ok()) << test::dump(c.all);
+  EXPECT_EQ(test::errors(c.all), static_cast<int>(kMaxProblemsPerValue)) << test::dump(c.all);
+  int unknown = 0;
+  for (const auto& d : c.all) {
+    if (d.severity != spec::Severity::kError) continue;
+    EXPECT_NE(d.message.find("HandLocation: unknown location symbol 'LocBogus'"), std::string::npos)
+        << d.message;
+    // Words 1..9 are on line 2 (the value's line), 9 characters apart; then line 3.
+    const int word = unknown++;
+    EXPECT_EQ(d.where.line, 2 + word / 10) << spec::to_string(d);
+    EXPECT_EQ(d.where.column, static_cast<int>(where_of(text, "LocBogus").second + 9 * (word % 10)))
+        << spec::to_string(d);
+  }
+  const std::string more = "... and " + std::to_string(count - kMaxProblemsPerValue) + " more problems";
+  const spec::Diagnostic* note = find(c.all, more, spec::Severity::kNote);
+  ASSERT_NE(note, nullptr) << test::dump(c.all);
+  EXPECT_EQ(note->where.line, static_cast<int>(2 + (count - 1) / 10));  // at the value's last word
+  EXPECT_LT(seconds, 30.0);                                             // a hang guard only
+}
+
+TEST(Errors, LinesAndColumnsInsideMultiLineValuesAndAfterUtf8) {
+  // Symbols on the second and third line of a value: pugixml turns the line breaks into spaces, the reported
+  // position is still where the symbol is written (LF and CR LF alike).
+  for (const std::string eol : {"\n", "\r\n"}) {
+    const std::string text = "<murml-description scope=\"hand\">" + eol +
+                             "<dynamic slot=\"HandLocation\"><dynamicElement type=\"linear\">" + eol +
+                             "<value type=\"start\" name=\"LocChest" + eol + "  LocBogus LocNorm\"/>" + eol +
+                             "<value type=\"end\" name=\"" + eol + "  LocChest LocCCenter" + eol +
+                             "    LocFarr\"/></dynamicElement></dynamic>" + eol + "</murml-description>" +
+                             eol;
+    const auto c = check(text);
+    const spec::Diagnostic* bogus = find(c.all, "unknown location symbol 'LocBogus'");
+    ASSERT_NE(bogus, nullptr) << test::dump(c.all);
+    EXPECT_EQ(bogus->where.line, 4);
+    EXPECT_EQ(bogus->where.column, 3);
+    const auto s = check(description("<static slot=\"HandLocation\" value=\"LocChest" + eol + "\tLocCCenter" +
+                                     eol + "   LocNorn\"/>"));
+    const spec::Diagnostic* norn = find(s.all, "unknown location symbol 'LocNorn'");
+    ASSERT_NE(norn, nullptr) << test::dump(s.all);
+    EXPECT_EQ(norn->where.line, 4);
+    EXPECT_EQ(norn->where.column, 4);
+  }
+  // A byte that is not UTF-8 after multi-byte characters: the column counts characters.
+  const std::string utf8 =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a b=\"\xc3\xa4\xc3\xa4\xe2\x82\xac\">\xff</a>";
+  const auto r = parse(utf8, "utf8.xml");
+  const spec::Diagnostic* bad = find(r.diagnostics, "is not valid UTF-8");
+  ASSERT_NE(bad, nullptr) << test::dump(r.diagnostics);
+  EXPECT_EQ(bad->where.line, 2);
+  EXPECT_EQ(bad->where.column, 12);  // <a b="ää€"> is 11 characters
 }
 
 TEST(Errors, StructuralProblems) {
