@@ -277,7 +277,7 @@ float ReachCone::violation(const Quat& q) const {
 Quat ReachCone::clamp(const Quat& q) const {
   const Vec3 d = q * axis_;
   const Vec3 inside = nearest_inside(d);
-  const Quat q_in = inside == d ? q : shortest_rotation(d, inside) * q;
+  Quat q_in = inside == d ? q : shortest_rotation(d, inside) * q;
   const float t = twist(q_in, inside);
   const AngleRange r = twist_range(inside);
   if (r.contains(t)) return q_in;

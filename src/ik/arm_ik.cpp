@@ -290,7 +290,7 @@ bool better(const Candidate& a, const Candidate& b) {
 // The limit boundary between an infeasible and a feasible swivel, by regula falsi (Illinois) on the
 // continuous limit margin; returns the feasible end, within 1e-4 rad of the boundary or after the
 // configured number of steps.
-Candidate boundary(const ClosedForm& form, const ArmParameters& p, float phi_star, Candidate out,
+Candidate boundary(const ClosedForm& form, const ArmParameters& p, float phi_star, const Candidate& out,
                    Candidate in) {
   float a = out.phi - phi_star, fa = out.margin;
   float b = in.phi - phi_star, fb = in.margin;

@@ -118,7 +118,7 @@ std::string bvh_text(const body::Skeleton& s, const MotionClip& clip) {
   append_number(out, 1.0 / clip.fps, 7);
   out += "\n";
   out.reserve(out.size() + static_cast<std::size_t>(frames) * (order.size() * 3 + 3) * 9);
-  const Vec3 root_rest = s.offset(0);
+  const Vec3& root_rest = s.offset(0);
   for (int f = 0; f < frames; ++f) {
     const auto rot = clip.frame(f);
     const Vec3 p = root_rest + clip.root_translations[f];
