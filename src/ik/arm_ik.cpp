@@ -471,10 +471,10 @@ ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::T
 
   const ClosedForm form(arm, n, frame, cos_a, sin_a, elbow, goal.has_orientation ? &goal_local : nullptr);
   // A step of half a turn or more allows any swivel (and keeps the tracking's walk short); NaN means that.
-  const float max_step = goal.max_swivel_step >= 1e-4f ? std::min(goal.max_swivel_step, kPi) : 1e-4f;
+  const float max_step =
+      std::isnan(goal.max_swivel_step) ? kPi : std::clamp(goal.max_swivel_step, 1e-4f, kPi);
   Candidate c = std::isfinite(goal.previous_swivel)
-                    ? track_swivel(form, p, phi_star, goal.previous_swivel,
-                                   std::isnan(goal.max_swivel_step) ? kPi : max_step)
+                    ? track_swivel(form, p, phi_star, goal.previous_swivel, max_step)
                     : search_swivel(form, p, phi_star);
   if (std::abs(wrap_angle(c.phi - phi_star)) > 1e-6f) sol.status |= kSwivelLimited;
   sol.swivel = wrap_angle(c.phi);

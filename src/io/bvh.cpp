@@ -253,19 +253,15 @@ BvhFile parse_bvh(std::string_view text) {
       std::min(static_cast<std::size_t>(frames), text.size() / (2 * values_per_frame)) * f.joints.size());
   for (int fr = 0; fr < static_cast<int>(frames); ++fr) {
     Vec3 root = Vec3::Zero();
-    for (std::size_t ji = 0; ji < f.joints.size(); ++ji) {
-      const BvhJoint& j = f.joints[ji];
+    for (const BvhJoint& j : f.joints) {
       Quat q = Quat::Identity();
+      // parse_joint() admitted only [XYZ]rotation, and [XYZ]position on the root.
       for (const std::string& c : j.channels) {
         const double v = lx.number();
-        const std::string_view name(c);
-        const bool axis = c.size() == 9 && c[0] >= 'X' && c[0] <= 'Z';
-        if (axis && ji == 0 && name.substr(1) == "position") {
+        if (c[1] == 'p') {
           root[c[0] - 'X'] = static_cast<float>(v / kCm);
-        } else if (axis && name.substr(1) == "rotation") {
-          q = q * channel_rotation(c, v);
         } else {
-          lx.fail("unknown channel '" + c + "'");
+          q = q * channel_rotation(c, v);
         }
       }
       f.motion.local_rotations.push_back(q.normalized());

@@ -1213,6 +1213,27 @@ std::string innermost_open(std::string_view text, std::size_t end) {
     const std::size_t k = t.find(terminator, from);
     return k == npos ? npos : k + terminator.size();
   };
+  // The '>' that ends a tag begun before `from` (past quoted values and, in a declaration, its bracketed
+  // internal subset), or t.size() when the text ends first.
+  const auto tag_end = [&](std::size_t from, bool subset) {
+    int depth = 0;
+    char quote = 0;
+    for (std::size_t k = from; k < t.size(); ++k) {
+      const char c = t[k];
+      if (quote != 0) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (subset && c == '[') {
+        ++depth;
+      } else if (subset && c == ']') {
+        --depth;
+      } else if (c == '>' && depth <= 0) {
+        return k;
+      }
+    }
+    return t.size();
+  };
   while (i < t.size()) {
     const std::size_t lt = t.find('<', i);
     if (lt == npos) break;
@@ -1225,23 +1246,7 @@ std::string innermost_open(std::string_view text, std::size_t end) {
       i = skip_to(lt + 2, "?>");
     } else if (rest.starts_with("<!")) {
       // A DOCTYPE or other declaration: up to its '>', past an internal subset in brackets and quotes.
-      std::size_t k = lt + 2;
-      int depth = 0;
-      char quote = 0;
-      for (; k < t.size(); ++k) {
-        const char c = t[k];
-        if (quote != 0) {
-          if (c == quote) quote = 0;
-        } else if (c == '"' || c == '\'') {
-          quote = c;
-        } else if (c == '[') {
-          ++depth;
-        } else if (c == ']') {
-          --depth;
-        } else if (c == '>' && depth <= 0) {
-          break;
-        }
-      }
+      const std::size_t k = tag_end(lt + 2, true);
       i = k < t.size() ? k + 1 : npos;
     } else if (rest.starts_with("</")) {
       if (!stack.empty()) stack.pop_back();
@@ -1251,19 +1256,8 @@ std::string innermost_open(std::string_view text, std::size_t end) {
       while (k < t.size() && !std::isspace(static_cast<unsigned char>(t[k])) && t[k] != '>' && t[k] != '/')
         ++k;
       const std::string_view name = t.substr(lt + 1, k - lt - 1);
-      char quote = 0;
-      bool closed = false;
-      for (; k < t.size(); ++k) {
-        const char c = t[k];
-        if (quote != 0) {
-          if (c == quote) quote = 0;
-        } else if (c == '"' || c == '\'') {
-          quote = c;
-        } else if (c == '>') {
-          closed = true;
-          break;
-        }
-      }
+      k = tag_end(k, false);
+      const bool closed = k < t.size();
       if (!name.empty()) {
         // A start tag cut off by the end still names the element being opened.
         if (!closed || t[k - 1] != '/') stack.push_back(name);
