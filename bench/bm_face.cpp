@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "face/face_plan.h"
+#include "production/model_parts.h"
 #include "speech/synthesizer.h"
 
 namespace {
@@ -25,7 +26,8 @@ void BM_VisemeTrack(benchmark::State& state) {
   static const auto p = phrases();
   const face::PlacedPhrase placed[] = {{&p[0], 0.0}, {&p[1], p[0].duration() + 0.2}};
   const face::Expression e[] = {{"happy", 0.5f, 0.5, 2.0}};
-  const face::FacePlan plan = face::FacePlan::build(face::FaceModel::standard(), placed, e);
+  const face::FacePlan plan = face::FacePlan::build(coverbal::Model::builtin()->parts().face,
+                                                    coverbal::Model::builtin()->parts().skeleton, placed, e);
   std::vector<float> w(plan.channel_count());
   float jaw = 0.0f;
   double t = 0.0;
@@ -44,7 +46,8 @@ void BM_FacePlanBuild(benchmark::State& state) {
   static const auto p = phrases();
   const face::PlacedPhrase placed[] = {{&p[0], 0.0}, {&p[1], p[0].duration() + 0.2}};
   for (auto _ : state) {
-    const face::FacePlan plan = face::FacePlan::build(face::FaceModel::standard(), placed);
+    const face::FacePlan plan = face::FacePlan::build(coverbal::Model::builtin()->parts().face,
+                                                      coverbal::Model::builtin()->parts().skeleton, placed);
     benchmark::DoNotOptimize(plan.duration());
   }
 }

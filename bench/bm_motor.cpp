@@ -9,6 +9,7 @@
 
 #include "motor/agent.h"
 #include "motor/trajectory.h"
+#include "production/model_parts.h"
 
 namespace coverbal::motor {
 namespace {
@@ -32,7 +33,7 @@ void BM_FormTrajectory(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const auto strokes = gesture(n);
   const HandState start{0.0, Vec3d(-0.15 + 0.12, 1.20, 0.35), Vec3d::Zero()};
-  const TrajectoryParams& params = TrajectoryParams::standard();
+  const TrajectoryParams& params = coverbal::Model::builtin()->parts().trajectory;
   Trajectory t(2 * n + 8);
   for (auto _ : state) {
     const FormStatus status = form_trajectory(params, start, strokes, t);
@@ -107,16 +108,18 @@ struct Scene {
       g.orientation = orientation[a];
       g.hand_shape = hand[a];
       if (a == 1) g.swivel = swivel;
-      agent.arm(a == 0 ? ik::Side::kRight : ik::Side::kLeft).add(g);
+      agent.arm(a == 0 ? spec::Arm::kRight : spec::Arm::kLeft).add(g);
     }
     agent.head().add(HeadGesture{3, 0.5, head});
   }
 };
 
 void BM_AgentFrame(benchmark::State& state) {
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = coverbal::Model::builtin()->parts().skeleton;
   const Scene scene(s);
-  auto agent = std::make_unique<Agent>(s);
+  auto agent = std::make_unique<Agent>(s, coverbal::Model::builtin()->parts().motor,
+                                       coverbal::Model::builtin()->parts().trajectory,
+                                       coverbal::Model::builtin()->parts().arm);
   scene.add_to(*agent);
   // Start in the middle of the gesture: from here on every LMP is running.
   double t = 0.0;
@@ -126,7 +129,7 @@ void BM_AgentFrame(benchmark::State& state) {
   for (auto _ : state) {
     agent->update(t);
     benchmark::DoNotOptimize(agent->model().data());
-    for (ik::Side side : {ik::Side::kRight, ik::Side::kLeft}) {
+    for (spec::Arm side : {spec::Arm::kRight, spec::Arm::kLeft}) {
       const ik::ArmSolution& sol = agent->arm(side).last_solution();
       reached += sol.reached();
       limited += (sol.status & (ik::kSwivelLimited | ik::kOrientationLimited)) != 0;
@@ -135,7 +138,9 @@ void BM_AgentFrame(benchmark::State& state) {
     t += 1.0 / 240.0;
     if (t > Scene::kLength - 0.2) {  // replay the stroke phase
       state.PauseTiming();
-      agent = std::make_unique<Agent>(s);
+      agent = std::make_unique<Agent>(s, coverbal::Model::builtin()->parts().motor,
+                                      coverbal::Model::builtin()->parts().trajectory,
+                                      coverbal::Model::builtin()->parts().arm);
       scene.add_to(*agent);
       for (t = 0.0; t < start; t += 1.0 / 60.0) agent->update(t);
       state.ResumeTiming();

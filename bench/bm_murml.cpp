@@ -10,6 +10,7 @@
 
 #include "murml/reader.h"
 #include "murml/resolver.h"
+#include "production/model_parts.h"
 
 namespace coverbal::murml {
 namespace {
@@ -49,15 +50,15 @@ void BM_ReadCorpus(benchmark::State& state) {
     state.SkipWithError("no corpus in COVERBAL_SHARED_DIR");
     return;
   }
-  BodyVocabulary::standard();  // built once per process, as in any program
+  coverbal::Model::builtin()->parts().body_vocabulary;  // built once per process, as in any program
   std::size_t bytes = 0;
   for (const auto& f : files) bytes += std::filesystem::file_size(f);
   int gestures = 0;
   for (auto _ : state) {
     gestures = 0;
     for (const auto& f : files) {
-      const auto read = parse_file(f);
-      const auto resolved = resolve(read.utterance);
+      const auto read = parse_file(f, coverbal::Model::builtin()->parts().vocabulary);
+      const auto resolved = resolve(read.utterance, coverbal::Model::builtin()->parts().body_vocabulary);
       gestures += static_cast<int>(resolved.gestures.size());
       benchmark::DoNotOptimize(resolved.gestures.data());
     }
@@ -75,7 +76,7 @@ void BM_ParseCorpus(benchmark::State& state) {
   for (const auto& t : texts) bytes += t.size();
   for (auto _ : state) {
     for (const auto& t : texts) {
-      const auto read = parse(t, "corpus.xml");
+      const auto read = parse(t, "corpus.xml", coverbal::Model::builtin()->parts().vocabulary);
       benchmark::DoNotOptimize(read.utterance.gestures.data());
     }
   }
@@ -86,8 +87,9 @@ BENCHMARK(BM_ParseCorpus)->Unit(benchmark::kMillisecond);
 // Resolving alone: the symbols, hand shapes, symmetry and keyframes of every gesture.
 void BM_ResolveCorpus(benchmark::State& state) {
   std::vector<spec::Utterance> utterances;
-  for (const auto& t : corpus_texts(corpus_files())) utterances.push_back(parse(t, "corpus.xml").utterance);
-  const BodyVocabulary& vocabulary = BodyVocabulary::standard();
+  for (const auto& t : corpus_texts(corpus_files()))
+    utterances.push_back(parse(t, "corpus.xml", coverbal::Model::builtin()->parts().vocabulary).utterance);
+  const BodyVocabulary& vocabulary = coverbal::Model::builtin()->parts().body_vocabulary;
   for (auto _ : state) {
     for (const auto& u : utterances) {
       const auto resolved = resolve(u, vocabulary);
@@ -106,7 +108,7 @@ void BM_ParseOneLongLine(benchmark::State& state) {
   }
   text += "</parallel></murml-description>";
   for (auto _ : state) {
-    const auto read = parse(text, "long.xml");
+    const auto read = parse(text, "long.xml", coverbal::Model::builtin()->parts().vocabulary);
     benchmark::DoNotOptimize(read.utterance.gestures.data());
   }
   state.SetComplexityN(state.range(0));
@@ -120,7 +122,7 @@ BENCHMARK(BM_ParseOneLongLine)
 
 // One hand shape expression to the 15 finger joint rotations of a hand.
 void BM_ResolveHandShape(benchmark::State& state) {
-  const BodyVocabulary& vocabulary = BodyVocabulary::standard();
+  const BodyVocabulary& vocabulary = coverbal::Model::builtin()->parts().body_vocabulary;
   SymbolProblems problems;
   for (auto _ : state) {
     auto h = vocabulary.hand_shape("BSflat (FBround all o) (ThCpart o)", spec::Arm::kLeft, problems);
@@ -131,8 +133,8 @@ BENCHMARK(BM_ResolveHandShape);
 
 // Building the vocabulary on a skeleton (once per body).
 void BM_BuildBodyVocabulary(benchmark::State& state) {
-  const body::Skeleton& skeleton = body::Skeleton::standard();
-  const Vocabulary& vocabulary = Vocabulary::standard();
+  const body::Skeleton& skeleton = coverbal::Model::builtin()->parts().skeleton;
+  const Vocabulary& vocabulary = coverbal::Model::builtin()->parts().vocabulary;
   for (auto _ : state) {
     auto b = BodyVocabulary::build(skeleton, vocabulary);
     benchmark::DoNotOptimize(&b);

@@ -11,6 +11,7 @@
 #include "murml/reader.h"
 #include "murml/resolver.h"
 #include "production/chunk_plan.h"
+#include "production/model_parts.h"
 #include "render/render.h"
 #include "speech/synthesizer.h"
 
@@ -35,23 +36,26 @@ double peak_rss_mb() {
 // Planning Figure 2's second chunk once its phrase is synthesized: the gesture planner, the synchrony and
 // the face plan (the InPrep work besides the TTS).
 void BM_PlanChunk(benchmark::State& state) {
-  auto read = murml::parse(read_file(figure2_path()), "figure2.xml");
+  auto read =
+      murml::parse(read_file(figure2_path()), "figure2.xml", coverbal::Model::builtin()->parts().vocabulary);
   const auto seg = production::segment(read.utterance);
-  const auto resolved = murml::resolve(read.utterance);
+  const auto resolved = murml::resolve(read.utterance, coverbal::Model::builtin()->parts().body_vocabulary);
   const auto& chunk = seg.chunks[1];
   const speech::Phrase phrase = speech::synthesize(production::phrase_request(chunk, {}));
-  const auto& params = production::ProductionParams::standard();
+  const auto& params = coverbal::Model::builtin()->parts().production;
   for (auto _ : state) {
     std::vector<production::PlannedGesture> gestures;
     for (int g : chunk.gestures) {
       production::PlannedGesture pg;
-      pg.plan = production::plan_gesture(resolved.gestures[0], g, params);
+      pg.plan = production::plan_gesture(resolved.gestures[0], g, params,
+                                         coverbal::Model::builtin()->parts().body_vocabulary);
       pg.timing = production::synchronize(pg.plan, seg.affiliates[g], phrase, params);
       gestures.push_back(std::move(pg));
     }
     const face::PlacedPhrase placed{&phrase, 0.0};
-    auto face =
-        face::FacePlan::build(face::FaceModel::standard(), std::span<const face::PlacedPhrase>(&placed, 1));
+    auto face = face::FacePlan::build(coverbal::Model::builtin()->parts().face,
+                                      coverbal::Model::builtin()->parts().skeleton,
+                                      std::span<const face::PlacedPhrase>(&placed, 1));
     benchmark::DoNotOptimize(gestures);
     benchmark::DoNotOptimize(face);
   }

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "../tests/support/builtin.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
 
@@ -21,10 +22,10 @@ void check(const std::vector<coverbal::spec::Diagnostic>& diagnostics) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  const auto read = coverbal::murml::parse(text, "fuzz.xml");
+  const auto read = coverbal::murml::parse(text, "fuzz.xml", coverbal::builtin::vocabulary());
   check(read.diagnostics);
   // The resolver also sees what was read from inputs with errors (it must cope with partial specs).
-  const auto resolved = coverbal::murml::resolve(read.utterance);
+  const auto resolved = coverbal::murml::resolve(read.utterance, coverbal::builtin::body_vocabulary());
   check(resolved.diagnostics);
   if (read.ok() && resolved.ok() && resolved.gestures.size() != read.utterance.gestures.size()) std::abort();
   return 0;

@@ -15,6 +15,7 @@
 //   }
 #pragma once
 
+#include <coverbal/model.h>
 #include <coverbal/spec.h>
 #include <coverbal/timeline.h>
 
@@ -80,6 +81,9 @@ struct SubmitResult {
 
 class Engine {
  public:
+  // An engine performing with `model` (shared: any number of engines may use one model at once).
+  explicit Engine(std::shared_ptr<const Model> model, const EngineOptions& options = {});
+  // An engine performing with Model::builtin().
   explicit Engine(const EngineOptions& options = {});
   ~Engine();
   Engine(const Engine&) = delete;
@@ -116,6 +120,8 @@ class Engine {
 
   // What has been planned and performed so far (wrist speeds are not recorded here: see Recorder).
   Timeline timeline() const;
+
+  const Model& model() const;
 
   struct Impl;
 

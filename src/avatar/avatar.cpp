@@ -309,11 +309,6 @@ Avatar build_avatar(const body::Skeleton& skeleton) {
   return build_avatar(skeleton, data::file("avatar/body.json"), data::file("avatar/face.json"));
 }
 
-const Avatar& standard_avatar() {
-  static const Avatar avatar = build_avatar(body::Skeleton::standard());
-  return avatar;
-}
-
 body::Vec3 skin_position(const SkinnedMesh& mesh, int vertex, std::span<const body::Transform> model,
                          std::span<const body::Vec3> rest_positions, const body::Vec3& offset) {
   const Vec3 p = mesh.positions[vertex] + offset;

@@ -58,8 +58,6 @@ struct Avatar {
 Avatar build_avatar(const body::Skeleton& skeleton, std::string_view body_json, std::string_view face_json);
 // The avatar of data/avatar/ over `skeleton`.
 Avatar build_avatar(const body::Skeleton& skeleton);
-// The avatar of data/avatar/ over body::Skeleton::standard(), built on first use.
-const Avatar& standard_avatar();
 
 // Linear blend skinning of one vertex: the posed position given every joint's model transform
 // (body::Transform of local_to_model) and the rest positions of the joints. For tests and tools; the viewer

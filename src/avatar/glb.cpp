@@ -352,11 +352,7 @@ void write_glb(const std::filesystem::path& path, const body::Skeleton& skeleton
 
 void write_glb(const std::filesystem::path& path, const body::Skeleton& skeleton,
                const io::MotionClip& motion, const io::FaceClip& face) {
-  if (&skeleton == &body::Skeleton::standard()) {
-    write_glb(path, skeleton, standard_avatar(), motion, face);
-  } else {
-    write_glb(path, skeleton, build_avatar(skeleton), motion, face);
-  }
+  write_glb(path, skeleton, build_avatar(skeleton), motion, face);
 }
 
 }  // namespace coverbal::avatar

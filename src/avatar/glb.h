@@ -22,9 +22,9 @@ namespace coverbal::avatar {
 std::vector<std::uint8_t> glb_bytes(const body::Skeleton& skeleton, const Avatar& avatar,
                                     const io::MotionClip& motion, const io::FaceClip& face);
 
-// Writes the GLB of standard_avatar() (or of `avatar`) to `path` atomically: a temporary file beside it,
-// renamed over it, so a failed write leaves any earlier file intact and no partial one. Throws
-// coverbal::Error as glb_bytes does, or when the file cannot be written.
+// Writes the GLB of the avatar of data/avatar/ over `skeleton` (or of `avatar`) to `path` atomically: a
+// temporary file beside it, renamed over it, so a failed write leaves any earlier file intact and no partial
+// one. Throws coverbal::Error as glb_bytes does, or when the file cannot be written.
 void write_glb(const std::filesystem::path& path, const body::Skeleton& skeleton,
                const io::MotionClip& motion, const io::FaceClip& face);
 void write_glb(const std::filesystem::path& path, const body::Skeleton& skeleton, const Avatar& avatar,

@@ -179,11 +179,6 @@ Skeleton Skeleton::from_json(std::string_view text, std::string_view source) try
   fail(source, std::string("unexpected JSON value: ") + e.what());
 }
 
-const Skeleton& Skeleton::standard() {
-  static const Skeleton skeleton = from_json(data::file("skeleton.json"), "data/skeleton.json");
-  return skeleton;
-}
-
 std::optional<Vec3> Skeleton::end_site(int j) const { return end_sites_[j]; }
 
 std::span<const int> Skeleton::children(int j) const {

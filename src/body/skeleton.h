@@ -24,8 +24,6 @@ class Skeleton {
   // Builds a skeleton from the JSON of data/skeleton.json; `source` names it in errors. Throws
   // coverbal::Error on malformed data (unknown parent, parent after child, bad limits, ...).
   static Skeleton from_json(std::string_view json, std::string_view source = "skeleton.json");
-  // The built-in body (data/skeleton.json), built on first use.
-  static const Skeleton& standard();
 
   int size() const { return static_cast<int>(names_.size()); }
   int dof_count() const { return dof_total_; }

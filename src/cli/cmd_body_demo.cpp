@@ -7,6 +7,7 @@
 #include "cli/command.h"
 #include "ik/arm_ik.h"
 #include "io/bvh.h"
+#include "production/model_parts.h"
 
 namespace coverbal::cli {
 namespace {
@@ -18,9 +19,10 @@ float fps = 60.0f;
 float minimum_jerk(float t) { return t * t * t * (10.0f + t * (-15.0f + 6.0f * t)); }
 
 int run() {
-  const body::Skeleton& s = body::Skeleton::standard();
-  const ik::ArmParameters& p = ik::ArmParameters::standard();
-  const ik::ArmModel arm = ik::ArmModel::build(s, ik::Side::kRight);
+  const std::shared_ptr<const Model> data = Model::builtin();
+  const body::Skeleton& s = data->parts().skeleton;
+  const ik::ArmParameters& p = data->parts().arm;
+  const ik::ArmModel arm = ik::ArmModel::build(s, spec::Arm::kRight, p);
   body::Pose pose(s);
   std::vector<body::Transform> model(s.size());
   body::local_to_model(s, pose, model);

@@ -8,6 +8,7 @@
 #include "cli/command.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
+#include "production/model_parts.h"
 #include "production/segmentation.h"
 
 namespace coverbal::cli {
@@ -38,14 +39,14 @@ int run() {
   int invalid = 0;
   for (const auto& file : files) {
     std::vector<spec::Diagnostic> diagnostics;
-    auto read = murml::parse_file(file);
+    auto read = murml::parse_file(file, Model::builtin()->parts().vocabulary);
     diagnostics = std::move(read.diagnostics);
     murml::ResolveResult resolved;
     if (!spec::has_errors(diagnostics)) {
       // What render checks before performing: chunks, affiliates within a chunk, foci, timings.
       const production::Segmentation seg = production::segment(read.utterance);
       diagnostics.insert(diagnostics.end(), seg.diagnostics.begin(), seg.diagnostics.end());
-      resolved = murml::resolve(read.utterance);
+      resolved = murml::resolve(read.utterance, Model::builtin()->parts().body_vocabulary);
       diagnostics.insert(diagnostics.end(), resolved.diagnostics.begin(), resolved.diagnostics.end());
     }
     const bool ok = !spec::has_errors(diagnostics);

@@ -17,6 +17,7 @@
 #include "io/svg.h"
 #include "motor/stroke_json.h"
 #include "motor/trajectory.h"
+#include "production/model_parts.h"
 
 namespace coverbal::cli {
 namespace {
@@ -39,8 +40,8 @@ struct Formed {
 
 void form(const motor::StrokeSequence& seq, Formed& f) {
   f.sequence = &seq;
-  const auto status =
-      motor::form_trajectory(motor::TrajectoryParams::standard(), seq.start, seq.strokes, f.trajectory);
+  const auto status = motor::form_trajectory(coverbal::Model::builtin()->parts().trajectory, seq.start,
+                                             seq.strokes, f.trajectory);
   if (status != motor::FormStatus::kOk) {
     throw Error("sequence '" + seq.name + "': " + motor::to_string(status));
   }
@@ -94,12 +95,12 @@ void draw_path(SvgDocument& doc, const Formed& f, double left, double top, doubl
   s.target_ticks = 4;
   if (top_view) {
     // Include the torso box's front part.
-    const auto& box = motor::TrajectoryParams::standard().torso;
+    const auto& box = coverbal::Model::builtin()->parts().trajectory.torso;
     s.y_min = std::min(s.y_min, box.max.z() - 0.05);
   }
   const int a = doc.add_axes(s);
   if (top_view) {
-    const auto& box = motor::TrajectoryParams::standard().torso;
+    const auto& box = coverbal::Model::builtin()->parts().trajectory.torso;
     doc.band(a, box.min.x(), box.max.x(), box.min.z(), box.max.z(), SvgStyle::area("#e8d8c8"), "torso");
   }
   doc.polyline(a, f.x, vertical, SvgStyle::line(kPathColor, 2.0));

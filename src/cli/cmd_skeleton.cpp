@@ -5,6 +5,7 @@
 
 #include "body/skeleton.h"
 #include "cli/command.h"
+#include "production/model_parts.h"
 
 namespace coverbal::cli {
 namespace {
@@ -67,7 +68,7 @@ const Register reg{{
         },
     .run =
         [] {
-          const auto& s = body::Skeleton::standard();
+          const auto& s = coverbal::Model::builtin()->parts().skeleton;
           if (as_json) {
             json joints = json::array();
             for (int j = 0; j < s.size(); ++j) {

@@ -4,6 +4,7 @@
 
 #include "cli/command.h"
 #include "murml/docs.h"
+#include "production/model_parts.h"
 
 namespace coverbal::cli {
 namespace {
@@ -17,7 +18,7 @@ const Register reg{{
         },
     .run =
         [] {
-          std::cout << murml::vocabulary_markdown();
+          std::cout << murml::vocabulary_markdown(Model::builtin()->parts().body_vocabulary);
           return kOk;
         },
     .order = 25,

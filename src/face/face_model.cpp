@@ -121,12 +121,6 @@ FaceModel FaceModel::from_json(std::string_view channels_json, std::string_view 
   return m;
 }
 
-const FaceModel& FaceModel::standard() {
-  static const FaceModel m = from_json(data::file("face/channels.json"), data::file("face/visemes.json"),
-                                       data::file("face/face.json"));
-  return m;
-}
-
 int FaceModel::find_channel(std::string_view name) const {
   const auto it = std::find(channels_.begin(), channels_.end(), name);
   return it == channels_.end() ? -1 : static_cast<int>(it - channels_.begin());

@@ -76,8 +76,6 @@ class FaceModel {
   // viseme without parameters, a channel the engine needs, an expression driving an unknown channel).
   static FaceModel from_json(std::string_view channels_json, std::string_view visemes_json,
                              std::string_view face_json);
-  // The built-in face (data/face/), built on first use.
-  static const FaceModel& standard();
 
   int channel_count() const { return static_cast<int>(channels_.size()); }
   const std::string& channel(int c) const { return channels_[c]; }

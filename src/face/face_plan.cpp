@@ -43,11 +43,11 @@ bool finite(double v) { return std::isfinite(v); }
 
 }  // namespace
 
-FacePlan FacePlan::build(const FaceModel& model, std::span<const PlacedPhrase> phrases,
-                         std::span<const Expression> expressions, const FacePlanOptions& options) {
+FacePlan FacePlan::build(const FaceModel& model, const body::Skeleton& skeleton,
+                         std::span<const PlacedPhrase> phrases, std::span<const Expression> expressions,
+                         const FacePlanOptions& options) {
   FacePlan plan;
   plan.model_ = &model;
-  const auto& skeleton = body::Skeleton::standard();
   const auto& hinge = skeleton.hinge(skeleton.require("temporomandibular"));
   plan.jaw_min_ = hinge.range.min;
   plan.jaw_max_ = hinge.range.max;

@@ -69,8 +69,10 @@ class FacePlan {
   // Throws coverbal::Error on bad input: a null phrase, a start that is negative or not finite, a phoneme
   // the viseme tables lack (naming it and the voice), an unknown expression, an intensity outside [0, 1],
   // an offset before the onset, negative attack or release.
-  static FacePlan build(const FaceModel& model, std::span<const PlacedPhrase> phrases,
-                        std::span<const Expression> expressions = {}, const FacePlanOptions& options = {});
+  // The skeleton gives the jaw's hinge range.
+  static FacePlan build(const FaceModel& model, const body::Skeleton& skeleton,
+                        std::span<const PlacedPhrase> phrases, std::span<const Expression> expressions = {},
+                        const FacePlanOptions& options = {});
 
   const FaceModel& model() const { return *model_; }
   int channel_count() const { return model_->channel_count(); }

@@ -84,18 +84,13 @@ ArmParameters ArmParameters::from_json(std::string_view text, std::string_view s
   return p;
 }
 
-const ArmParameters& ArmParameters::standard() {
-  static const ArmParameters params = from_json(data::file("ik/arm.json"), "data/ik/arm.json");
-  return params;
-}
-
-ArmModel ArmModel::build(const body::Skeleton& s, Side side, const ArmParameters& p) {
-  const char* prefix = side == Side::kLeft ? "l_" : "r_";
+ArmModel ArmModel::build(const body::Skeleton& s, Arm side, const ArmParameters& p) {
+  const char* prefix = side == Arm::kLeft ? "l_" : "r_";
   auto joint = [&](const char* name) { return s.require(std::string(prefix) + name); };
   ArmModel a;
   a.skeleton = &s;
   a.side = side;
-  a.outward = side == Side::kLeft ? 1.0f : -1.0f;
+  a.outward = side == Arm::kLeft ? 1.0f : -1.0f;
   a.clavicle = joint("sternoclavicular");
   a.shoulder = joint("shoulder");
   a.elbow = joint("elbow");

@@ -10,6 +10,8 @@
 // the elbow's plane, and the wrist's by the hand orientation goal.
 #pragma once
 
+#include <coverbal/spec.h>
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -25,7 +27,8 @@ namespace coverbal::ik {
 using body::Quat;
 using body::Vec3;
 
-enum class Side : std::uint8_t { kLeft, kRight };
+// The arm is the spec's (one type for "an arm" everywhere).
+using spec::Arm;
 
 // The constant parameters of arm IK (data/ik/arm.json): Eq. 1's a, b, d_min, d_max, the Soechting-Flanders
 // regression, the shoulder girdle rule and the swivel search resolution.
@@ -47,17 +50,15 @@ struct ArmParameters {
   int search_bisections = 16;
 
   static ArmParameters from_json(std::string_view json, std::string_view source = "ik/arm.json");
-  static const ArmParameters& standard();  // data/ik/arm.json
 };
 
 // One arm of a skeleton: its joints and the geometry the closed form needs. Constant; shared by all agents.
 struct ArmModel {
   // The swivel's reference frame comes from `params` (reference_direction, reference_elbow).
-  static ArmModel build(const body::Skeleton& skeleton, Side side,
-                        const ArmParameters& params = ArmParameters::standard());
+  static ArmModel build(const body::Skeleton& skeleton, Arm side, const ArmParameters& params);
 
   const body::Skeleton* skeleton = nullptr;
-  Side side = Side::kRight;
+  Arm side = Arm::kRight;
   float outward = -1.0f;  // x of the arm's lateral (outward) direction: -1 right, +1 left
   int torso = -1;         // the clavicle's parent (vt1)
   int clavicle = -1, shoulder = -1, elbow = -1, wrist = -1;

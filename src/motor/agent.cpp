@@ -9,8 +9,8 @@ Agent::Agent(const body::Skeleton& skeleton, const MotorParams& params, const Tr
     : skeleton_(skeleton),
       pose_(skeleton),
       model_(static_cast<std::size_t>(skeleton.size())),
-      right_(skeleton, ik::Side::kRight, params, trajectory, ik),
-      left_(skeleton, ik::Side::kLeft, params, trajectory, ik),
+      right_(skeleton, spec::Arm::kRight, params, trajectory, ik),
+      left_(skeleton, spec::Arm::kLeft, params, trajectory, ik),
       head_(skeleton, params) {
   // The torso must be posed before the arms' IK: the first arm or head joint bounds it (depth-first order).
   torso_end_ = std::min({right_.arm().clavicle, left_.arm().clavicle, skeleton.require("vc4")});
@@ -27,7 +27,7 @@ void Agent::update(double t) {
                              skeleton_.size());
 }
 
-Vec3d Agent::wrist_position(ik::Side side) const {
+Vec3d Agent::wrist_position(spec::Arm side) const {
   return model_[arm(side).arm().wrist].translation.cast<double>();
 }
 

@@ -16,16 +16,14 @@ namespace coverbal::motor {
 
 class Agent {
  public:
-  explicit Agent(const body::Skeleton& skeleton = body::Skeleton::standard(),
-                 const MotorParams& params = MotorParams::standard(),
-                 const TrajectoryParams& trajectory = TrajectoryParams::standard(),
-                 const ik::ArmParameters& ik = ik::ArmParameters::standard());
+  Agent(const body::Skeleton& skeleton, const MotorParams& params, const TrajectoryParams& trajectory,
+        const ik::ArmParameters& ik);
   // Not copyable (as its ArmMcps).
   Agent(const Agent&) = delete;
   Agent& operator=(const Agent&) = delete;
 
-  ArmMcp& arm(ik::Side side) { return side == ik::Side::kRight ? right_ : left_; }
-  const ArmMcp& arm(ik::Side side) const { return side == ik::Side::kRight ? right_ : left_; }
+  ArmMcp& arm(spec::Arm side) { return side == spec::Arm::kRight ? right_ : left_; }
+  const ArmMcp& arm(spec::Arm side) const { return side == spec::Arm::kRight ? right_ : left_; }
   HeadMcp& head() { return head_; }
 
   // The frame at time t (seconds, non-decreasing): every MCP, then the model transforms of all joints.
@@ -38,7 +36,7 @@ class Agent {
   body::Pose& mutable_pose() { return pose_; }
   std::span<const body::Transform> model() const { return model_; }
   // The model-space position of an arm's wrist joint after the last frame.
-  Vec3d wrist_position(ik::Side side) const;
+  Vec3d wrist_position(spec::Arm side) const;
   EventQueue& events() { return events_; }
 
  private:

@@ -15,11 +15,11 @@ namespace {
 
 constexpr double kAtTarget = 1e-6;  // metres: the hand is already where the stroke starts
 
-JointChannels finger_channels(const body::Skeleton& skeleton, ik::Side side) {
+JointChannels finger_channels(const body::Skeleton& skeleton, spec::Arm side) {
   std::array<std::string, kHandJoints> names;
   std::array<std::string_view, kHandJoints> views;
   for (int i = 0; i < kHandJoints; ++i) {
-    names[i] = std::string(side == ik::Side::kRight ? "r_" : "l_") + std::string(kHandJointNames[i]);
+    names[i] = std::string(side == spec::Arm::kRight ? "r_" : "l_") + std::string(kHandJointNames[i]);
     views[i] = names[i];
   }
   return JointChannels(skeleton, views);
@@ -49,10 +49,10 @@ bool keys_increase(auto keys) {
 
 }  // namespace
 
-ArmMcp::ArmMcp(const body::Skeleton& skeleton, ik::Side side, const MotorParams& params,
+ArmMcp::ArmMcp(const body::Skeleton& skeleton, spec::Arm side, const MotorParams& params,
                const TrajectoryParams& trajectory, const ik::ArmParameters& ik)
     : skeleton_(skeleton),
-      arm_(ik::ArmModel::build(skeleton, side)),
+      arm_(ik::ArmModel::build(skeleton, side, ik)),
       params_(params),
       trajectory_params_(trajectory),
       ik_params_(ik),

@@ -81,9 +81,8 @@ class ArmMcp {
   static constexpr int kMaxGestures = 4;  // pending and running at once
   static constexpr int kMaxStrokes = 32;  // per gesture, before preparation and circumvention
 
-  ArmMcp(const body::Skeleton& skeleton, ik::Side side, const MotorParams& params = MotorParams::standard(),
-         const TrajectoryParams& trajectory = TrajectoryParams::standard(),
-         const ik::ArmParameters& ik = ik::ArmParameters::standard());
+  ArmMcp(const body::Skeleton& skeleton, spec::Arm side, const MotorParams& params,
+         const TrajectoryParams& trajectory, const ik::ArmParameters& ik);
   // Not copyable: copies would lose the reserved storage of the trajectories (allocations per frame).
   ArmMcp(const ArmMcp&) = delete;
   ArmMcp& operator=(const ArmMcp&) = delete;
@@ -98,8 +97,8 @@ class ArmMcp {
   // clavicle's parent) this frame; `local` all joints' local rotations, of which this arm's are rewritten.
   void update(double t, const body::Transform& torso, std::span<body::Quat> local, EventQueue& events);
 
-  ik::Side side() const { return arm_.side; }
-  Limb limb() const { return arm_.side == ik::Side::kRight ? Limb::kRightArm : Limb::kLeftArm; }
+  spec::Arm side() const { return arm_.side; }
+  Limb limb() const { return arm_.side == spec::Arm::kRight ? Limb::kRightArm : Limb::kLeftArm; }
   const ik::ArmModel& arm() const { return arm_; }
 
   // The wrist's current position and velocity (commanded; as the trajectory gives them) and the time.

@@ -33,7 +33,7 @@ class HeadMcp {
  public:
   static constexpr int kMaxGestures = 4;
 
-  HeadMcp(const body::Skeleton& skeleton, const MotorParams& params = MotorParams::standard());
+  HeadMcp(const body::Skeleton& skeleton, const MotorParams& params);
 
   // Set-up: throws coverbal::Error for invalid keys, a start after the first key, a start not after the
   // previous gesture's, or when all slots are in use.

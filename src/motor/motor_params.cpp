@@ -24,15 +24,10 @@ MotorParams MotorParams::from_json(std::string_view text, std::string_view sourc
   return p;
 }
 
-const MotorParams& MotorParams::standard() {
-  static const MotorParams p = from_json(data::file("motor/mcp.json"), "motor/mcp.json");
-  return p;
-}
-
-Vec3d MotorParams::retraction_target(ik::Side side, Retraction r, const Vec3d& current) const {
+Vec3d MotorParams::retraction_target(spec::Arm side, Retraction r, const Vec3d& current) const {
   if (r == Retraction::kNone) return current;
   Vec3d p = r == Retraction::kRest ? rest_wrist : interim_rest_wrist;
-  if (side == ik::Side::kLeft) p.x() = -p.x();
+  if (side == spec::Arm::kLeft) p.x() = -p.x();
   return p;
 }
 

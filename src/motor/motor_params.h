@@ -24,10 +24,9 @@ struct MotorParams {
   double neck_share = 0.4;
 
   static MotorParams from_json(std::string_view json, std::string_view source = "motor/mcp.json");
-  static const MotorParams& standard();  // data/motor/mcp.json
 
   // The wrist target of a retraction for an arm (the left one mirrors x); the current position for kNone.
-  Vec3d retraction_target(ik::Side side, Retraction r, const Vec3d& current) const;
+  Vec3d retraction_target(spec::Arm side, Retraction r, const Vec3d& current) const;
   // Its duration from the current position.
   double retraction_duration(const Vec3d& from, const Vec3d& to) const;
 };

@@ -73,12 +73,6 @@ TrajectoryParams TrajectoryParams::from_json(std::string_view text, const body::
   return p;
 }
 
-const TrajectoryParams& TrajectoryParams::standard() {
-  static const TrajectoryParams p =
-      from_json(data::file("motor/trajectory.json"), body::Skeleton::standard(), "motor/trajectory.json");
-  return p;
-}
-
 // ---------------------------------------------------------------------------------------------- step 1
 
 double preparation_duration(const TrajectoryParams& params, const Vec3d& x, const Vec3d& x_s) {

@@ -59,8 +59,6 @@ struct TrajectoryParams {
   // `skeleton` (the box around their rest positions, padded). Throws coverbal::Error on bad values.
   static TrajectoryParams from_json(std::string_view json, const body::Skeleton& skeleton,
                                     std::string_view source = "motor/trajectory.json");
-  // data/motor/trajectory.json for the standard skeleton, loaded on first use.
-  static const TrajectoryParams& standard();
 };
 
 // Step 1's logarithmic law: the duration of a goal-directed movement from x to x_s (at least

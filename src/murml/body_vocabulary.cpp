@@ -142,11 +142,6 @@ BodyVocabulary BodyVocabulary::build(const body::Skeleton& skeleton, const Vocab
   return b;
 }
 
-const BodyVocabulary& BodyVocabulary::standard() {
-  static const BodyVocabulary b = build(body::Skeleton::standard(), Vocabulary::standard());
-  return b;
-}
-
 float BodyVocabulary::landmark_height(std::string_view name) const {
   for (const auto& [n, h] : landmark_heights_) {
     if (n == name) return h;

@@ -32,10 +32,7 @@ using SymbolProblems = std::vector<SymbolProblem>;
 
 class BodyVocabulary {
  public:
-  static BodyVocabulary build(const body::Skeleton& skeleton,
-                              const Vocabulary& vocabulary = Vocabulary::standard());
-  // The standard vocabulary on the standard skeleton.
-  static const BodyVocabulary& standard();
+  static BodyVocabulary build(const body::Skeleton& skeleton, const Vocabulary& vocabulary);
 
   const body::Skeleton& skeleton() const { return *skeleton_; }
   const Vocabulary& vocabulary() const { return *vocabulary_; }

@@ -9,6 +9,6 @@
 
 namespace coverbal::murml {
 
-std::string vocabulary_markdown(const BodyVocabulary& vocabulary = BodyVocabulary::standard());
+std::string vocabulary_markdown(const BodyVocabulary& vocabulary);
 
 }  // namespace coverbal::murml

@@ -104,12 +104,9 @@ bool has_element_child(const pugi::xml_node& n) {
 
 class Reader {
  public:
-  Reader(std::string_view text, const LineIndex& lines, Diagnostics& diagnostics, const ReadOptions& options)
-      : text_(text),
-        lines_(lines),
-        diag_(diagnostics),
-        options_(options),
-        vocabulary_(Vocabulary::standard()) {}
+  Reader(std::string_view text, const LineIndex& lines, Diagnostics& diagnostics,
+         const Vocabulary& vocabulary, const ReadOptions& options)
+      : text_(text), lines_(lines), diag_(diagnostics), options_(options), vocabulary_(vocabulary) {}
 
   void read(const pugi::xml_document& doc, spec::Utterance& out);
 
@@ -1321,7 +1318,8 @@ std::string xml_error(const pugi::xml_parse_result& r, std::string_view text,
 
 }  // namespace
 
-ReadResult parse(std::string_view text, std::string_view file_name, const ReadOptions& options) {
+ReadResult parse(std::string_view text, std::string_view file_name, const Vocabulary& vocabulary,
+                 const ReadOptions& options) {
   ReadResult result;
   const std::string file(file_name);
   result.utterance.file = file;
@@ -1353,12 +1351,13 @@ ReadResult parse(std::string_view text, std::string_view file_name, const ReadOp
     diag.error(lines.at(at), xml_error(r, decoded.utf8, open));
     return result;
   }
-  Reader reader(decoded.utf8, lines, diag, options);
+  Reader reader(decoded.utf8, lines, diag, vocabulary, options);
   reader.read(doc, result.utterance);
   return result;
 }
 
-ReadResult parse_file(const std::filesystem::path& path, const ReadOptions& options) {
+ReadResult parse_file(const std::filesystem::path& path, const Vocabulary& vocabulary,
+                      const ReadOptions& options) {
   const std::string name = path.string();
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
@@ -1385,7 +1384,7 @@ ReadResult parse_file(const std::filesystem::path& path, const ReadOptions& opti
     return result;
   }
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse(bytes, name, options);
+  return parse(bytes, name, vocabulary, options);
 }
 
 }  // namespace coverbal::murml

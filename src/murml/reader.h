@@ -24,10 +24,15 @@ struct ReadResult {
   bool ok() const { return !spec::has_errors(diagnostics); }
 };
 
-// Reads MURML from memory; `file_name` names the input in diagnostics.
-ReadResult parse(std::string_view text, std::string_view file_name, const ReadOptions& options = {});
+class Vocabulary;
+
+// Reads MURML from memory; `file_name` names the input in diagnostics. The vocabulary gives the accepted
+// alternative spellings and the numeric limits.
+ReadResult parse(std::string_view text, std::string_view file_name, const Vocabulary& vocabulary,
+                 const ReadOptions& options = {});
 
 // Reads a file; a file that cannot be read is reported as a diagnostic too.
-ReadResult parse_file(const std::filesystem::path& path, const ReadOptions& options = {});
+ReadResult parse_file(const std::filesystem::path& path, const Vocabulary& vocabulary,
+                      const ReadOptions& options = {});
 
 }  // namespace coverbal::murml

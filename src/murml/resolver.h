@@ -36,8 +36,7 @@ struct ResolveResult {
 };
 
 // Resolves every gesture of the utterance; gestures with errors are left out (their diagnostics say why).
-ResolveResult resolve(const spec::Utterance& utterance,
-                      const BodyVocabulary& vocabulary = BodyVocabulary::standard(),
+ResolveResult resolve(const spec::Utterance& utterance, const BodyVocabulary& vocabulary,
                       const ResolveOptions& options = {});
 
 // Resolves one gesture, appending its diagnostics; nullopt when it has errors.

@@ -195,12 +195,6 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
   return v;
 }
 
-const Vocabulary& Vocabulary::standard() {
-  static const Vocabulary v =
-      from_json(data::file("murml/vocabulary.json"), data::file("murml/handshapes.json"));
-  return v;
-}
-
 const std::string& Vocabulary::text(std::string_view key) const {
   static const std::string empty;
   for (const auto& [k, t] : texts_) {

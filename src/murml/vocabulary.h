@@ -105,8 +105,6 @@ class Vocabulary {
  public:
   // Builds the vocabulary from the two tables; throws coverbal::Error naming the problem when malformed.
   static Vocabulary from_json(std::string_view vocabulary_json, std::string_view handshapes_json);
-  // The built-in tables.
-  static const Vocabulary& standard();
 
   const std::vector<Landmark>& landmarks() const { return landmarks_; }
   const std::vector<ArmJoints>& arms() const { return arms_; }

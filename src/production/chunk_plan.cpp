@@ -112,7 +112,8 @@ GestureTiming synchronize(const GesturePlan& plan, const AffiliateSpan& span, co
 
 ChunkPlan plan_chunk(const ChunkSpec& chunk, const Segmentation& seg,
                      const std::vector<const murml::ResolvedGesture*>& resolved, const VoiceOptions& voice,
-                     const ProductionParams& params) {
+                     const Model::Parts& model) {
+  const ProductionParams& params = model.production;
   ChunkPlan out;
   out.spec = chunk;
   const speech::PhraseRequest request = phrase_request(chunk, voice);
@@ -132,7 +133,7 @@ ChunkPlan plan_chunk(const ChunkSpec& chunk, const Segmentation& seg,
   for (const int g : chunk.gestures) {
     if (g < 0 || g >= static_cast<int>(resolved.size()) || !resolved[g]) continue;
     PlannedGesture pg;
-    pg.plan = plan_gesture(*resolved[g], g, params);
+    pg.plan = plan_gesture(*resolved[g], g, params, model.body_vocabulary);
     if (pg.plan.arms.empty()) continue;
     pg.timing = synchronize(pg.plan, seg.affiliates[g], out.phrase, params);
     out.gestures.push_back(std::move(pg));
@@ -140,7 +141,7 @@ ChunkPlan plan_chunk(const ChunkSpec& chunk, const Segmentation& seg,
   const face::PlacedPhrase placed{&out.phrase, 0.0};
   face::FacePlanOptions options;
   options.blink_seed = 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(chunk.index);
-  out.face = face::FacePlan::build(face::FaceModel::standard(),
+  out.face = face::FacePlan::build(model.face, model.skeleton,
                                    std::span<const face::PlacedPhrase>(&placed, 1), {}, options);
   return out;
 }

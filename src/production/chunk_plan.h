@@ -13,6 +13,7 @@
 #include "face/face_plan.h"
 #include "murml/resolved.h"
 #include "production/gesture_planner.h"
+#include "production/model_parts.h"
 #include "production/params.h"
 #include "production/segmentation.h"
 #include "speech/phrase.h"
@@ -65,6 +66,6 @@ GestureTiming synchronize(const GesturePlan& plan, const AffiliateSpan& span, co
 // prepare the face. Throws coverbal::Error (speech::VoiceUnavailable for a missing voice).
 ChunkPlan plan_chunk(const ChunkSpec& chunk, const Segmentation& segmentation,
                      const std::vector<const murml::ResolvedGesture*>& resolved, const VoiceOptions& voice,
-                     const ProductionParams& params);
+                     const Model::Parts& model);
 
 }  // namespace coverbal::production

@@ -19,6 +19,7 @@
 #include "murml/reader.h"
 #include "murml/resolver.h"
 #include "production/chunk_plan.h"
+#include "production/model_parts.h"
 #include "production/params.h"
 #include "production/segmentation.h"
 
@@ -30,7 +31,7 @@ using production::Vec3d;
 namespace {
 
 const char* arm_name(spec::Arm a) { return a == spec::Arm::kRight ? "right_arm" : "left_arm"; }
-ik::Side side_of(spec::Arm a) { return a == spec::Arm::kRight ? ik::Side::kRight : ik::Side::kLeft; }
+spec::Arm side_of(spec::Arm a) { return a == spec::Arm::kRight ? spec::Arm::kRight : spec::Arm::kLeft; }
 
 }  // namespace
 
@@ -82,12 +83,14 @@ struct Engine::Impl {
     bool finished = false;
   };
 
-  explicit Impl(const EngineOptions& o)
-      : options(o),
-        skeleton(body::Skeleton::standard()),
-        params(production::ProductionParams::standard()),
-        face_model(face::FaceModel::standard()),
-        agent(skeleton),
+  Impl(std::shared_ptr<const Model> m, const EngineOptions& o)
+      : model_ptr(std::move(m)),
+        model(model_ptr->parts()),
+        options(o),
+        skeleton(model.skeleton),
+        params(model.production),
+        face_model(model.face),
+        agent(skeleton, model.motor, model.trajectory, model.arm),
         rotations(skeleton.size()),
         face_weights(face_model.channel_count(), 0.0f),
         scratch(face_model.channel_count(), 0.0f) {
@@ -97,7 +100,7 @@ struct Engine::Impl {
     face::FacePlanOptions idle;
     idle.blink_seed = 0x5eedu;
     idle.duration = 3600.0 + 1.0;
-    blinks = face::FacePlan::build(face_model, {}, {}, idle);
+    blinks = face::FacePlan::build(face_model, skeleton, {}, {}, idle);
     agent.update(0.0);
     drain_motor_events();
     write_outputs();
@@ -133,7 +136,7 @@ struct Engine::Impl {
       try {
         production::VoiceOptions voice{options.voice, options.rate};
         plan = std::make_unique<ChunkPlan>(production::plan_chunk(
-            u->segmentation.chunks[c->local], u->segmentation, u->by_gesture, voice, params));
+            u->segmentation.chunks[c->local], u->segmentation, u->by_gesture, voice, model));
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -180,7 +183,7 @@ struct Engine::Impl {
     u->spec = std::move(spec);
     u->segmentation = production::segment(u->spec);
     r.diagnostics = u->segmentation.diagnostics;
-    u->resolved = murml::resolve(u->spec);
+    u->resolved = murml::resolve(u->spec, model.body_vocabulary);
     r.diagnostics.insert(r.diagnostics.end(), u->resolved.diagnostics.begin(), u->resolved.diagnostics.end());
     if (spec::has_errors(r.diagnostics)) return r;
     u->by_gesture.assign(u->spec.gestures.size(), nullptr);
@@ -194,7 +197,7 @@ struct Engine::Impl {
     }
     for (int g : u->segmentation.timed_gestures) {
       if (!u->by_gesture[g]) continue;
-      u->timed_plans.push_back(production::plan_gesture(*u->by_gesture[g], g, params));
+      u->timed_plans.push_back(production::plan_gesture(*u->by_gesture[g], g, params, model.body_vocabulary));
     }
     u->first_chunk = static_cast<int>(chunks.size());
     u->chunk_count = static_cast<int>(u->segmentation.chunks.size());
@@ -405,7 +408,7 @@ struct Engine::Impl {
     Gesture& g = gestures[index];
     const int side = a.arm == spec::Arm::kRight ? 0 : 1;
     motor::ArmMcp& mcp = agent.arm(side_of(a.arm));
-    const motor::TrajectoryParams& tp = motor::TrajectoryParams::standard();
+    const motor::TrajectoryParams& tp = model.trajectory;
     // Absolute times, repetitions laid out; a movement relative to the hand starts where the hand is now.
     const Vec3d x_s = a.start_from_current ? mcp.hand_state().position : a.start;
     strokes.clear();
@@ -704,7 +707,7 @@ struct Engine::Impl {
       face::FacePlanOptions o;
       o.blink_seed = 0x5eedu + static_cast<std::uint64_t>(blink_epoch / 3600.0);
       o.duration = 3600.0 + 1.0;
-      blinks = face::FacePlan::build(face_model, {}, {}, o);
+      blinks = face::FacePlan::build(face_model, skeleton, {}, {}, o);
     }
     blinks.sample(t - blink_epoch, scratch);
     face_weights[face_model.blink_channel()] = scratch[face_model.blink_channel()];
@@ -800,8 +803,8 @@ struct Engine::Impl {
     for (auto& u : utterances) {
       if (!u->done) return false;
     }
-    return agent.arm(ik::Side::kRight).pending_count() == 0 &&
-           agent.arm(ik::Side::kLeft).pending_count() == 0;
+    return agent.arm(spec::Arm::kRight).pending_count() == 0 &&
+           agent.arm(spec::Arm::kLeft).pending_count() == 0;
   }
 
   void write_outputs() {
@@ -823,6 +826,8 @@ struct Engine::Impl {
     return tl;
   }
 
+  std::shared_ptr<const Model> model_ptr;
+  const Model::Parts& model;
   EngineOptions options;
   const body::Skeleton& skeleton;
   const production::ProductionParams& params;
@@ -862,11 +867,13 @@ struct Engine::Impl {
   bool stop = false;
 };
 
-Engine::Engine(const EngineOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Engine::Engine(std::shared_ptr<const Model> model, const EngineOptions& options)
+    : impl_(std::make_unique<Impl>(std::move(model), options)) {}
+Engine::Engine(const EngineOptions& options) : Engine(Model::builtin(), options) {}
 Engine::~Engine() = default;
 
 SubmitResult Engine::submit_murml(std::string_view text, std::string_view file_name) {
-  murml::ReadResult r = murml::parse(text, file_name);
+  murml::ReadResult r = murml::parse(text, file_name, impl_->model.vocabulary);
   if (!r.ok()) {
     SubmitResult out;
     out.diagnostics = std::move(r.diagnostics);
@@ -888,6 +895,7 @@ void Engine::update() {
 }
 
 double Engine::time() const { return impl_->now; }
+const Model& Engine::model() const { return *impl_->model_ptr; }
 bool Engine::idle() const { return impl_->idle(); }
 std::span<const JointRotation> Engine::joint_rotations() const { return impl_->rotations; }
 std::span<const std::string> Engine::joint_names() const { return impl_->joint_names; }

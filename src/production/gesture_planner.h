@@ -69,6 +69,6 @@ void scale_stroke(GesturePlan& plan, double factor);
 // Plans a resolved gesture on the vocabulary's body. Never throws: a gesture with nothing for the arms gives
 // a plan without arms.
 GesturePlan plan_gesture(const murml::ResolvedGesture& gesture, int index, const ProductionParams& params,
-                         const murml::BodyVocabulary& vocabulary = murml::BodyVocabulary::standard());
+                         const murml::BodyVocabulary& vocabulary);
 
 }  // namespace coverbal::production

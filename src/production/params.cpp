@@ -28,10 +28,4 @@ ProductionParams ProductionParams::from_json(std::string_view text, std::string_
   return p;
 }
 
-const ProductionParams& ProductionParams::standard() {
-  static const ProductionParams p =
-      from_json(data::file("production/production.json"), "data/production/production.json");
-  return p;
-}
-
 }  // namespace coverbal::production

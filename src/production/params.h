@@ -22,7 +22,6 @@ struct ProductionParams {
 
   static ProductionParams from_json(std::string_view json,
                                     std::string_view source = "production/production.json");
-  static const ProductionParams& standard();
 };
 
 }  // namespace coverbal::production

@@ -6,11 +6,11 @@
 
 #include "body/pose.h"
 #include "common/error.h"
+#include "production/model_parts.h"
 
 namespace coverbal::render {
 
-std::vector<float> joint_speed(const io::MotionClip& motion, int joint) {
-  const body::Skeleton& s = body::Skeleton::standard();
+std::vector<float> joint_speed(const body::Skeleton& s, const io::MotionClip& motion, int joint) {
   const int n = motion.frame_count();
   std::vector<body::Vec3> p(n);
   std::vector<body::Transform> model(s.size());
@@ -104,9 +104,9 @@ Recording record(Engine& engine, const RecordOptions& options) {
   r.timeline = engine.timeline();
   r.timeline.fps = options.fps;
   r.timeline.duration = r.duration();
-  const body::Skeleton& s = body::Skeleton::standard();
-  r.timeline.right_wrist_speed = joint_speed(r.motion, s.require("r_wrist"));
-  r.timeline.left_wrist_speed = joint_speed(r.motion, s.require("l_wrist"));
+  const body::Skeleton& s = engine.model().parts().skeleton;
+  r.timeline.right_wrist_speed = joint_speed(s, r.motion, s.require("r_wrist"));
+  r.timeline.left_wrist_speed = joint_speed(s, r.motion, s.require("l_wrist"));
   return r;
 }
 

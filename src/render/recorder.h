@@ -9,6 +9,7 @@
 #include <functional>
 #include <vector>
 
+#include "body/skeleton.h"
 #include "io/clip.h"
 
 namespace coverbal::render {
@@ -38,7 +39,7 @@ struct RecordOptions {
 Recording record(Engine& engine, const RecordOptions& options = {});
 
 // The speed (m/s) of a joint's position over the recorded frames (central differences; one-sided at the
-// ends), by forward kinematics of the clip.
-std::vector<float> joint_speed(const io::MotionClip& motion, int joint);
+// ends), by forward kinematics of the clip on `skeleton`.
+std::vector<float> joint_speed(const body::Skeleton& skeleton, const io::MotionClip& motion, int joint);
 
 }  // namespace coverbal::render

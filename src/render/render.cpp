@@ -11,6 +11,7 @@
 #include "io/bvh.h"
 #include "io/wav.h"
 #include "murml/reader.h"
+#include "production/model_parts.h"
 #include "render/timeline_files.h"
 #include "speech/synthesizer.h"
 
@@ -20,7 +21,8 @@ namespace fs = std::filesystem;
 
 RenderResult perform(const fs::path& input, const RenderOptions& options) {
   RenderResult r;
-  murml::ReadResult read = murml::parse_file(input);
+  const std::shared_ptr<const Model> model = Model::builtin();
+  murml::ReadResult read = murml::parse_file(input, model->parts().vocabulary);
   r.diagnostics = read.diagnostics;
   if (!read.ok()) {
     r.status = 1;
@@ -46,7 +48,7 @@ RenderResult perform(const fs::path& input, const RenderOptions& options) {
   eo.clock = Clock::kSimulated;
   eo.voice = options.voice;
   eo.rate = options.rate;
-  Engine engine(eo);
+  Engine engine(model, eo);
   SubmitResult submitted = engine.submit(read.utterance);
   r.diagnostics.insert(r.diagnostics.end(), submitted.diagnostics.begin(), submitted.diagnostics.end());
   if (!submitted.ok()) {
@@ -88,7 +90,7 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
   try {
     if (!fs::create_directories(staging, ec) && ec)
       throw Error("cannot create " + staging.string() + ": " + ec.message());
-    const body::Skeleton& s = body::Skeleton::standard();
+    const body::Skeleton& s = Model::builtin()->parts().skeleton;
     io::write_wav(staging / "speech.wav", rec.audio, rec.sample_rate);
     io::write_bvh(staging / "animation.bvh", s, rec.motion);
     avatar::write_glb(staging / "animation.glb", s, rec.motion, rec.face);

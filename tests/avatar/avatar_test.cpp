@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/builtin.h"
 #include "body/pose.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
@@ -17,7 +18,7 @@ using body::Quat;
 using body::Skeleton;
 using body::Vec3;
 
-const Skeleton& skel() { return Skeleton::standard(); }
+const Skeleton& skel() { return builtin::skeleton(); }
 
 // The joint carrying most of a vertex's weight.
 int dominant_joint(const SkinnedMesh& m, int v) {
@@ -50,7 +51,7 @@ TEST(Avatar, RejectsBadData) {
 }
 
 TEST(Avatar, SkinWeightsAreNormalizedAndNameRealJoints) {
-  const Avatar& a = standard_avatar();
+  const Avatar& a = builtin::avatar();
   for (const SkinnedMesh* m : {&a.body, &a.face}) {
     ASSERT_GT(m->vertex_count(), 0);
     ASSERT_EQ(m->normals.size(), m->positions.size());
@@ -71,7 +72,7 @@ TEST(Avatar, SkinWeightsAreNormalizedAndNameRealJoints) {
 
 // Every bone of the arms, hands, legs, spine and head moves some of the surface.
 TEST(Avatar, EveryMovingJointCarriesSurface) {
-  const Avatar& a = standard_avatar();
+  const Avatar& a = builtin::avatar();
   std::vector<int> count(skel().size(), 0);
   for (const SkinnedMesh* m : {&a.body, &a.face}) {
     for (int v = 0; v < m->vertex_count(); ++v) ++count[dominant_joint(*m, v)];
@@ -85,7 +86,7 @@ TEST(Avatar, EveryMovingJointCarriesSurface) {
 
 // Normals point away from the inside: outward from each capsule's own joint axis on average.
 TEST(Avatar, TrianglesFaceOutwards) {
-  const Avatar& a = standard_avatar();
+  const Avatar& a = builtin::avatar();
   const SkinnedMesh& m = a.body;
   for (const char* name : {"torso", "r_shoulder>r_elbow", "r_index2>r_index3", "l_ankle>end", "cranium"}) {
     const MeshPart* p = m.part(name);
@@ -103,7 +104,7 @@ TEST(Avatar, TrianglesFaceOutwards) {
 
 // Hand shapes show only if fingers are apart: at rest no point of one finger lies within 1 mm of the next.
 TEST(Avatar, FingersAreSeparate) {
-  const SkinnedMesh& m = standard_avatar().body;
+  const SkinnedMesh& m = builtin::avatar().body;
   const char* fingers[] = {"index", "middle", "ring", "pinky"};
   for (const char* side : {"l", "r"}) {
     for (int f = 0; f + 1 < 4; ++f) {
@@ -133,7 +134,7 @@ TEST(Avatar, FingersAreSeparate) {
 // follows the wrist, and the left hand stays where it was.
 TEST(Avatar, SkinningFollowsTheBones) {
   const Skeleton& s = skel();
-  const SkinnedMesh& m = standard_avatar().body;
+  const SkinnedMesh& m = builtin::avatar().body;
   body::Pose pose(s);
   const int elbow = s.require("r_elbow");
   pose.local[elbow] = s.hinge(elbow).rotation(90.0f * body::kDegToRad);
@@ -159,7 +160,7 @@ TEST(Avatar, SkinningFollowsTheBones) {
 }
 
 TEST(Avatar, FigureIsHumanSized) {
-  const SkinnedMesh& m = standard_avatar().body;
+  const SkinnedMesh& m = builtin::avatar().body;
   Vec3 lo = Vec3::Constant(1e9f), hi = Vec3::Constant(-1e9f);
   for (const Vec3& p : m.positions) {
     lo = lo.cwiseMin(p);
@@ -177,7 +178,7 @@ const char* const kChannels[] = {
     "brow_down",  "blink",     "happy",     "sad",       "angry",     "surprised"};
 
 TEST(Face, HasOneTargetPerFaceChannel) {
-  const Avatar& a = standard_avatar();
+  const Avatar& a = builtin::avatar();
   ASSERT_EQ(a.targets.size(), std::size(kChannels));
   for (std::size_t i = 0; i < std::size(kChannels); ++i) {
     EXPECT_EQ(a.targets[i].name, kChannels[i]);
@@ -197,7 +198,7 @@ TEST(Face, HasOneTargetPerFaceChannel) {
 // The face module's channels (data/face/channels.json) are exactly the avatar's targets, in order.
 TEST(Face, TargetsAreTheFaceModulesChannels) {
   const auto doc = nlohmann::json::parse(data::file("face/channels.json"));
-  const Avatar& a = standard_avatar();
+  const Avatar& a = builtin::avatar();
   ASSERT_EQ(doc.at("channels").size(), a.targets.size());
   for (std::size_t i = 0; i < a.targets.size(); ++i)
     EXPECT_EQ(doc["channels"][i].get<std::string>(), a.targets[i].name);
@@ -230,7 +231,7 @@ float mouth_opening(const Avatar& a, int t) {
 }
 
 TEST(Face, TargetsMoveThePartsTheyName) {
-  const Avatar& a = standard_avatar();
+  const Avatar& a = builtin::avatar();
   EXPECT_GT(mean_dy(a, "brow_up", "brow:l"), 0.005f);
   EXPECT_GT(mean_dy(a, "brow_up", "brow:r"), 0.005f);
   EXPECT_LT(mean_dy(a, "brow_down", "brow:l"), -0.002f);
@@ -265,7 +266,7 @@ TEST(Face, TargetsMoveThePartsTheyName) {
 
 // The lower lip rides on the jaw joint, the upper lip on the head.
 TEST(Face, LowerLipFollowsTheJaw) {
-  const Avatar& a = standard_avatar();
+  const Avatar& a = builtin::avatar();
   const int jaw = skel().require("temporomandibular"), head = skel().require("skullbase");
   const MeshPart* lips = a.face.part("lips");
   const int n = static_cast<int>(lips->vertex_count / 3) - 1;  // per row, the seam doubled

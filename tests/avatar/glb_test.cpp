@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/builtin.h"
 #include "common/error.h"
 
 namespace coverbal::avatar {
@@ -18,7 +19,7 @@ using body::Skeleton;
 using body::Vec3;
 namespace fs = std::filesystem;
 
-const Skeleton& skel() { return Skeleton::standard(); }
+const Skeleton& skel() { return builtin::skeleton(); }
 
 // A clip of `frames` frames: the right elbow bending from 0 to 90 degrees, the root rising 1 cm.
 io::MotionClip elbow_clip(int frames) {
@@ -75,7 +76,7 @@ const tinygltf::AnimationChannel* channel(const tinygltf::Model& m, int node, co
 }
 
 TEST(Glb, RejectsClipsThatDoNotFit) {
-  const Avatar& a = standard_avatar();
+  const Avatar& a = builtin::avatar();
   const io::FaceClip face = blink_clip(4);
   io::MotionClip m = elbow_clip(4);
   EXPECT_NO_THROW(glb_bytes(skel(), a, m, face));
@@ -118,7 +119,7 @@ TEST(Glb, RejectsClipsThatDoNotFit) {
 }
 
 TEST(Glb, HoldsTheSkinnedAvatarAndItsAnimation) {
-  const Avatar& a = standard_avatar();
+  const Avatar& a = builtin::avatar();
   const io::MotionClip motion = elbow_clip(5);
   const tinygltf::Model m = load(glb_bytes(skel(), a, motion, blink_clip(5)));
   ASSERT_EQ(m.skins.size(), 1u);
@@ -185,14 +186,14 @@ TEST(Glb, HoldsTheSkinnedAvatarAndItsAnimation) {
 TEST(Glb, FaceClockMayDifferFromTheBody) {
   io::FaceClip face = blink_clip(3);
   face.fps = 10.0f;
-  const tinygltf::Model m = load(glb_bytes(skel(), standard_avatar(), elbow_clip(6), face));
+  const tinygltf::Model m = load(glb_bytes(skel(), builtin::avatar(), elbow_clip(6), face));
   const auto* wch = channel(m, static_cast<int>(m.nodes.size()) - 1, "weights");
   ASSERT_NE(wch, nullptr);
   const std::vector<float> t = floats(m, m.animations[0].samplers[wch->sampler].input);
   ASSERT_EQ(t.size(), 3u);
   EXPECT_FLOAT_EQ(t[2], 0.2f);
   // No face clip: no weights channel.
-  const tinygltf::Model bare = load(glb_bytes(skel(), standard_avatar(), elbow_clip(2), io::FaceClip{}));
+  const tinygltf::Model bare = load(glb_bytes(skel(), builtin::avatar(), elbow_clip(2), io::FaceClip{}));
   EXPECT_EQ(bare.animations[0].channels.size(), static_cast<std::size_t>(skel().size()) + 1);
 }
 

@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "../support/builtin.h"
 #include "body/pose.h"
 
 namespace coverbal::body {
@@ -23,7 +24,7 @@ Eigen::Matrix4d chain_transform(const Skeleton& s, const std::vector<Quat>& loca
 }
 
 TEST(ForwardKinematics, RejectsMismatchedSpans) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   std::vector<Quat> local(s.size() - 1, Quat::Identity());
   std::vector<Transform> model(s.size());
   EXPECT_FALSE(local_to_model(s, local, Vec3::Zero(), model));
@@ -34,7 +35,7 @@ TEST(ForwardKinematics, RejectsMismatchedSpans) {
 }
 
 TEST(ForwardKinematics, RestPoseGivesRestPositions) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   const Pose pose(s);
   std::vector<Transform> model(s.size());
   ASSERT_TRUE(local_to_model(s, pose, model));
@@ -45,7 +46,7 @@ TEST(ForwardKinematics, RestPoseGivesRestPositions) {
 }
 
 TEST(ForwardKinematics, MatchesAnIndependentMatrixComputation) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   Pose pose(s);
@@ -63,7 +64,7 @@ TEST(ForwardKinematics, MatchesAnIndependentMatrixComputation) {
 }
 
 TEST(ForwardKinematics, RangesComposeToTheWholePass) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   Pose pose(s);
@@ -82,7 +83,7 @@ TEST(ForwardKinematics, RangesComposeToTheWholePass) {
 }
 
 TEST(ForwardKinematics, WorstViolationFindsTheJoint) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   Pose pose(s);
   EXPECT_EQ(worst_violation(s, pose.local).radians, 0.0f);
   const int elbow = s.require("r_elbow");

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "../support/builtin.h"
 #include "body/skeleton.h"
 #include "common/error.h"
 
@@ -196,7 +197,7 @@ TEST(HingeLimit, OneAxisOnly) {
 }
 
 TEST(StandardLimits, InterpolationStaysWithinEveryJointsLimits) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   std::mt19937 rng(21);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
   for (int j = 1; j < s.size(); ++j) {
@@ -214,7 +215,7 @@ TEST(StandardLimits, InterpolationStaysWithinEveryJointsLimits) {
 }
 
 TEST(StandardLimits, ShoulderConeMatchesHumanRanges) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   for (const char* side : {"r", "l"}) {
     const ReachCone& c = s.cone(s.require(std::string(side) + "_shoulder"));
     const float out = side[0] == 'r' ? -1.0f : 1.0f;                     // lateral direction of this side

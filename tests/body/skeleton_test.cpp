@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "../support/builtin.h"
 #include "common/error.h"
 
 namespace coverbal::body {
@@ -52,7 +53,7 @@ TEST(Skeleton, RejectsInvalidData) {
 }
 
 TEST(Skeleton, StandardBodyHas57JointsAnd103Dof) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   EXPECT_EQ(s.size(), 57);
   EXPECT_EQ(s.dof_count(), 103);
   EXPECT_EQ(s.parent(0), -1);
@@ -60,7 +61,7 @@ TEST(Skeleton, StandardBodyHas57JointsAnd103Dof) {
 }
 
 TEST(Skeleton, UsesHAnimNamesWithFullHands) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   for (const char* name :
        {"humanoid_root", "sacroiliac", "vl5", "vt1", "vc4", "skullbase", "temporomandibular",
         "l_sternoclavicular", "l_shoulder", "l_elbow", "l_wrist", "r_sternoclavicular", "r_shoulder",
@@ -80,7 +81,7 @@ TEST(Skeleton, UsesHAnimNamesWithFullHands) {
 }
 
 TEST(Skeleton, AdultProportionsWithArmsHanging) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   const auto rest = s.rest_positions();
   const float top = (rest[s.require("skullbase")] + s.head_top()).y();
   EXPECT_NEAR(top, 1.75f, 0.03f);
@@ -109,7 +110,7 @@ TEST(Skeleton, AdultProportionsWithArmsHanging) {
 }
 
 TEST(Skeleton, EveryJointHasLimitsAndTheRestPoseIsWithinThem) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   std::set<LimitKind> kinds;
   for (int j = 0; j < s.size(); ++j) {
     kinds.insert(s.limit(j).kind);
@@ -126,7 +127,7 @@ TEST(Skeleton, EveryJointHasLimitsAndTheRestPoseIsWithinThem) {
 }
 
 TEST(Skeleton, ChildrenAreListed) {
-  const Skeleton& s = Skeleton::standard();
+  const Skeleton& s = builtin::skeleton();
   const auto c = s.children(s.require("r_wrist"));
   EXPECT_EQ(c.size(), 5u);
   EXPECT_TRUE(s.end_site(s.require("r_index3")).has_value());

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../support/builtin.h"
 #include "body/pose.h"
 #include "io/bvh.h"
 #include "run.h"
@@ -91,7 +92,7 @@ TEST(Cli, BodyDemoVisitsItsTargetsWithinTheLimits) {
   const auto r = run_coverbal("body-demo -o " + dir.string());
   ASSERT_EQ(r.status, 0) << r.out;
   const io::BvhFile f = io::parse_bvh(slurp(dir / "body-demo.bvh"));
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   ASSERT_EQ(f.joints.size(), 57u);
   ASSERT_GT(f.motion.frame_count(), 600);
   EXPECT_NEAR(f.frame_time, 1.0f / 60.0f, 1e-6f);

@@ -6,6 +6,7 @@
 
 #include <set>
 
+#include "../support/builtin.h"
 #include "common/error.h"
 #include "speech/inventory.h"
 #include "speech/synthesizer.h"
@@ -16,7 +17,7 @@ namespace {
 using ::testing::HasSubstr;
 
 TEST(FaceModel, ChannelsAreTheAvatarsMorphTargets) {
-  const auto& m = FaceModel::standard();
+  const auto& m = builtin::face_model();
   EXPECT_THAT(m.channels(),
               ::testing::ElementsAre("viseme_sil", "viseme_PP", "viseme_FF", "viseme_TH", "viseme_DD",
                                      "viseme_kk", "viseme_CH", "viseme_SS", "viseme_nn", "viseme_RR",
@@ -79,7 +80,7 @@ std::set<std::string> phonemes_spoken(const char* const* texts, std::size_t n, c
 }
 
 TEST(FaceModel, EveryPhonemeEspeakSpeaksHasAViseme) {
-  const auto& m = FaceModel::standard();
+  const auto& m = builtin::face_model();
   const auto en = phonemes_spoken(kEnglish, std::size(kEnglish), "en");
   const auto de = phonemes_spoken(kGerman, std::size(kGerman), "de");
   // The texts reach much of each inventory.
@@ -95,7 +96,7 @@ TEST(FaceModel, EveryPhonemeEspeakSpeaksHasAViseme) {
 
 TEST(FaceModel, EveryPhonemeOfTheInventoryHasAViseme) {
   // data/speech/phonemes.json lists every phoneme of espeak-ng's en and de tables.
-  const auto& m = FaceModel::standard();
+  const auto& m = builtin::face_model();
   for (const auto& lang : speech::languages()) {
     for (const auto& [symbol, cls] : lang.phonemes) {
       EXPECT_TRUE(m.target(lang.code, symbol)) << lang.code << " phoneme '" << symbol << "'";
@@ -107,7 +108,7 @@ TEST(FaceModel, EveryPhonemeOfTheInventoryHasAViseme) {
 }
 
 TEST(FaceModel, ObviousVisemes) {
-  const auto& m = FaceModel::standard();
+  const auto& m = builtin::face_model();
   for (const char* v : {"en", "de"}) {
     EXPECT_EQ(m.target(v, "p")->viseme, Viseme::kPP);
     EXPECT_EQ(m.target(v, "m")->viseme, Viseme::kPP);

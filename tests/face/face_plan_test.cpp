@@ -9,6 +9,7 @@
 #include <new>
 
 #include "../support/alloc_counter.h"
+#include "../support/builtin.h"
 #include "body/skeleton.h"
 #include "common/error.h"
 #include "speech/synthesizer.h"
@@ -30,7 +31,7 @@ speech::Phrase say(std::initializer_list<const char*> words, std::string voice =
 struct Sampled {
   std::vector<float> w;
   float jaw = 0.0f;
-  float operator[](const char* channel) const { return w[FaceModel::standard().find_channel(channel)]; }
+  float operator[](const char* channel) const { return w[builtin::face_model().find_channel(channel)]; }
 };
 
 Sampled at(const FacePlan& plan, double t) {
@@ -41,7 +42,7 @@ Sampled at(const FacePlan& plan, double t) {
 }
 
 std::string strongest_viseme(const Sampled& s) {
-  const auto& m = FaceModel::standard();
+  const auto& m = builtin::face_model();
   int best = 0;
   for (int v = 0; v < kVisemeCount; ++v) {
     if (s.w[m.viseme_channel(static_cast<Viseme>(v))] > s.w[m.viseme_channel(static_cast<Viseme>(best))])
@@ -57,7 +58,7 @@ double middle(const speech::Phrase& p, const speech::Phoneme& ph) {
 TEST(FacePlan, LipsCloseForBilabialsAndOpenForVowels) {
   const speech::Phrase p = say({"papa", "mama", "baba"});
   const PlacedPhrase placed[] = {{&p, 0.0}};
-  const FacePlan plan = FacePlan::build(FaceModel::standard(), placed);
+  const FacePlan plan = FacePlan::build(builtin::face_model(), builtin::skeleton(), placed);
   int checked = 0;
   for (const auto& ph : p.phonemes) {
     const Sampled s = at(plan, middle(p, ph));
@@ -78,8 +79,8 @@ TEST(FacePlan, CoarticulationAnticipatesAndBlends) {
   // more than at the s of "seen".
   const speech::Phrase soon = say({"soon"}), seen = say({"seen"});
   const PlacedPhrase a[] = {{&soon, 0.0}}, b[] = {{&seen, 0.0}};
-  const FacePlan pa = FacePlan::build(FaceModel::standard(), a),
-                 pb = FacePlan::build(FaceModel::standard(), b);
+  const FacePlan pa = FacePlan::build(builtin::face_model(), builtin::skeleton(), a),
+                 pb = FacePlan::build(builtin::face_model(), builtin::skeleton(), b);
   auto s_middle = [](const speech::Phrase& p) {
     for (const auto& ph : p.phonemes) {
       if (ph.symbol == "s") return middle(p, ph);
@@ -95,8 +96,8 @@ TEST(FacePlan, CoarticulationAnticipatesAndBlends) {
 TEST(FacePlan, WeightsAreContinuousBoundedAndVisemesSumToOne) {
   const speech::Phrase p = say({"The", "quick", "brown", "fox", "jumps", "over", "the", "lazy", "dog."});
   const PlacedPhrase placed[] = {{&p, 0.5}};
-  const FacePlan plan = FacePlan::build(FaceModel::standard(), placed);
-  const auto& m = FaceModel::standard();
+  const FacePlan plan = FacePlan::build(builtin::face_model(), builtin::skeleton(), placed);
+  const auto& m = builtin::face_model();
   std::vector<float> prev;
   for (double t = 0.0; t < plan.duration(); t += 0.001) {
     const Sampled s = at(plan, t);
@@ -120,8 +121,8 @@ TEST(FacePlan, WeightsAreContinuousBoundedAndVisemesSumToOne) {
 TEST(FacePlan, JawOpensForVowelsWithinTheHingeLimits) {
   const speech::Phrase p = say({"papa", "mama"});
   const PlacedPhrase placed[] = {{&p, 0.0}};
-  const FacePlan plan = FacePlan::build(FaceModel::standard(), placed);
-  const auto& sk = body::Skeleton::standard();
+  const FacePlan plan = FacePlan::build(builtin::face_model(), builtin::skeleton(), placed);
+  const auto& sk = builtin::skeleton();
   const int jaw = sk.require("temporomandibular");
   const auto& hinge = sk.hinge(jaw);
   for (double t = -1.0; t < plan.duration() + 1.0; t += 0.002) {
@@ -146,13 +147,13 @@ TEST(FacePlan, JawOpensForVowelsWithinTheHingeLimits) {
 TEST(FacePlan, BrowsRiseOnAccentsMostOnTheNucleus) {
   const speech::Phrase p = say({"and", "make", "it", "this", "big."}, "en", 3);
   const PlacedPhrase placed[] = {{&p, 1.0}};
-  const FacePlan plan = FacePlan::build(FaceModel::standard(), placed);
+  const FacePlan plan = FacePlan::build(builtin::face_model(), builtin::skeleton(), placed);
   ASSERT_EQ(plan.brow_raises().size(), p.accents.size());
   const auto* nucleus = p.nucleus_accent();
   ASSERT_NE(nucleus, nullptr);
   const auto& ns = p.syllables[nucleus->syllable];
   const double on = 1.0 + p.seconds(ns.start), off = 1.0 + p.seconds(ns.end);
-  const auto& brow = FaceModel::standard().brow();
+  const auto& brow = builtin::face_model().brow();
   EXPECT_NEAR(at(plan, (on + off) / 2)["brow_up"], brow.nucleus, 1e-4f);
   // It rises before the syllable (attack), and is down well before and well after.
   EXPECT_GT(at(plan, on - brow.attack / 2)["brow_up"], 0.1f);
@@ -175,13 +176,13 @@ TEST(FacePlan, BlinksAreSeededAndNatural) {
   FacePlanOptions o;
   o.duration = 120.0;
   o.blink_seed = 7;
-  const FacePlan a = FacePlan::build(FaceModel::standard(), placed, {}, o);
-  const FacePlan b = FacePlan::build(FaceModel::standard(), placed, {}, o);
+  const FacePlan a = FacePlan::build(builtin::face_model(), builtin::skeleton(), placed, {}, o);
+  const FacePlan b = FacePlan::build(builtin::face_model(), builtin::skeleton(), placed, {}, o);
   o.blink_seed = 8;
-  const FacePlan c = FacePlan::build(FaceModel::standard(), placed, {}, o);
+  const FacePlan c = FacePlan::build(builtin::face_model(), builtin::skeleton(), placed, {}, o);
   EXPECT_EQ(a.bake(60.0, 7200), b.bake(60.0, 7200));  // the same bytes
   EXPECT_NE(a.bake(60.0, 7200), c.bake(60.0, 7200));
-  const auto& bp = FaceModel::standard().blink();
+  const auto& bp = builtin::face_model().blink();
   const auto blinks = a.blinks();
   // About one blink every mean interval; each gap within [min, max].
   EXPECT_GT(blinks.size(), 120.0 / bp.mean_interval * 0.6);
@@ -199,7 +200,7 @@ TEST(FacePlan, BlinksAreSeededAndNatural) {
 
 TEST(FacePlan, ExpressionsWithIntensityOnsetAndOffset) {
   const Expression e[] = {{"happy", 0.6f, 1.0, 2.0, 0.2, 0.4}, {"angry", 0.5f, 3.0, 4.0, 0.1, 0.1}};
-  const FacePlan plan = FacePlan::build(FaceModel::standard(), {}, e);
+  const FacePlan plan = FacePlan::build(builtin::face_model(), builtin::skeleton(), {}, e);
   EXPECT_EQ(at(plan, 0.9)["happy"], 0.0f);
   EXPECT_GT(at(plan, 1.1)["happy"], 0.0f);
   EXPECT_LT(at(plan, 1.1)["happy"], 0.6f);
@@ -211,7 +212,7 @@ TEST(FacePlan, ExpressionsWithIntensityOnsetAndOffset) {
   EXPECT_EQ(at(plan, 3.5)["happy"], 0.0f);
   for (const char* name : {"neutral", "sad", "surprised"}) {
     const Expression one[] = {{name, 1.0f, 0.0, 1.0}};
-    const FacePlan p = FacePlan::build(FaceModel::standard(), {}, one);
+    const FacePlan p = FacePlan::build(builtin::face_model(), builtin::skeleton(), {}, one);
     if (std::string(name) != "neutral") {
       EXPECT_FLOAT_EQ(at(p, 0.5)[name], 1.0f);
     }
@@ -222,7 +223,7 @@ TEST(FacePlan, ExpressionsWithIntensityOnsetAndOffset) {
 TEST(FacePlan, PhrasesOnTheUtteranceClock) {
   const speech::Phrase a = say({"mama"}), b = say({"papa"});
   const PlacedPhrase placed[] = {{&a, 0.0}, {&b, 3.0}};
-  const FacePlan plan = FacePlan::build(FaceModel::standard(), placed);
+  const FacePlan plan = FacePlan::build(builtin::face_model(), builtin::skeleton(), placed);
   EXPECT_NEAR(plan.duration(), 3.0 + b.duration() + 1.0, 1e-9);
   EXPECT_GT(at(plan, 2.5)["viseme_sil"], 0.99f);  // the pause between them
   const auto first_p =
@@ -238,7 +239,7 @@ TEST(FacePlan, SamplingAllocatesNothing) {
   const speech::Phrase p = say({"The", "quick", "brown", "fox", "jumps."}, "en", 2);
   const PlacedPhrase placed[] = {{&p, 0.0}};
   const Expression e[] = {{"happy", 0.5f, 0.0, 1.0}};
-  const FacePlan plan = FacePlan::build(FaceModel::standard(), placed, e);
+  const FacePlan plan = FacePlan::build(builtin::face_model(), builtin::skeleton(), placed, e);
   std::vector<float> w(plan.channel_count());
   float jaw = 0.0f, sum = 0.0f;
   const coverbal::testing::AllocationCounter allocations;
@@ -251,29 +252,31 @@ TEST(FacePlan, SamplingAllocatesNothing) {
 }
 
 TEST(FacePlanBadInput, RefusedWithClearErrors) {
-  const auto& m = FaceModel::standard();
+  const auto& m = builtin::face_model();
   const PlacedPhrase null_phrase[] = {{nullptr, 0.0}};
-  EXPECT_THAT([&] { FacePlan::build(m, null_phrase); }, ::testing::ThrowsMessage<Error>(HasSubstr("null")));
+  EXPECT_THAT([&] { FacePlan::build(m, builtin::skeleton(), null_phrase); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("null")));
   speech::Phrase fake;
   fake.sample_rate = 22050;
   fake.voice = "en";
   fake.samples.resize(100);
   fake.phonemes.push_back(speech::Phoneme{"QQ", 0, 100, 0, 0});
   const PlacedPhrase bad[] = {{&fake, 0.0}};
-  EXPECT_THAT([&] { FacePlan::build(m, bad); },
+  EXPECT_THAT([&] { FacePlan::build(m, builtin::skeleton(), bad); },
               ::testing::ThrowsMessage<Error>(HasSubstr("phoneme 'QQ' of voice 'en'")));
   const PlacedPhrase negative[] = {{&fake, -1.0}};
-  EXPECT_THAT([&] { FacePlan::build(m, negative); }, ::testing::ThrowsMessage<Error>(HasSubstr("negative")));
+  EXPECT_THAT([&] { FacePlan::build(m, builtin::skeleton(), negative); },
+              ::testing::ThrowsMessage<Error>(HasSubstr("negative")));
   const Expression unknown[] = {{"bored", 1.0f, 0.0, 1.0}};
-  EXPECT_THAT([&] { FacePlan::build(m, {}, unknown); },
+  EXPECT_THAT([&] { FacePlan::build(m, builtin::skeleton(), {}, unknown); },
               ::testing::ThrowsMessage<Error>(HasSubstr("unknown expression 'bored'")));
   const Expression strong[] = {{"happy", 1.5f, 0.0, 1.0}};
-  EXPECT_THAT([&] { FacePlan::build(m, {}, strong); },
+  EXPECT_THAT([&] { FacePlan::build(m, builtin::skeleton(), {}, strong); },
               ::testing::ThrowsMessage<Error>(HasSubstr("intensity")));
   const Expression backwards[] = {{"happy", 0.5f, 2.0, 1.0}};
-  EXPECT_THAT([&] { FacePlan::build(m, {}, backwards); },
+  EXPECT_THAT([&] { FacePlan::build(m, builtin::skeleton(), {}, backwards); },
               ::testing::ThrowsMessage<Error>(HasSubstr("offset")));
-  const FacePlan empty = FacePlan::build(m, {});
+  const FacePlan empty = FacePlan::build(m, builtin::skeleton(), {});
   std::vector<float> wrong(3);
   EXPECT_FALSE(empty.sample(0.0, wrong));
   EXPECT_THROW(empty.bake(0.0, 10), Error);

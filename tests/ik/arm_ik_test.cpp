@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "../support/builtin.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 #include "ik/arm_sampling.h"
@@ -16,10 +17,10 @@ using body::kDegToRad;
 using body::kPi;
 
 struct Fixture {
-  const body::Skeleton& s = body::Skeleton::standard();
-  const ArmParameters& p = ArmParameters::standard();
-  ArmModel right = ArmModel::build(s, Side::kRight);
-  ArmModel left = ArmModel::build(s, Side::kLeft);
+  const body::Skeleton& s = builtin::skeleton();
+  const ArmParameters& p = builtin::arm_parameters();
+  ArmModel right = ArmModel::build(s, Arm::kRight, builtin::arm_parameters());
+  ArmModel left = ArmModel::build(s, Arm::kLeft, builtin::arm_parameters());
   body::Pose pose{s};
   std::vector<body::Transform> model = std::vector<body::Transform>(s.size());
   body::Transform torso;
@@ -109,11 +110,11 @@ TEST(ArmIk, AnyMaximumSwivelStepGivesAFiniteSolveWithinLimits) {
 }
 
 TEST(ArmIk, TheModelTakesItsSwivelReferenceFromTheGivenParameters) {
-  const body::Skeleton& s = body::Skeleton::standard();
-  ArmParameters p = ArmParameters::standard();
+  const body::Skeleton& s = builtin::skeleton();
+  ArmParameters p = builtin::arm_parameters();
   p.reference_elbow = Vec3(1.0f, 0.0f, 0.0f);
-  const ArmModel standard = ArmModel::build(s, Side::kRight);
-  const ArmModel custom = ArmModel::build(s, Side::kRight, p);
+  const ArmModel standard = ArmModel::build(s, Arm::kRight, builtin::arm_parameters());
+  const ArmModel custom = ArmModel::build(s, Arm::kRight, p);
   EXPECT_GT((standard.reference_elbow - custom.reference_elbow).norm(), 0.1f);
 }
 
@@ -316,7 +317,7 @@ TEST(ArmIk, SmallTargetChangesGiveSmallJointChanges) {
 }
 
 TEST(ArmIk, StandardParametersAreReadFromData) {
-  const ArmParameters& p = ArmParameters::standard();
+  const ArmParameters& p = builtin::arm_parameters();
   EXPECT_GT(p.d_max, p.d_min);
   EXPECT_NEAR(p.theta_R, 1.10f, 1e-6f);
   EXPECT_THROW(ArmParameters::from_json("{}"), Error);

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "../support/builtin.h"
 #include "body/pose.h"
 #include "common/error.h"
 
@@ -30,7 +31,7 @@ MotionClip random_clip(const body::Skeleton& s, int frames, unsigned seed) {
 }
 
 TEST(Bvh, RoundTripKeepsHierarchyAndMotion) {
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   const MotionClip clip = random_clip(s, 25, 3);
   const BvhFile f = parse_bvh(bvh_text(s, clip));
   ASSERT_EQ(f.joints.size(), static_cast<std::size_t>(s.size()));
@@ -65,7 +66,7 @@ TEST(Bvh, RoundTripKeepsHierarchyAndMotion) {
 
 TEST(Bvh, PosesFromTheFileGiveTheSameBody) {
   // FK of the pose read back equals FK of the pose written: positions within 0.01 mm.
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   const MotionClip clip = random_clip(s, 3, 9);
   const BvhFile f = parse_bvh(bvh_text(s, clip));
   std::vector<body::Transform> a(s.size()), b(s.size());
@@ -79,7 +80,7 @@ TEST(Bvh, PosesFromTheFileGiveTheSameBody) {
 }
 
 TEST(Bvh, RejectsMalformedFiles) {
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   MotionClip bad;
   bad.joint_count = 3;
   EXPECT_THROW(bvh_text(s, bad), Error);
@@ -132,7 +133,7 @@ TEST(Bvh, RejectsMalformedFiles) {
 }
 
 TEST(Bvh, RefusesToWriteNonFiniteMotion) {
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   MotionClip clip = random_clip(s, 3, 7);
   EXPECT_NO_THROW(bvh_text(s, clip));
   MotionClip nan_rotation = clip;
@@ -152,7 +153,7 @@ TEST(Bvh, RefusesToWriteNonFiniteMotion) {
 }
 
 TEST(Bvh, TextIsDeterministicAndLocaleFree) {
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   const MotionClip clip = random_clip(s, 2, 4);
   const std::string a = bvh_text(s, clip), b = bvh_text(s, clip);
   EXPECT_EQ(a, b);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../support/alloc_counter.h"
+#include "../support/builtin.h"
 #include "common/error.h"
 #include "kinematics.h"
 #include "motor/agent.h"
@@ -18,7 +19,7 @@ namespace {
 
 using body::Quat;
 using body::Vec3;
-using ik::Side;
+using spec::Arm;
 using testing::Sampled;
 
 constexpr double kDt = 1.0 / testing::kRate;
@@ -40,7 +41,7 @@ void record(Agent& agent, double t0, double t1, Recording& r, std::vector<double
   std::vector<double> times;
   for (int k = 0; t0 + k * kDt <= t1 + 1e-9; ++k) times.push_back(t0 + k * kDt);
   r.right.t0 = r.left.t0 = t0;
-  const auto& box = TrajectoryParams::standard().torso;
+  const auto& box = builtin::trajectory_params().torso;
   std::sort(extra.begin(), extra.end());
   std::size_t e = 0;
   std::vector<Quat> previous;
@@ -48,7 +49,7 @@ void record(Agent& agent, double t0, double t1, Recording& r, std::vector<double
     for (; e < extra.size() && extra[e] < t; ++e) agent.update(extra[e]);
     agent.update(t);
     if (!previous.empty()) {
-      for (Side side : {Side::kRight, Side::kLeft}) {
+      for (Arm side : {Arm::kRight, Arm::kLeft}) {
         const ik::ArmModel& a = agent.arm(side).arm();
         for (int j : {a.clavicle, a.shoulder, a.elbow, a.wrist}) {
           r.worst_joint_step =
@@ -57,9 +58,9 @@ void record(Agent& agent, double t0, double t1, Recording& r, std::vector<double
       }
     }
     previous = agent.pose().local;
-    r.right.x.push_back(agent.wrist_position(Side::kRight));
-    r.left.x.push_back(agent.wrist_position(Side::kLeft));
-    for (Side side : {Side::kRight, Side::kLeft}) {
+    r.right.x.push_back(agent.wrist_position(Arm::kRight));
+    r.left.x.push_back(agent.wrist_position(Arm::kLeft));
+    for (Arm side : {Arm::kRight, Arm::kLeft}) {
       const ArmMcp& arm = agent.arm(side);
       if (const Trajectory* tr = arm.active_trajectory()) {
         r.max_acceleration = std::max(r.max_acceleration, tr->spline().max_acceleration());
@@ -131,7 +132,8 @@ ArmGesture static_gesture(int id, const Vec3d& x, double t_s, double hold, Retra
 }
 
 TEST(ArmMcp, RefusesInvalidGestures) {
-  ArmMcp mcp(body::Skeleton::standard(), Side::kRight);
+  ArmMcp mcp(builtin::skeleton(), Arm::kRight, builtin::motor_params(), builtin::trajectory_params(),
+             builtin::arm_parameters());
   auto c = circle_gesture(1, 1.0, 2.8);
   ArmGesture g = c.gesture;
   g.start_position.x() = NAN;
@@ -185,12 +187,13 @@ TEST(ArmMcp, RefusesInvalidGestures) {
 }
 
 TEST(ArmMcp, GestureRunsThroughItsPhasesFromRest) {
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   auto c = circle_gesture(1, 1.0, 2.8);
   const std::vector<OrientationKey> orientation = {{1.0, kFingersAhead}, {2.5, kFingersUp}};
   c.gesture.orientation = orientation;
-  agent.arm(Side::kRight).add(c.gesture);
-  EXPECT_EQ(agent.arm(Side::kRight).state(1), GestureState::kPending);
+  agent.arm(Arm::kRight).add(c.gesture);
+  EXPECT_EQ(agent.arm(Arm::kRight).state(1), GestureState::kPending);
   Recording r;
   record(agent, 0.0, 4.5, r);
   EXPECT_EQ(trace(r, 1), (std::vector<std::string>{"preparation+", "preparation-", "stroke+", "stroke-",
@@ -200,14 +203,13 @@ TEST(ArmMcp, GestureRunsThroughItsPhasesFromRest) {
   EXPECT_DOUBLE_EQ(find(r, 1, Phase::kStroke, false)->time, 2.5);
   EXPECT_DOUBLE_EQ(find(r, 1, Phase::kRetraction, true)->time, 2.8);
   EXPECT_EQ(find(r, 1, Phase::kPreparation, true)->delay, 0.0);
-  EXPECT_EQ(agent.arm(Side::kRight).state(1), GestureState::kDone);
+  EXPECT_EQ(agent.arm(Arm::kRight).state(1), GestureState::kDone);
   // The wrist where the strokes put it, at their times (frames fall on them).
   EXPECT_LT((r.right.x[r.right.index(1.0)] - c.circle.start.position).norm(), 1e-4);
   for (const auto& s : c.circle.strokes)
     EXPECT_LT((r.right.x[r.right.index(s.end_time)] - s.end_position).norm(), 1e-4);
   // Back at rest.
-  const Vec3d rest =
-      MotorParams::standard().retraction_target(Side::kRight, Retraction::kRest, Vec3d::Zero());
+  const Vec3d rest = builtin::motor_params().retraction_target(Arm::kRight, Retraction::kRest, Vec3d::Zero());
   EXPECT_LT((r.right.x.back() - rest).norm(), 1e-4);
   // The hand orientation keys are met (the wrist admits them).
   EXPECT_TRUE(r.always_reached);
@@ -226,10 +228,11 @@ TEST(ArmMcp, GestureRunsThroughItsPhasesFromRest) {
 TEST(ArmMcp, RetractionStartsAtTheExactHoldEnd) {
   // The hold ends between two frames: hold end and retraction start are stamped at its exact time, and the
   // retraction runs from the held position at rest from then on (C1 with the hold).
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   const double hold = 2.8 + 0.4 * kDt;
   auto c = circle_gesture(1, 1.0, hold);
-  agent.arm(Side::kRight).add(c.gesture);
+  agent.arm(Arm::kRight).add(c.gesture);
   Recording r;
   record(agent, 0.0, 4.5, r);
   ASSERT_NE(find(r, 1, Phase::kHold, false), nullptr);
@@ -240,42 +243,45 @@ TEST(ArmMcp, RetractionStartsAtTheExactHoldEnd) {
 }
 
 TEST(ArmMcp, PositionConstraintsMetAtTheirTimesThroughIkAndFk) {
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   auto c = circle_gesture(1, 1.0, 2.8);
-  agent.arm(Side::kRight).add(c.gesture);
+  agent.arm(Arm::kRight).add(c.gesture);
   // First find the constraint times (the preparation's activation depends on the log law), then run again
   // stepping exactly onto each.
-  Agent probe;
-  probe.arm(Side::kRight).add(c.gesture);
+  Agent probe(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
+  probe.arm(Arm::kRight).add(c.gesture);
   std::vector<PositionConstraint> constraints;
   for (double t = 0.0; t < 2.7; t += kDt) {
     probe.update(t);
-    const Trajectory* tr = probe.arm(Side::kRight).active_trajectory();
-    if (probe.arm(Side::kRight).state(1) == GestureState::kPreparation && constraints.empty()) {
+    const Trajectory* tr = probe.arm(Arm::kRight).active_trajectory();
+    if (probe.arm(Arm::kRight).state(1) == GestureState::kPreparation && constraints.empty()) {
       constraints.assign(tr->position_constraints().begin(), tr->position_constraints().end());
     }
   }
   // Start, preparation end (and any circumventing via point), three curves: 3c + g + 1.
   ASSERT_GE(constraints.size(), 1u + 1u + 3u * 3u);
   for (const auto& p : constraints) {
-    while (agent.arm(Side::kRight).hand_state().time < p.time - 1e-12) {
-      agent.update(std::min(p.time, agent.arm(Side::kRight).hand_state().time + kDt));
+    while (agent.arm(Arm::kRight).hand_state().time < p.time - 1e-12) {
+      agent.update(std::min(p.time, agent.arm(Arm::kRight).hand_state().time + kDt));
     }
-    EXPECT_LT((agent.wrist_position(Side::kRight) - p.position).norm(), 1e-4) << p.time;
+    EXPECT_LT((agent.wrist_position(Arm::kRight) - p.position).norm(), 1e-4) << p.time;
   }
 }
 
 TEST(ArmMcp, PreparationActivatesItselfByTheLogarithmicLaw) {
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   const Vec3d x_s(-0.05, 1.3, 0.4);
-  agent.arm(Side::kRight).add(static_gesture(3, x_s, 2.0, 2.5, Retraction::kRest));
+  agent.arm(Arm::kRight).add(static_gesture(3, x_s, 2.0, 2.5, Retraction::kRest));
   // The arm starts in its rest posture.
-  const Vec3d x0 = MotorParams::standard().retraction_target(Side::kRight, Retraction::kRest, Vec3d::Zero());
+  const Vec3d x0 = builtin::motor_params().retraction_target(Arm::kRight, Retraction::kRest, Vec3d::Zero());
   Recording r;
   record(agent, 0.0, 2.2, r);
   const MotorEvent* start = find(r, 3, Phase::kPreparation, true);
   ASSERT_NE(start, nullptr);
-  const double T = preparation_duration(TrajectoryParams::standard(), x0, x_s);
+  const double T = preparation_duration(builtin::trajectory_params(), x0, x_s);
   // The first frame at which now + T reaches the stroke onset.
   EXPECT_GE(start->time + T, 2.0 - 1e-9);
   EXPECT_LT(start->time + T, 2.0 + kDt);
@@ -283,22 +289,23 @@ TEST(ArmMcp, PreparationActivatesItselfByTheLogarithmicLaw) {
   EXPECT_LT((r.right.x[r.right.index(2.0)] - x_s).norm(), 1e-4);
   // The static gesture holds at x_s.
   EXPECT_LT((r.right.x.back() - x_s).norm(), 1e-4);
-  EXPECT_EQ(agent.arm(Side::kRight).state(3), GestureState::kHold);
+  EXPECT_EQ(agent.arm(Arm::kRight).state(3), GestureState::kHold);
 }
 
 TEST(ArmMcp, NextPreparationCutsOffTheRetractionC1) {
   // Co-articulation: the second gesture's preparation takes over the retraction of the first in mid-flight.
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   auto first = circle_gesture(1, 1.0, 2.6);
-  agent.arm(Side::kRight).add(first.gesture);
+  agent.arm(Arm::kRight).add(first.gesture);
   Recording r;
   record(agent, 0.0, 2.75, r);  // the retraction runs
-  EXPECT_EQ(agent.arm(Side::kRight).state(1), GestureState::kRetraction);
-  const Vec3d moving = agent.arm(Side::kRight).hand_state().velocity;
+  EXPECT_EQ(agent.arm(Arm::kRight).state(1), GestureState::kRetraction);
+  const Vec3d moving = agent.arm(Arm::kRight).hand_state().velocity;
   EXPECT_GT(moving.norm(), 0.05);
   // Planned while the first one executes: onset soon enough that it must take over the retraction.
   auto second = circle_gesture(2, 3.2, 4.9, Retraction::kRest, Vec3d(-0.08, 1.18, 0.32));
-  agent.arm(Side::kRight).add(second.gesture);
+  agent.arm(Arm::kRight).add(second.gesture);
   Recording r2;
   record(agent, 2.75 + kDt, 6.5, r2);
   EXPECT_EQ(trace(r2, 1), (std::vector<std::string>{"retraction-"}));
@@ -325,8 +332,9 @@ TEST(ArmMcp, NextPreparationCutsOffTheRetractionC1) {
 }
 
 TEST(ArmMcp, DirectTransitionFromAHoldAndLateGestures) {
-  Agent agent;
-  ArmMcp& arm = agent.arm(Side::kRight);
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
+  ArmMcp& arm = agent.arm(Arm::kRight);
   arm.add(static_gesture(1, Vec3d(-0.15, 1.25, 0.35), 1.0, 1.6, Retraction::kNone));
   arm.add(static_gesture(2, Vec3d(-0.05, 1.1, 0.35), 2.2, 2.6, Retraction::kInterimRest));
   Recording r;
@@ -343,7 +351,7 @@ TEST(ArmMcp, DirectTransitionFromAHoldAndLateGestures) {
   EXPECT_DOUBLE_EQ(r2.events.front().time, find(r2, 2, Phase::kPreparation, true)->time);
   EXPECT_EQ(trace(r2, 2).back(), "retraction-");
   const Vec3d interim =
-      MotorParams::standard().retraction_target(Side::kRight, Retraction::kInterimRest, Vec3d::Zero());
+      builtin::motor_params().retraction_target(Arm::kRight, Retraction::kInterimRest, Vec3d::Zero());
   EXPECT_LT((r2.right.x.back() - interim).norm(), 1e-4);
   arm.add(static_gesture(3, far, 4.5 + 0.05, 5.0, Retraction::kRest));
   Recording r3;
@@ -354,9 +362,9 @@ TEST(ArmMcp, DirectTransitionFromAHoldAndLateGestures) {
   const MotorEvent* onset = find(r3, 3, Phase::kStroke, true);
   // Late, the preparation still takes the log law's time (up to a tenth less): never a faster one.
   const double law =
-      preparation_duration(TrajectoryParams::standard(), r3.right.x[r3.right.index(late->time)], far);
+      preparation_duration(builtin::trajectory_params(), r3.right.x[r3.right.index(late->time)], far);
   EXPECT_GE(onset->time - late->time,
-            std::max(TrajectoryParams::standard().min_preparation, 0.9 * law) - 1e-6);
+            std::max(builtin::trajectory_params().min_preparation, 0.9 * law) - 1e-6);
   EXPECT_LE(onset->time - late->time, law + 1e-6);
   EXPECT_LT((r3.right.x[r3.right.index(onset->time)] - far).norm(), 2e-3);  // onset between frames
   Sampled all = r.right;
@@ -368,21 +376,22 @@ TEST(ArmMcp, DirectTransitionFromAHoldAndLateGestures) {
 TEST(ArmMcp, RetractionAroundTheTorsoAddsTheFinalPeak) {
   // Figure 8: a circle on the left of the chest for the right hand; its retraction to the right hip would
   // cross the torso, a circumventing stroke takes it round, with a small final speed peak.
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   auto c = circle_gesture(1, 1.2, 2.7, Retraction::kRest, Vec3d(0.0, 1.25, 0.25));
-  agent.arm(Side::kRight).add(c.gesture);
+  agent.arm(Arm::kRight).add(c.gesture);
   Recording r;
   int circumventions = 0;
   double t_retraction = 0.0;
   for (double t = 0.0; t <= 4.5; t += kDt) {
     agent.update(t);
-    r.right.x.push_back(agent.wrist_position(Side::kRight));
-    const Trajectory* tr = agent.arm(Side::kRight).active_trajectory();
-    if (tr && agent.arm(Side::kRight).state(1) == GestureState::kRetraction) {
+    r.right.x.push_back(agent.wrist_position(Arm::kRight));
+    const Trajectory* tr = agent.arm(Arm::kRight).active_trajectory();
+    if (tr && agent.arm(Arm::kRight).state(1) == GestureState::kRetraction) {
       circumventions = tr->circumventions();
       if (t_retraction == 0.0) t_retraction = t;
     }
-    EXPECT_FALSE(TrajectoryParams::standard().torso.contains(agent.wrist_position(Side::kRight))) << t;
+    EXPECT_FALSE(builtin::trajectory_params().torso.contains(agent.wrist_position(Arm::kRight))) << t;
   }
   EXPECT_GE(circumventions, 1);
   const auto v = r.right.speed();
@@ -391,8 +400,9 @@ TEST(ArmMcp, RetractionAroundTheTorsoAddsTheFinalPeak) {
 }
 
 TEST(ArmMcp, HandShapeAndSwivelLmps) {
-  const auto& s = body::Skeleton::standard();
-  Agent agent;
+  const auto& s = builtin::skeleton();
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   ArmGesture g = static_gesture(1, Vec3d(-0.15, 1.2, 0.35), 1.0, 2.0, Retraction::kRest);
   // A fist-like shape: every finger flexed half its range.
   HandShapeKey fist{1.0, {}};
@@ -410,7 +420,7 @@ TEST(ArmMcp, HandShapeAndSwivelLmps) {
   const std::vector<SwivelKey> swivel = {{1.0, 0.5f}, {1.8, 0.2f}};
   g.hand_shape = hand;
   g.swivel = swivel;
-  agent.arm(Side::kRight).add(g);
+  agent.arm(Arm::kRight).add(g);
   float swivel_at_1 = 0.0f, swivel_at_18 = 0.0f;
   float worst = 0.0f;
   int hits = 0;  // frames on the keys: the checks below ran
@@ -418,7 +428,7 @@ TEST(ArmMcp, HandShapeAndSwivelLmps) {
     agent.update(t);
     if (std::abs(t - 1.0) < 1e-9) {
       ++hits;
-      swivel_at_1 = agent.arm(Side::kRight).last_solution().swivel;
+      swivel_at_1 = agent.arm(Arm::kRight).last_solution().swivel;
       for (int j = 0; j < kHandJoints; ++j) {
         const int joint = s.require("r_" + std::string(kHandJointNames[j]));
         EXPECT_LT(body::rotation_distance(agent.pose().local[joint], fist.shape[j]), 1e-3f)
@@ -427,7 +437,7 @@ TEST(ArmMcp, HandShapeAndSwivelLmps) {
     }
     if (std::abs(t - 1.8) < 1e-9) {
       ++hits;
-      swivel_at_18 = agent.arm(Side::kRight).last_solution().swivel;
+      swivel_at_18 = agent.arm(Arm::kRight).last_solution().swivel;
     }
     worst = std::max(worst, body::worst_violation(s, agent.pose().local).radians);
   }
@@ -443,13 +453,14 @@ TEST(ArmMcp, HandShapeAndSwivelLmps) {
 }
 
 TEST(ArmMcp, OrientationLmpReachesItsKeysAndStaysContinuous) {
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   auto c = circle_gesture(1, 1.0, 2.8);
   const Quat k0 = kFingersAhead, k1 = kFingersUp;
   const std::vector<OrientationKey> orientation = {{1.0, k0}, {2.5, k1}};
   c.gesture.orientation = orientation;
-  agent.arm(Side::kRight).add(c.gesture);
-  const int wrist = agent.arm(Side::kRight).arm().wrist;
+  agent.arm(Arm::kRight).add(c.gesture);
+  const int wrist = agent.arm(Arm::kRight).arm().wrist;
   Quat previous = Quat::Identity();
   float worst_step = 0.0f;
   int hits = 0;  // frames on the keys: the checks below ran
@@ -474,8 +485,9 @@ TEST(ArmMcp, OrientationLmpReachesItsKeysAndStaysContinuous) {
 }
 
 TEST(HeadMcp, GazeKeysWithinLimits) {
-  const auto& s = body::Skeleton::standard();
-  Agent agent;
+  const auto& s = builtin::skeleton();
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   const std::vector<HeadKey> keys = {{1.0, Vec3(0.3f, 0.1f, 1.0f)},
                                      {1.6, Vec3(-0.4f, -0.1f, 1.0f)},
                                      {2.2, Vec3(0, 0, 1), body::axis_angle(Vec3::UnitX(), 0.25f)}};
@@ -511,7 +523,8 @@ TEST(HeadMcp, GazeKeysWithinLimits) {
 TEST(HeadMcp, LateActivationKeepsItsEventsInOrder) {
   // Frames far apart: the gesture (start 0.6, first key 1.0) activates only at 1.2, past its first key.
   // Its preparation cannot end before it started.
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   const std::vector<HeadKey> keys = {{1.0, Vec3(0.3f, 0.1f, 1.0f)}, {1.1, Vec3(-0.2f, 0.0f, 1.0f)}};
   agent.head().add(HeadGesture{7, 0.6, keys});
   agent.update(0.0);
@@ -532,7 +545,8 @@ TEST(HeadMcp, LateActivationKeepsItsEventsInOrder) {
 TEST(ArmMcp, FramesAMicrosecondApartGiveNoRateSpike) {
   // The body turns 0.01 rad between two frames 1 us apart. Differenced over that gap the hand would turn at
   // 10^4 rad/s, and the orientation LMP activating next would start from that rate: the hand would jump.
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   Recording warmup;
   record(agent, 0.0, 0.5, warmup);
   agent.mutable_pose().local[0] = body::axis_angle(Vec3::UnitY(), 0.01f) * agent.pose().local[0];
@@ -540,8 +554,8 @@ TEST(ArmMcp, FramesAMicrosecondApartGiveNoRateSpike) {
   auto c = circle_gesture(1, 0.7, 1.5);
   const std::vector<OrientationKey> orientation = {{0.7, kFingersAhead}};
   c.gesture.orientation = orientation;
-  agent.arm(Side::kRight).add(c.gesture);
-  const ik::ArmModel& a = agent.arm(Side::kRight).arm();
+  agent.arm(Arm::kRight).add(c.gesture);
+  const ik::ArmModel& a = agent.arm(Arm::kRight).arm();
   std::vector<Quat> previous = agent.pose().local;
   float worst_step = 0.0f;
   for (int k = 1; k <= 120; ++k) {
@@ -550,7 +564,7 @@ TEST(ArmMcp, FramesAMicrosecondApartGiveNoRateSpike) {
       worst_step = std::max(worst_step, body::rotation_distance(previous[j], agent.pose().local[j]));
     previous = agent.pose().local;
     if (k == 1) {
-      EXPECT_NE(agent.arm(Side::kRight).state(1), GestureState::kPending);  // activated at once
+      EXPECT_NE(agent.arm(Arm::kRight).state(1), GestureState::kPending);  // activated at once
     }
   }
   EXPECT_LT(worst_step, 0.05f);
@@ -560,12 +574,13 @@ TEST(Agent, RandomGesturesStayWithinLimitsAndOutOfTheTorso) {
   // Random gestures on both arms, some aimed into the torso, at irregular frame times: nothing breaks, no
   // joint leaves its limits, the wrist never enters the torso box, and every gesture's events come in the
   // order of its phases.
-  const auto& box = TrajectoryParams::standard().torso;
+  const auto& box = builtin::trajectory_params().torso;
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const CurveForm forms[] = {CurveForm::kLeftC, CurveForm::kRightC, CurveForm::kLeftS, CurveForm::kRightS};
   for (int trial = 0; trial < 6; ++trial) {
-    Agent agent;
+    Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+                builtin::arm_parameters());
     double t = 0.0, next = 0.5;
     int id = 0;
     std::vector<MotorEvent> events;
@@ -574,10 +589,10 @@ TEST(Agent, RandomGesturesStayWithinLimitsAndOutOfTheTorso) {
     int inside = 0, commanded_inside = 0, unreached = 0, frames = 0;
     while (t < 12.0) {
       if (t >= next) {
-        for (Side side : {Side::kRight, Side::kLeft}) {
+        for (Arm side : {Arm::kRight, Arm::kLeft}) {
           ArmMcp& arm = agent.arm(side);
           if (arm.pending_count() > 0) continue;
-          const double sx = side == Side::kRight ? -1.0 : 1.0;
+          const double sx = side == Arm::kRight ? -1.0 : 1.0;
           // The gesture space in front of the body, one target in ten aimed into the torso.
           auto point = [&] {
             if (u(rng) < 0.1) return Vec3d(0.2 * u(rng) - 0.1, 1.0 + 0.4 * u(rng), 0.1 * u(rng));
@@ -612,7 +627,7 @@ TEST(Agent, RandomGesturesStayWithinLimitsAndOutOfTheTorso) {
       agent.update(t);
       for (const auto& q : agent.pose().local) finite &= q.coeffs().allFinite();
       worst = std::max(worst, body::worst_violation(agent.skeleton(), agent.pose().local).radians);
-      for (Side side : {Side::kRight, Side::kLeft}) {
+      for (Arm side : {Arm::kRight, Arm::kLeft}) {
         const bool reached = agent.arm(side).last_solution().reached();
         ++frames;
         unreached += !reached;
@@ -652,37 +667,39 @@ TEST(Agent, RandomGesturesStayWithinLimitsAndOutOfTheTorso) {
 }
 
 TEST(Agent, FramesAllocateNothing) {
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   auto a = circle_gesture(1, 1.0, 2.6);
   auto b = circle_gesture(2, 3.2, 4.9, Retraction::kRest, Vec3d(-0.08, 1.18, 0.32));
   ArmGesture left = static_gesture(3, Vec3d(0.15, 1.2, 0.35), 1.5, 3.0, Retraction::kInterimRest);
   const std::vector<HeadKey> keys = {{1.0, Vec3(0.3f, 0.1f, 1.0f)}, {2.0, Vec3(0, 0, 1)}};
-  agent.arm(Side::kRight).add(a.gesture);
-  agent.arm(Side::kLeft).add(left);
+  agent.arm(Arm::kRight).add(a.gesture);
+  agent.arm(Arm::kLeft).add(left);
   agent.head().add(HeadGesture{4, 0.5, keys});
   agent.update(0.0);
   coverbal::testing::AllocationCounter counter;
   for (double t = kDt; t < 2.75; t += kDt) agent.update(t);
   const auto during_first = counter.count();
-  agent.arm(Side::kRight).add(b.gesture);  // set-up: may allocate (it does not need to)
+  agent.arm(Arm::kRight).add(b.gesture);  // set-up: may allocate (it does not need to)
   coverbal::testing::AllocationCounter second;
   for (double t = 2.75; t < 6.5; t += kDt) agent.update(t);
   EXPECT_EQ(during_first, 0u);
   EXPECT_EQ(second.count(), 0u);
-  EXPECT_EQ(agent.arm(Side::kRight).state(2), GestureState::kDone);
+  EXPECT_EQ(agent.arm(Arm::kRight).state(2), GestureState::kDone);
 }
 
 TEST(Agent, LogDimensionlessJerkOfEveryBallisticSegmentThroughIk) {
-  Agent agent;
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
   auto c = circle_gesture(1, 1.0, 2.8);
-  agent.arm(Side::kRight).add(c.gesture);
+  agent.arm(Arm::kRight).add(c.gesture);
   std::vector<double> breakpoints;
   const Trajectory* last = nullptr;
   Recording r;
   for (double t = 0.0; t <= 4.5; t += kDt) {
     agent.update(t);
-    r.right.x.push_back(agent.wrist_position(Side::kRight));
-    const Trajectory* tr = agent.arm(Side::kRight).active_trajectory();
+    r.right.x.push_back(agent.wrist_position(Arm::kRight));
+    const Trajectory* tr = agent.arm(Arm::kRight).active_trajectory();
     if (tr && tr != last)
       breakpoints.insert(breakpoints.end(), tr->breakpoints().begin(), tr->breakpoints().end());
     last = tr;

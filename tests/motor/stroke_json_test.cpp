@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "../support/builtin.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 #include "motor/trajectory.h"
@@ -53,7 +54,7 @@ TEST(StrokeJson, TheBuiltInFiguresFormTrajectories) {
   bool circle = false;
   for (const auto& s : seqs) {
     Trajectory t;
-    EXPECT_EQ(form_trajectory(TrajectoryParams::standard(), s.start, s.strokes, t), FormStatus::kOk)
+    EXPECT_EQ(form_trajectory(builtin::trajectory_params(), s.start, s.strokes, t), FormStatus::kOk)
         << s.name;
     EXPECT_TRUE(t.collision_free()) << s.name;
     circle |= s.name == "figure7";

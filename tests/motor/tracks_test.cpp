@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "../support/builtin.h"
 #include "body/skeleton.h"
 #include "common/error.h"
 #include "motor/joint_channels.h"
@@ -148,7 +149,7 @@ TEST(RotationTrack, ContinuesTheAngularVelocityAndMeetsItsKeys) {
 }
 
 TEST(JointChannels, AnglesWithinLimitsRoundTrip) {
-  const auto& s = body::Skeleton::standard();
+  const auto& s = builtin::skeleton();
   const std::array<std::string_view, 1> cone = {"r_wrist"};
   EXPECT_THROW(JointChannels(s, cone), Error);
   const std::array<std::string_view, 1> unknown = {"r_index9"};

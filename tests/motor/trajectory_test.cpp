@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../support/alloc_counter.h"
+#include "../support/builtin.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 #include "kinematics.h"
@@ -20,7 +21,7 @@ namespace {
 using testing::kChestRight;
 using testing::Sampled;
 
-const TrajectoryParams& params() { return TrajectoryParams::standard(); }
+const TrajectoryParams& params() { return builtin::trajectory_params(); }
 
 Trajectory form(const HandState& start, const std::vector<GuidingStroke>& strokes) {
   Trajectory t;
@@ -477,7 +478,7 @@ TEST(Trajectory, FormingAgainAllocatesNothing) {
 }
 
 TEST(TrajectoryParams, ReadsAndChecksItsFile) {
-  const auto& s = body::Skeleton::standard();
+  const auto& s = builtin::skeleton();
   const auto& p = params();
   EXPECT_GT(p.log_law_c, 0.0);
   // The torso box holds the spine and lies between the hanging arms.

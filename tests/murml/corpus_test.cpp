@@ -4,6 +4,7 @@
 
 #include <regex>
 
+#include "../support/builtin.h"
 #include "body/skeleton.h"
 #include "test_util.h"
 
@@ -37,14 +38,14 @@ void count(const spec::Constraint& c, Counts& n) {
 TEST(Corpus, EveryFileReadsAndResolvesWithoutError) {
   const auto files = test::corpus_files();
   ASSERT_GE(files.size(), 150u) << "the corpus is expected in " << test::shared_dir();
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   int gestures = 0, strokes = 0, hand_shapes = 0;
   for (const auto& file : files) {
     SCOPED_TRACE(file.string());
     const std::string text = test::read_text(file);
-    const auto r = parse(text, file.string());
+    const auto r = parse(text, file.string(), builtin::vocabulary());
     ASSERT_TRUE(r.ok()) << test::dump(r.diagnostics);
-    const auto res = resolve(r.utterance);
+    const auto res = resolve(r.utterance, builtin::body_vocabulary());
     ASSERT_TRUE(res.ok()) << test::dump(res.diagnostics);
     ASSERT_EQ(res.gestures.size(), r.utterance.gestures.size());
     gestures += static_cast<int>(res.gestures.size());
@@ -79,8 +80,8 @@ TEST(Corpus, EveryFileReadsAndResolvesWithoutError) {
           if (seg.relative) continue;
           // Wrist targets lie within the arm's reach of its shoulder.
           const auto arm = c.part == Part::kLeftArm ? spec::Arm::kLeft : spec::Arm::kRight;
-          const float reach = Vocabulary::standard().reach() * BodyVocabulary::standard().arm_length(arm);
-          EXPECT_LE((seg.end - BodyVocabulary::standard().shoulder(arm)).norm(), reach + 1e-4f);
+          const float reach = builtin::vocabulary().reach() * builtin::body_vocabulary().arm_length(arm);
+          EXPECT_LE((seg.end - builtin::body_vocabulary().shoulder(arm)).norm(), reach + 1e-4f);
         }
         for (const auto& d : c.directions) {
           if (!c.point_to) {
@@ -115,9 +116,9 @@ const ResolvedGesture& only(const ResolveResult& r, std::size_t i = 0) {
 }
 
 ResolveResult resolve_file(const std::string& relative) {
-  const auto r = parse_file(test::shared_dir() / "corpus" / relative);
+  const auto r = parse_file(test::shared_dir() / "corpus" / relative, builtin::vocabulary());
   EXPECT_TRUE(r.ok()) << test::dump(r.diagnostics);
-  return resolve(r.utterance);
+  return resolve(r.utterance, builtin::body_vocabulary());
 }
 
 TEST(Corpus, ZipperMovesTheRightHandUpAndDownTwice) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/builtin.h"
 #include "test_util.h"
 
 namespace coverbal::murml {
@@ -17,13 +18,14 @@ TEST(Docs, VocabularyListingMatchesTheTables) {
   ASSERT_NE(b, std::string::npos) << "docs/murml.md lacks " << begin;
   ASSERT_NE(e, std::string::npos) << "docs/murml.md lacks " << end;
   const std::string listed = doc.substr(b + begin.size(), e - b - begin.size());
-  EXPECT_EQ(listed, vocabulary_markdown()) << "docs/murml.md is out of date: replace its vocabulary section "
-                                              "with the output of `coverbal vocabulary`";
+  EXPECT_EQ(listed, vocabulary_markdown(builtin::body_vocabulary()))
+      << "docs/murml.md is out of date: replace its vocabulary section "
+         "with the output of `coverbal vocabulary`";
 }
 
 TEST(Docs, ListingNamesEverySymbol) {
-  const std::string md = vocabulary_markdown();
-  const Vocabulary& v = Vocabulary::standard();
+  const std::string md = vocabulary_markdown(builtin::body_vocabulary());
+  const Vocabulary& v = builtin::vocabulary();
   for (const auto& h : v.heights()) EXPECT_NE(md.find("`" + h.name + "`"), std::string::npos) << h.name;
   for (const auto& l : v.laterals()) EXPECT_NE(md.find("`" + l.name + "`"), std::string::npos) << l.name;
   for (const auto& d : v.distances()) EXPECT_NE(md.find("`" + d.name + "`"), std::string::npos) << d.name;

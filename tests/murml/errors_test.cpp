@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "../support/builtin.h"
 #include "murml/body_vocabulary.h"
 #include "murml/text.h"
 #include "test_util.h"
@@ -178,31 +179,37 @@ TEST(Errors, AbsurdNumbers) {
 }
 
 TEST(Errors, EmptyAndBinaryFiles) {
-  const auto empty = parse("", "empty.xml");
+  const auto empty = parse("", "empty.xml", builtin::vocabulary());
   ASSERT_FALSE(empty.ok());
   EXPECT_EQ(spec::to_string(empty.diagnostics[0]),
             "empty.xml:1:1: error: empty file: expected a MURML document");
-  EXPECT_NE(find(parse(" \n\t\n", "ws.xml").diagnostics, "only white space"), nullptr);
+  EXPECT_NE(find(parse(" \n\t\n", "ws.xml", builtin::vocabulary()).diagnostics, "only white space"), nullptr);
   const std::string binary("<murml-description>\n<static\0slot/>", 34);
-  const auto b = parse(binary, "bin.xml");
+  const auto b = parse(binary, "bin.xml", builtin::vocabulary());
   const spec::Diagnostic* d = find(b.diagnostics, "binary data (byte 0x00)");
   ASSERT_NE(d, nullptr) << test::dump(b.diagnostics);
   EXPECT_EQ(d->where.line, 2);
   EXPECT_EQ(d->where.column, 8);
-  EXPECT_NE(find(parse("\xff\xfe<\0m\0", "utf16.xml").diagnostics, "UTF-16"), nullptr);
-  EXPECT_NE(find(parse("\x89PNG\r\n\x1a\n", "png.xml").diagnostics, "binary data"), nullptr);
-  const auto bad_utf8 = parse("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a>\xe4</a>", "u.xml");
+  EXPECT_NE(find(parse("\xff\xfe<\0m\0", "utf16.xml", builtin::vocabulary()).diagnostics, "UTF-16"), nullptr);
+  EXPECT_NE(find(parse("\x89PNG\r\n\x1a\n", "png.xml", builtin::vocabulary()).diagnostics, "binary data"),
+            nullptr);
+  const auto bad_utf8 =
+      parse("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a>\xe4</a>", "u.xml", builtin::vocabulary());
   d = find(bad_utf8.diagnostics, "is not valid UTF-8");
   ASSERT_NE(d, nullptr);
   EXPECT_EQ(d->where.line, 2);
   EXPECT_EQ(d->where.column, 4);
-  EXPECT_NE(find(parse("<?xml version='1.0' encoding='Shift_JIS'?><a/>", "sj.xml").diagnostics,
+  EXPECT_NE(find(parse("<?xml version='1.0' encoding='Shift_JIS'?><a/>", "sj.xml", builtin::vocabulary())
+                     .diagnostics,
                  "unsupported encoding 'shift_jis'"),
             nullptr);
-  EXPECT_NE(find(parse("<html><body/></html>", "h.xml").diagnostics, "unknown document element <html>"),
+  EXPECT_NE(find(parse("<html><body/></html>", "h.xml", builtin::vocabulary()).diagnostics,
+                 "unknown document element <html>"),
             nullptr);
-  EXPECT_NE(find(parse_file(test::test_dir() / "no_such_file.xml").diagnostics, "cannot open"), nullptr);
-  EXPECT_NE(find(parse_file(test::test_dir()).diagnostics, "is a directory"), nullptr);
+  EXPECT_NE(find(parse_file(test::test_dir() / "no_such_file.xml", builtin::vocabulary()).diagnostics,
+                 "cannot open"),
+            nullptr);
+  EXPECT_NE(find(parse_file(test::test_dir(), builtin::vocabulary()).diagnostics, "is a directory"), nullptr);
 }
 
 TEST(Errors, DeepNestingIsRejectedWithoutRecursingAway) {
@@ -245,14 +252,15 @@ TEST(Errors, EntityTricksAreNotExpanded) {
 TEST(Errors, BoundedInputAndDiagnostics) {
   ReadOptions small;
   small.max_bytes = 1000;
-  const auto big = parse(std::string(2000, ' ') + "<murml-description/>", "big.xml", small);
+  const auto big =
+      parse(std::string(2000, ' ') + "<murml-description/>", "big.xml", builtin::vocabulary(), small);
   EXPECT_NE(find(big.diagnostics, "more than the limit of 1000 bytes"), nullptr);
   // Thousands of bad constraints: the list of problems stays bounded and says it stopped.
   std::string many = "<murml-description><parallel>";
   for (int i = 0; i < 5000; ++i) many += "<static slot=\"Bad\" value=\"x\"/>\n";
   many += "</parallel></murml-description>";
   const auto start = std::chrono::steady_clock::now();
-  const auto r = parse(many, "many.xml");
+  const auto r = parse(many, "many.xml", builtin::vocabulary());
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(test::errors(r.diagnostics), 101);
   EXPECT_NE(find(r.diagnostics, "too many errors; stopping here"), nullptr);
@@ -341,7 +349,7 @@ TEST(Errors, LinesAndColumnsInsideMultiLineValuesAndAfterUtf8) {
   // A byte that is not UTF-8 after multi-byte characters: the column counts characters.
   const std::string utf8 =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a b=\"\xc3\xa4\xc3\xa4\xe2\x82\xac\">\xff</a>";
-  const auto r = parse(utf8, "utf8.xml");
+  const auto r = parse(utf8, "utf8.xml", builtin::vocabulary());
   const spec::Diagnostic* bad = find(r.diagnostics, "is not valid UTF-8");
   ASSERT_NE(bad, nullptr) << test::dump(r.diagnostics);
   EXPECT_EQ(bad->where.line, 2);

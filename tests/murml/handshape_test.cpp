@@ -2,6 +2,7 @@
 // promises (checked by forward kinematics), modifiers, openings and errors.
 #include <gtest/gtest.h>
 
+#include "../support/builtin.h"
 #include "body/pose.h"
 #include "murml/body_vocabulary.h"
 #include "test_util.h"
@@ -11,8 +12,8 @@ namespace {
 
 using body::Vec3;
 
-const BodyVocabulary& bv() { return BodyVocabulary::standard(); }
-const body::Skeleton& skeleton() { return body::Skeleton::standard(); }
+const BodyVocabulary& bv() { return builtin::body_vocabulary(); }
+const body::Skeleton& skeleton() { return builtin::skeleton(); }
 
 HandPosture shape(const std::string& text, spec::Arm arm = spec::Arm::kRight) {
   SymbolProblems problems;
@@ -56,7 +57,7 @@ HandPosture rest_hand() {
 float reach(const HandPosture& h, int finger) { return tips(h, spec::Arm::kRight).tip[finger].norm(); }
 
 TEST(HandShapes, EveryShapeIsWithinTheFingerLimitsOnBothHands) {
-  for (const auto& def : Vocabulary::standard().hand_shapes().shapes()) {
+  for (const auto& def : builtin::vocabulary().hand_shapes().shapes()) {
     for (const spec::Arm arm : {spec::Arm::kRight, spec::Arm::kLeft}) {
       const HandPosture h = shape(def.name, arm);
       for (const auto& j : h.joints) {
@@ -76,7 +77,7 @@ TEST(HandShapes, EveryShapeIsWithinTheFingerLimitsOnBothHands) {
 }
 
 TEST(HandShapes, LeftHandIsTheMirrorImageOfTheRight) {
-  for (const auto& def : Vocabulary::standard().hand_shapes().shapes()) {
+  for (const auto& def : builtin::vocabulary().hand_shapes().shapes()) {
     const Tips r = tips(shape(def.name, spec::Arm::kRight), spec::Arm::kRight);
     const Tips l = tips(shape(def.name, spec::Arm::kLeft), spec::Arm::kLeft);
     for (int f = 0; f < 5; ++f) {

@@ -1,6 +1,7 @@
 // The reader: every form of MURML the issue names, read into the spec types with their locations.
 #include <gtest/gtest.h>
 
+#include "../support/builtin.h"
 #include "test_util.h"
 
 namespace coverbal::murml {
@@ -9,7 +10,7 @@ namespace {
 using test::find;
 
 TEST(Reader, ReadsFigure2Utterance) {
-  const auto r = parse_file(test::test_dir() / "data" / "figure2.xml");
+  const auto r = parse_file(test::test_dir() / "data" / "figure2.xml", builtin::vocabulary());
   ASSERT_TRUE(r.ok()) << test::dump(r.diagnostics);
   EXPECT_TRUE(r.diagnostics.empty()) << test::dump(r.diagnostics);
   const spec::Utterance& u = r.utterance;
@@ -80,7 +81,7 @@ TEST(Reader, NamespacesPrefixesAndDoctypeReadTheSame) {
   const std::string default_ns =
       "<murml-description xmlns=\"http://www.techfak.uni-bielefeld.de/ags/soa/murml\"" + plain.substr(18);
   for (const std::string& text : {plain, with_ns, default_ns}) {
-    const auto r = parse(text, "ns.xml");
+    const auto r = parse(text, "ns.xml", builtin::vocabulary());
     ASSERT_TRUE(r.ok()) << test::dump(r.diagnostics);
     EXPECT_TRUE(r.diagnostics.empty()) << test::dump(r.diagnostics);
     ASSERT_EQ(r.utterance.gestures.size(), 1u);
@@ -93,7 +94,7 @@ TEST(Reader, NamespacesPrefixesAndDoctypeReadTheSame) {
 }
 
 TEST(Reader, ConvertsIso88591ToUtf8) {
-  const auto r = parse_file(test::test_dir() / "data" / "latin1.xml");
+  const auto r = parse_file(test::test_dir() / "data" / "latin1.xml", builtin::vocabulary());
   ASSERT_TRUE(r.ok()) << test::dump(r.diagnostics);
   ASSERT_GE(r.utterance.tokens.size(), 6u);
   EXPECT_EQ(r.utterance.tokens[0].text, "Sch\xc3\xb6ne");
@@ -110,7 +111,7 @@ TEST(Reader, ConvertsIso88591ToUtf8) {
   const std::string undeclared =
       "<murml-description>\n<static slot=\"HandShape\" value=\"ASL5\"/><!-- \xe4 -->"
       "\n</murml-description>";
-  const auto u = parse(undeclared, "u.xml");
+  const auto u = parse(undeclared, "u.xml", builtin::vocabulary());
   EXPECT_TRUE(u.ok()) << test::dump(u.diagnostics);
   const auto* w = find(u.diagnostics, "ISO-8859-1", spec::Severity::kWarning);
   ASSERT_NE(w, nullptr) << test::dump(u.diagnostics);
@@ -126,7 +127,7 @@ TEST(Reader, ReadsMurmlInsideBml) {
 </murmlgesture>
 <speech id="s1"><text>Hello</text></speech>
 </bml>)",
-                       "bml.xml");
+                       "bml.xml", builtin::vocabulary());
   ASSERT_TRUE(r.ok()) << test::dump(r.diagnostics);
   EXPECT_EQ(r.utterance.kind, spec::DocumentKind::kBml);
   ASSERT_EQ(r.utterance.gestures.size(), 1u);
@@ -147,7 +148,7 @@ TEST(Reader, ReadsConcatenatedDescriptionsAndLexicons) {
 <murml-description scope="hand"><static slot="HandShape" value="ASLa"/></murml-description>
 <?xml version="1.0"?>
 <murml-description scope="head" pointStroke="true"><static slot="GazeDirection" value="0 0 100"/></murml-description>)",
-                       "two.xml");
+                       "two.xml", builtin::vocabulary());
   ASSERT_TRUE(r.ok()) << test::dump(r.diagnostics);
   ASSERT_EQ(r.utterance.gestures.size(), 2u);
   EXPECT_EQ(r.utterance.gestures[1].scope, spec::Scope::kHead);
@@ -156,7 +157,7 @@ TEST(Reader, ReadsConcatenatedDescriptionsAndLexicons) {
 
   const auto lex = parse(R"(<gestures><gesture id="wave" scope="hand"><function name="greet"/>
 <constraints stroke="point"><static slot="HandShape" value="ASL5"/></constraints></gesture></gestures>)",
-                         "lex.xml");
+                         "lex.xml", builtin::vocabulary());
   ASSERT_TRUE(lex.ok()) << test::dump(lex.diagnostics);
   EXPECT_EQ(lex.utterance.kind, spec::DocumentKind::kLexicon);
   ASSERT_EQ(lex.utterance.gestures.size(), 1u);
@@ -180,7 +181,7 @@ TEST(Reader, ReadsEveryConstraintElementAndAttribute) {
  priority="25" name="nod" scope="head"><phase><frame ftime="0.3"><posture>Humanoid (vc4 3 0 5 0)</posture></frame>
 <frame ftime="0.6"><posture>(vc4 3 0 0 0) (MUSCLE_BRAUE_LINKS 0.5)</posture></frame></phase></keyframing></dynamic>
 </sequence>)"),
-                       "all.xml");
+                       "all.xml", builtin::vocabulary());
   ASSERT_TRUE(r.ok()) << test::dump(r.diagnostics);
   EXPECT_TRUE(r.diagnostics.empty()) << test::dump(r.diagnostics);
   const auto& seq = *r.utterance.gestures[0].constraints;
@@ -239,7 +240,7 @@ TEST(Reader, ReadsCorpusAliasesWithAWarning) {
 <value type="start" name="LocChest LocCCenter LocNear"/><value type="end" name="LocChest LocCCenter LocFar"/>
 <value type="shape" name="LeftC"/><value type="extension" name="0.6"/></dynamicElement></dynamic>
 </parallel>)"),
-                       "alias.xml");
+                       "alias.xml", builtin::vocabulary());
   ASSERT_TRUE(r.ok()) << test::dump(r.diagnostics);
   const auto& p = *r.utterance.gestures[0].constraints;
   EXPECT_EQ(p.children[0].kind, spec::NodeKind::kStatic);
@@ -260,7 +261,7 @@ TEST(Reader, CrlfLineEndingsKeepLinesAndColumns) {
   const auto r = parse(
       "<murml-description>\r\n<parallel>\r\n  <static slot=\"HandShape\" value=\"ASL5\"/>\r\n"
       "</parallel>\r\n</murml-description>\r\n",
-      "crlf.xml");
+      "crlf.xml", builtin::vocabulary());
   ASSERT_TRUE(r.ok()) << test::dump(r.diagnostics);
   const auto& s = r.utterance.gestures[0].constraints->children[0];
   EXPECT_EQ(s.where.line, 3);
@@ -274,7 +275,8 @@ namespace coverbal::murml {
 namespace {
 
 TEST(Reader, BmlWithoutMurmlSaysSo) {
-  const auto r = parse("<bml id=\"b\"><speech id=\"s\"><text>hi</text></speech></bml>", "speech.xml");
+  const auto r = parse("<bml id=\"b\"><speech id=\"s\"><text>hi</text></speech></bml>", "speech.xml",
+                       builtin::vocabulary());
   EXPECT_TRUE(r.ok());
   EXPECT_TRUE(r.utterance.gestures.empty());
   EXPECT_NE(test::find(r.diagnostics, "holds no <murmlgesture> or <murmlface>", spec::Severity::kWarning),

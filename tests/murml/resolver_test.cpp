@@ -1,6 +1,7 @@
 // The resolver: gestures placed on the body, symmetry, movements, curves, keyframes, timing structure.
 #include <gtest/gtest.h>
 
+#include "../support/builtin.h"
 #include "body/pose.h"
 #include "test_util.h"
 
@@ -11,11 +12,11 @@ using body::Vec3;
 using test::description;
 using test::find;
 
-const BodyVocabulary& bv() { return BodyVocabulary::standard(); }
+const BodyVocabulary& bv() { return builtin::body_vocabulary(); }
 
 ResolvedGesture resolve_one(const std::string& text, const ResolveOptions& options = {},
                             std::vector<spec::Diagnostic>* diagnostics = nullptr) {
-  const auto r = parse(text, "test.xml");
+  const auto r = parse(text, "test.xml", builtin::vocabulary());
   EXPECT_TRUE(r.ok()) << test::dump(r.diagnostics);
   std::vector<spec::Diagnostic> ds;
   std::optional<ResolvedGesture> g;
@@ -43,9 +44,9 @@ Vec3 location(const std::string& text, spec::Arm arm = spec::Arm::kRight) {
 Vec3 mirror_x(const Vec3& v) { return Vec3(2.0f * bv().origin().x() - v.x(), v.y(), v.z()); }
 
 TEST(Resolver, Figure2MirrorsTheRightArmOntoTheLeft) {
-  const auto r = parse_file(test::test_dir() / "data" / "figure2.xml");
+  const auto r = parse_file(test::test_dir() / "data" / "figure2.xml", builtin::vocabulary());
   ASSERT_TRUE(r.ok());
-  const auto res = resolve(r.utterance);
+  const auto res = resolve(r.utterance, builtin::body_vocabulary());
   ASSERT_TRUE(res.ok()) << test::dump(res.diagnostics);
   EXPECT_TRUE(res.diagnostics.empty()) << test::dump(res.diagnostics);
   ASSERT_EQ(res.gestures.size(), 1u);
@@ -81,8 +82,8 @@ TEST(Resolver, Figure2MirrorsTheRightArmOntoTheLeft) {
   // The hand shape is the same shape on each hand's own joints.
   const HandPosture& rh = constraint(g, Part::kRightArm, spec::Slot::kHandShape).hand_shapes[0].end;
   const HandPosture& lh = constraint(g, Part::kLeftArm, spec::Slot::kHandShape).hand_shapes[0].end;
-  EXPECT_EQ(body::Skeleton::standard().name(rh.joints[3].joint), "r_index1");
-  EXPECT_EQ(body::Skeleton::standard().name(lh.joints[3].joint), "l_index1");
+  EXPECT_EQ(builtin::skeleton().name(rh.joints[3].joint), "r_index1");
+  EXPECT_EQ(builtin::skeleton().name(lh.joints[3].joint), "l_index1");
   EXPECT_NEAR(rh.joints[3].angles[0], -lh.joints[3].angles[0], 1e-6f);
   // Timing: the symmetry is a parallel of the dominant subtree and its mirror, each a parallel of 4.
   ASSERT_FALSE(g.timing_tree.empty());
@@ -292,7 +293,7 @@ std::string symmetric_keyframes(const std::string& symmetry) {
 }
 
 TEST(Resolver, SagittalSymmetryMirrorsKeyframesOntoTheOtherArm) {
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   const ResolvedGesture g = resolve_one(symmetric_keyframes("SymMS"));
   ASSERT_EQ(g.constraints.size(), 2u);
   const ResolvedConstraint& right = g.constraints[0];
@@ -347,7 +348,7 @@ TEST(Resolver, KeyframesDriveJointsWithinLimitsAndFaceChannels) {
 (MUSCLE_AUGE_LINKS_LID 1) (MUSCLE_KIEFER_AUF 0.5) (MUSCLE_MUND_BREIT 0.3)</posture></frame></phase></keyframing></dynamic>
 </parallel>)"),
                                         {}, &ds);
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   ASSERT_EQ(g.constraints.size(), 2u);
   EXPECT_EQ(g.constraints[0].part, Part::kBody);
   EXPECT_EQ(g.constraints[1].part, Part::kFace);
@@ -435,7 +436,7 @@ TEST(Resolver, ScopesAndDefaults) {
   const auto& s = constraint(far, Part::kRightArm, spec::Slot::kHandLocation).locations[0];
   EXPECT_TRUE(s.reach_clamped);
   EXPECT_NEAR((s.end - bv().shoulder(spec::Arm::kRight)).norm(),
-              Vocabulary::standard().reach() * bv().arm_length(spec::Arm::kRight), 1e-5f);
+              builtin::vocabulary().reach() * bv().arm_length(spec::Arm::kRight), 1e-5f);
 }
 
 }  // namespace

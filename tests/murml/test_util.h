@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/builtin.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
 
@@ -70,10 +71,10 @@ struct Checked {
 };
 inline Checked check(std::string_view text, std::string_view name = "test.xml") {
   Checked c;
-  c.read = parse(text, name);
+  c.read = parse(text, name, builtin::vocabulary());
   c.all = c.read.diagnostics;
   if (c.read.ok()) {
-    c.resolved = resolve(c.read.utterance);
+    c.resolved = resolve(c.read.utterance, builtin::body_vocabulary());
     c.all.insert(c.all.end(), c.resolved.diagnostics.begin(), c.resolved.diagnostics.end());
   }
   return c;

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/builtin.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 #include "murml/body_vocabulary.h"
@@ -14,7 +15,7 @@ namespace {
 
 using body::Vec3;
 
-const BodyVocabulary& bv() { return BodyVocabulary::standard(); }
+const BodyVocabulary& bv() { return builtin::body_vocabulary(); }
 
 Vec3 location(const std::string& text, spec::Arm arm = spec::Arm::kRight) {
   SymbolProblems problems;
@@ -31,7 +32,7 @@ Vec3 direction(const std::string& text) {
 }
 
 TEST(Vocabulary, StandardTablesLoad) {
-  const Vocabulary& v = Vocabulary::standard();
+  const Vocabulary& v = builtin::vocabulary();
   EXPECT_EQ(v.heights().size(), 19u);
   EXPECT_EQ(v.laterals().size(), 14u);
   EXPECT_EQ(v.distances().size(), 6u);
@@ -41,7 +42,7 @@ TEST(Vocabulary, StandardTablesLoad) {
 }
 
 TEST(Vocabulary, HeightsFollowTheSkeletonsLandmarks) {
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   const auto rest = s.rest_positions();
   const float shoulder = 0.5f * (rest[s.require("l_shoulder")].y() + rest[s.require("r_shoulder")].y());
   const float hip = 0.5f * (rest[s.require("l_hip")].y() + rest[s.require("r_hip")].y());
@@ -58,7 +59,7 @@ TEST(Vocabulary, HeightsFollowTheSkeletonsLandmarks) {
   EXPECT_GT(*bv().height("LocAboveHead"), top);
   EXPECT_LT(*bv().height("LocHead"), top);
   EXPECT_LT(*bv().height("LocBelowHip"), hip);
-  const auto& heights = Vocabulary::standard().heights();
+  const auto& heights = builtin::vocabulary().heights();
   for (std::size_t i = 1; i < heights.size(); ++i) {
     EXPECT_GT(*bv().height(heights[i - 1].name), *bv().height(heights[i].name)) << heights[i].name;
   }
@@ -80,7 +81,7 @@ TEST(Vocabulary, LocationsAreBodyFramePositionsInFrontOfTheBody) {
   // Left and right mirror each other; distances grow forward.
   EXPECT_NEAR(location("LocChest LocPeripheryLeft LocNorm").x(),
               -location("LocChest LocPeripheryRight LocNorm").x(), 1e-6f);
-  const auto& distances = Vocabulary::standard().distances();
+  const auto& distances = builtin::vocabulary().distances();
   for (std::size_t i = 1; i < distances.size(); ++i) {
     EXPECT_GT(location("LocChest LocCCenter " + distances[i].name).z(),
               location("LocChest LocCCenter " + distances[i - 1].name).z());
@@ -95,7 +96,7 @@ TEST(Vocabulary, GestureSpaceIsWithinReach) {
   // head, on the arm's own side up to the periphery, from contact to far; at hip and stomach height (the
   // hands low) up to near. Only the extremes (stretched, far across the body, far ahead at the hips) are
   // pulled in.
-  const Vocabulary& v = Vocabulary::standard();
+  const Vocabulary& v = builtin::vocabulary();
   const std::vector<std::string> low = {"LocHip", "LocLowerStomach", "LocStomach"};
   int inside = 0, total = 0;
   for (const auto& h : v.heights()) {
@@ -136,7 +137,7 @@ TEST(Vocabulary, LocationsScaleWithTheBody) {
     if (joint.contains("end_site")) scale(joint["end_site"]);
   }
   const body::Skeleton big = body::Skeleton::from_json(j.dump());
-  const BodyVocabulary scaled = BodyVocabulary::build(big);
+  const BodyVocabulary scaled = BodyVocabulary::build(big, builtin::vocabulary());
   for (const char* text : {"LocChest LocCenterRight LocNorm", "LocAboveHead LocLeft LocFar",
                            "LocHip LocCCenter LocContact", "LocMouth LocPeripheryRight LocNear"}) {
     SymbolProblems problems;
@@ -196,11 +197,11 @@ TEST(Vocabulary, AliasesAreReadWithAWarning) {
                   0.9f);
   EXPECT_TRUE(problems.at(0).warning);
   // Every alias of the table names something that exists.
-  for (const auto& a : Vocabulary::standard().aliases()) {
+  for (const auto& a : builtin::vocabulary().aliases()) {
     if (a.kind != "symbol") continue;
     bool known = false;
-    for (const auto& l : Vocabulary::standard().distances()) known = known || l.name == a.canonical;
-    for (const auto& l : Vocabulary::standard().curve_roundness()) known = known || l.name == a.canonical;
+    for (const auto& l : builtin::vocabulary().distances()) known = known || l.name == a.canonical;
+    for (const auto& l : builtin::vocabulary().curve_roundness()) known = known || l.name == a.canonical;
     EXPECT_TRUE(known) << a.alias;
   }
 }
@@ -211,7 +212,7 @@ TEST(Vocabulary, SkeletonWithoutALandmarkJointIsAnError) {
     if (joint["name"] == "temporomandibular") joint["name"] = "jaw";
   }
   const body::Skeleton other = body::Skeleton::from_json(j.dump());
-  EXPECT_THROW(BodyVocabulary::build(other), Error);
+  EXPECT_THROW(BodyVocabulary::build(other, builtin::vocabulary()), Error);
 }
 
 }  // namespace
@@ -221,7 +222,7 @@ namespace coverbal::murml {
 namespace {
 
 TEST(Vocabulary, HandOrientationFromPalmAndFingers) {
-  const BodyVocabulary& b = BodyVocabulary::standard();
+  const BodyVocabulary& b = builtin::body_vocabulary();
   // At rest the right hand's fingers hang down and its palm faces +x (the thigh); the left palm faces -x.
   EXPECT_GT(b.rest_fingers(spec::Arm::kRight).dot(-body::Vec3::UnitY()), 0.99f);
   EXPECT_GT(b.rest_palm(spec::Arm::kRight).dot(body::Vec3::UnitX()), 0.99f);

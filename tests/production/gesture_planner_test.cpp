@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/builtin.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
 
@@ -9,9 +10,9 @@ namespace coverbal::production {
 namespace {
 
 murml::ResolvedGesture resolve_one(const std::string& xml) {
-  auto r = murml::parse(xml, "test.xml");
+  auto r = murml::parse(xml, "test.xml", builtin::vocabulary());
   for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
-  auto res = murml::resolve(r.utterance);
+  auto res = murml::resolve(r.utterance, builtin::body_vocabulary());
   for (const auto& d : res.diagnostics) {
     if (d.severity == spec::Severity::kError) ADD_FAILURE() << spec::to_string(d);
   }
@@ -31,14 +32,14 @@ TEST(GesturePlanner, Figure2IsAStaticTwoHandedStroke) {
       <static slot="ExtFingerOrientation" value="DirA"/>
       <static slot="HandLocation" value="LocChest LocCenterRight LocNorm"/>
     </parallel></symmetrical>)xml"));
-  const GesturePlan plan = plan_gesture(g, 0, ProductionParams::standard());
+  const GesturePlan plan = plan_gesture(g, 0, builtin::production_params(), builtin::body_vocabulary());
   ASSERT_EQ(plan.arms.size(), 2u);
   const ArmStroke* r = plan.arm(spec::Arm::kRight);
   const ArmStroke* l = plan.arm(spec::Arm::kLeft);
   ASSERT_TRUE(r && l);
   EXPECT_FALSE(r->dynamic);
   EXPECT_FALSE(r->start_from_current);
-  EXPECT_NEAR(plan.stroke_duration, ProductionParams::standard().static_duration, 1e-9);
+  EXPECT_NEAR(plan.stroke_duration, builtin::production_params().static_duration, 1e-9);
   // Mirror images: x negated.
   EXPECT_NEAR(r->start.x(), -l->start.x(), 1e-6);
   EXPECT_NEAR(r->start.y(), l->start.y(), 1e-6);
@@ -67,7 +68,7 @@ TEST(GesturePlanner, ALinearMovementBecomesGuidingStrokesInTime) {
         </dynamicElement>
       </dynamic>
     </parallel>)xml"));
-  const GesturePlan plan = plan_gesture(g, 0, ProductionParams::standard());
+  const GesturePlan plan = plan_gesture(g, 0, builtin::production_params(), builtin::body_vocabulary());
   ASSERT_EQ(plan.arms.size(), 1u);
   const ArmStroke& a = plan.arms[0];
   EXPECT_TRUE(a.dynamic);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/builtin.h"
 #include "murml/reader.h"
 
 namespace coverbal::production {
@@ -30,7 +31,7 @@ const char* kFigure2 = R"xml(<definition><utterance>
 </utterance></definition>)xml";
 
 spec::Utterance read(const std::string& text) {
-  auto r = murml::parse(text, "test.xml");
+  auto r = murml::parse(text, "test.xml", builtin::vocabulary());
   EXPECT_TRUE(r.ok());
   for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
   return r.utterance;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../support/builtin.h"
 #include "body/pose.h"
 #include "io/bvh.h"
 #include "io/wav.h"
@@ -71,7 +72,7 @@ const Rendered& rendered(const std::string& name) {
   r.timeline = json::parse(slurp(r.dir / "timeline.json"));
   r.bvh = io::parse_bvh(slurp(r.dir / "animation.bvh"));
   r.wav = io::read_wav(r.dir / "speech.wav");
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   std::vector<body::Transform> model(s.size());
   const int rw = s.require("r_wrist"), lw = s.require("l_wrist");
   for (int f = 0; f < r.bvh.motion.frame_count(); ++f) {
@@ -265,7 +266,7 @@ TEST_P(Render, LengthsAgree) {
 
 TEST_P(Render, NoPoseViolatesAJointLimit) {
   const Rendered& r = rendered(GetParam());
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   for (std::size_t f = 0; f < r.local.size(); ++f) {
     const auto v = body::worst_violation(s, r.local[f]);
     ASSERT_LE(v.radians, 1e-3f) << "frame " << f << " " << (v.joint >= 0 ? s.name(v.joint) : "");
@@ -274,9 +275,9 @@ TEST_P(Render, NoPoseViolatesAJointLimit) {
 
 TEST_P(Render, TheHandIsAtTheStrokeWhereTheMurmlPutIt) {
   const Rendered& r = rendered(GetParam());
-  auto read = murml::parse_file(example(GetParam()));
+  auto read = murml::parse_file(example(GetParam()), builtin::vocabulary());
   ASSERT_TRUE(read.ok());
-  const auto resolved = murml::resolve(read.utterance);
+  const auto resolved = murml::resolve(read.utterance, builtin::body_vocabulary());
   const double fps = r.timeline["fps"].get<double>();
   for (const auto& g : r.timeline["gestures"]) {
     const murml::ResolvedGesture* rg = nullptr;
@@ -314,7 +315,7 @@ TEST(RenderFigure2, TwoChunksTheGestureInTheSecondAtTheNucleus) {
   EXPECT_LE(tl["marks"]["t2"].get<double>(), w[8]["start"].get<double>() + 1e-6);
   EXPECT_NEAR(tl["marks"]["t3"].get<double>(), w[9]["end"].get<double>(), 0.03);
   // The two hands mirror each other at the stroke: palms facing each other.
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   const int f = static_cast<int>(std::lround(phase(g, "stroke")->at("end").get<double>() * 60));
   EXPECT_NEAR(r.right[f].x(), -r.left[f].x(), 0.01f);
   EXPECT_NEAR(r.right[f].y(), r.left[f].y(), 0.01f);
@@ -406,13 +407,13 @@ TEST(RenderCorpus, GesturesTimedInSecondsAreHonoured) {
   const fs::path dir = fs::path(COVERBAL_SHARED_DIR) / "corpus/asap-murml/examples";
   int files = 0, gestures = 0, on_time = 0, undelayed = 0;
   double max_delay = 0.0;
-  const body::Skeleton& s = body::Skeleton::standard();
+  const body::Skeleton& s = builtin::skeleton();
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() != ".us") continue;
     ++files;
     const render::RenderResult r = render::perform(entry.path(), render::RenderOptions{});
     ASSERT_EQ(r.status, 0) << entry.path() << " " << r.message;
-    auto read = murml::parse_file(entry.path());
+    auto read = murml::parse_file(entry.path(), builtin::vocabulary());
     for (const auto& g : r.recording.timeline.gestures) {
       EXPECT_EQ(g.chunk, -1);
       if (g.arms.empty()) continue;  // gaze or face only: no arm phases
