@@ -6,13 +6,33 @@
 // planning runs on its own thread and the frame loop never waits for it).
 //
 // Typical live loop:
-//   coverbal::Engine engine({.clock = coverbal::Clock::kWall});
+//   auto model = coverbal::Model::builtin();              // one model, shared by every engine
+//   coverbal::Engine engine(model, {.clock = coverbal::Clock::kWall});
 //   engine.submit_murml(text, "greeting.xml");
 //   while (running) {
-//     engine.update();                      // the wall clock's now
-//     for (const auto& e : engine.poll_events()) ...   // speech starts: play engine.speech(e.clip)
+//     engine.update();                                     // the wall clock's now
+//     for (const auto& e : engine.poll_events())           // speech starts: play *e.speech
+//       if (e.kind == coverbal::Event::Kind::kSpeechStart) play(e.speech);
 //     apply(engine.joint_rotations(), engine.face_weights());
 //   }
+//
+// Threads. An engine belongs to one thread at a time: call it from one thread, or guard it with a mutex of
+// your own; no call of one engine may run while another call of the same engine does. Different engines may
+// run on different threads at once, sharing one Model (immutable). Each engine plans on a thread of its own,
+// started by its first submit; speech synthesis is serialized across the process (espeak-ng holds global
+// state), so engines on many threads wait for each other's synthesis, never for each other's frames. A
+// SpeechClip is immutable and may be read on any thread (an audio thread) for as long as it is held.
+//
+// Lifetime and memory. An engine that keeps talking stays the same size: an utterance is retired once it is
+// over (its chunks Done, its gestures' movements ended, its face relaxed), and with it everything the
+// engine kept of it. What a caller holds stays valid: speech clips are shared, events and timelines are
+// copies. Unpolled events are bounded (EngineOptions::max_events). Only with EngineOptions::record_timeline
+// does the engine keep the timeline of everything it performed, which grows with the performance.
+//
+// Errors. Bad input never throws: submit() returns diagnostics and queues nothing. A chunk whose planning
+// fails (the voice cannot be loaded, the synthesizer fails) gives a kError event; the rest of its utterance
+// is dropped, what already plays ends, and the engine goes on with the next utterance. The constructors throw
+// coverbal::Error on a null model or invalid options (an unknown voice, a rate outside 80..450).
 #pragma once
 
 #include <coverbal/model.h>
@@ -20,6 +40,7 @@
 #include <coverbal/timeline.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -34,7 +55,13 @@ enum class Clock : std::uint8_t { kSimulated, kWall };
 struct EngineOptions {
   Clock clock = Clock::kSimulated;
   std::string voice = "en";  // "en" or "de"
-  int rate = 160;            // words per minute
+  int rate = 160;            // words per minute, 80..450
+  // Keep the timeline of everything performed for timeline() (coverbal render does); off, timeline() shows
+  // only the utterances not yet retired and the engine's memory stays flat however long it runs.
+  bool record_timeline = false;
+  // Events waiting for poll_events(): past this many the oldest are dropped, and the next poll begins with a
+  // kWarning saying how many.
+  std::size_t max_events = 4096;
 };
 
 // A joint's local rotation (unit quaternion) in its parent's frame; identity is the rest pose.
@@ -47,6 +74,9 @@ struct SpeechClip {
   double start = 0.0;
   int sample_rate = 0;
   std::vector<std::int16_t> samples;
+  int utterance = -1;
+  int chunk = -1;
+  double end() const;  // when the last sample has played
 };
 
 struct Event {
@@ -54,11 +84,11 @@ struct Event {
     kChunkState,  // chunk changed to `state`
     kPhaseStart,  // gesture `gesture` began `phase` on `arm`
     kPhaseEnd,
-    kSpeechStart,    // chunk's phrase begins: speech(clip)
+    kSpeechStart,    // chunk's phrase begins: play `speech`
     kWord,           // word `text` begins
     kMark,           // time tag `text` reached
     kUtteranceDone,  // every chunk of utterance `utterance` is Done
-    kError,          // planning failed (text says why); the utterance is dropped
+    kError,          // planning failed (text says why); the rest of the utterance is dropped
     kWarning,        // something was resolved as documented, not as asked (text says what)
   };
   Kind kind = Kind::kChunkState;
@@ -70,13 +100,13 @@ struct Event {
   std::string gesture;
   std::string arm;
   std::string text;
-  int clip = -1;
+  std::shared_ptr<const SpeechClip> speech;  // kSpeechStart: the phrase's audio
 };
 
 struct SubmitResult {
   int utterance = -1;  // its id, -1 when it was not queued
   std::vector<spec::Diagnostic> diagnostics;
-  bool ok() const { return utterance >= 0; }
+  bool ok() const;
 };
 
 class Engine {
@@ -90,21 +120,26 @@ class Engine {
   Engine& operator=(const Engine&) = delete;
 
   // Reads (MURML text) and checks an utterance and queues it behind those submitted before; with errors
-  // nothing is queued and the diagnostics say why (`FILE:LINE:COLUMN: error: ...`).
+  // nothing is queued and the diagnostics say why (`FILE:LINE:COLUMN: error: ...`). The checks are those of
+  // `coverbal check`: the words must be speakable, the time tags markable, the affiliates and foci within
+  // their chunks, every symbol known on the model's body, and the speech no longer than an hour at the rate.
   SubmitResult submit_murml(std::string_view text, std::string_view file_name);
   SubmitResult submit(const spec::Utterance& utterance);
 
-  // Simulated clock: moves time forward by dt seconds, running every frame's work at the new time.
-  void advance(double dt);
-  // Wall clock: moves time to now (seconds since the engine was made).
-  void update();
+  // Simulated clock: moves time forward by dt seconds and runs the frame at the new time. Refuses (returns
+  // false, changing nothing) a negative or non-finite dt, and on a wall-clock engine.
+  bool advance(double dt);
+  // Wall clock: moves time to now (seconds since the engine was made) and runs the frame. Returns false,
+  // changing nothing, on a simulated-clock engine.
+  bool update();
   double time() const;
 
   // Nothing is queued, planned or moving any more.
   bool idle() const;
 
-  // The body's pose after the last advance/update: every joint's local rotation (H-Anim joints, in the
-  // order of joint_names()), and the root's translation from its rest position (metres).
+  // The body's pose after the last frame: every joint's local rotation (H-Anim joints, in the order of
+  // joint_names()), and the root's translation from its rest position (metres). The spans stay valid for
+  // the engine's life; their values change with each frame.
   std::span<const JointRotation> joint_rotations() const;
   std::span<const std::string> joint_names() const;
   std::array<float, 3> root_translation() const;
@@ -114,11 +149,9 @@ class Engine {
 
   // Events since the last call, in time order.
   std::vector<Event> poll_events();
-  // A scheduled phrase of speech (the clip of a kSpeechStart event).
-  const SpeechClip& speech(int clip) const;
-  int speech_count() const;
 
-  // What has been planned and performed so far (wrist speeds are not recorded here: see Recorder).
+  // What was planned and performed: with EngineOptions::record_timeline, everything since the engine was
+  // made; without, the utterances not yet retired. (Wrist speeds are not recorded here: see the recorder.)
   Timeline timeline() const;
 
   const Model& model() const;
@@ -126,6 +159,7 @@ class Engine {
   struct Impl;
 
  private:
+  friend struct EngineAccess;  // coverbal's own tests of failures (src/production/engine_access.h)
   std::unique_ptr<Impl> impl_;
 };
 

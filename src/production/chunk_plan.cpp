@@ -76,6 +76,18 @@ speech::Phrase concatenate(std::vector<speech::Phrase> phrases, int nucleus_phra
   return out;
 }
 
+int repetitions(const GesturePlan& plan, double span, const ProductionParams& params) {
+  const double stroke = std::max(plan.stroke_duration, kMinStroke);
+  bool repeatable = !plan.arms.empty();
+  bool dynamic = false;
+  for (const auto& a : plan.arms) {
+    repeatable = repeatable && (!a.dynamic || a.repeatable);
+    dynamic = dynamic || a.dynamic;
+  }
+  if (!dynamic || !repeatable || !(span > stroke)) return 1;
+  return std::clamp(static_cast<int>(std::floor(span / stroke)), 1, params.max_repetitions);
+}
+
 GestureTiming synchronize(const GesturePlan& plan, const AffiliateSpan& span, const speech::Phrase& phrase,
                           const ProductionParams& params) {
   GestureTiming t;
@@ -92,20 +104,8 @@ GestureTiming synchronize(const GesturePlan& plan, const AffiliateSpan& span, co
   } else {
     t.stroke_onset = t.affiliate_start - params.stroke_offset;
   }
-  const double stroke = std::max(plan.stroke_duration, 1e-3);
-  const double needed = t.affiliate_end - t.stroke_onset;
-  // A repeatable dynamic stroke is repeated while whole repetitions fit the affiliate.
-  bool repeatable = !plan.arms.empty();
-  bool dynamic = false;
-  for (const auto& a : plan.arms) {
-    repeatable = repeatable && (!a.dynamic || a.repeatable);
-    dynamic = dynamic || a.dynamic;
-  }
-  t.repetitions = 1;
-  if (dynamic && repeatable && needed > stroke) {
-    t.repetitions = std::clamp(static_cast<int>(std::floor(needed / stroke)), 1, params.max_repetitions);
-  }
-  t.hold_start = t.stroke_onset + stroke * t.repetitions;
+  t.repetitions = repetitions(plan, t.affiliate_end - t.stroke_onset, params);
+  t.hold_start = t.stroke_onset + std::max(plan.stroke_duration, kMinStroke) * t.repetitions;
   t.stroke_end = std::max(t.hold_start, t.affiliate_end);
   return t;
 }

@@ -56,6 +56,16 @@ speech::PhraseRequest phrase_request(const ChunkSpec& chunk, const VoiceOptions&
 // chunk's nucleus is the one of phrase `nucleus_phrase` (the one holding the focus, or the last).
 speech::Phrase concatenate(std::vector<speech::Phrase> phrases, int nucleus_phrase);
 
+// A stroke is taken to last at least this long when times are laid out by its duration (a static gesture's
+// stroke is a moment).
+inline constexpr double kMinStroke = 1e-3;
+
+// How many times a gesture's stroke is performed to span `span` seconds from its onset: a repeatable dynamic
+// stroke (each arm's movement ends where it began) as many whole times as fit, at most
+// params.max_repetitions; any other stroke once (a post-stroke hold spans the rest). The one rule for
+// gestures bound to words and gestures timed in seconds.
+int repetitions(const GesturePlan& plan, double span, const ProductionParams& params);
+
 // The intra-chunk synchrony of a gesture planned for a chunk's phrase: the paper's rule (stroke onset
 // stroke_offset before the affiliate, or at the nucleus under narrow focus; the stroke spans the affiliate,
 // by repetitions of a repeatable dynamic stroke or a post-stroke hold).

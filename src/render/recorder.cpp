@@ -45,10 +45,16 @@ Recording record(Engine& engine, const RecordOptions& options) {
     r.face.weights.insert(r.face.weights.end(), w.begin(), w.end());
   };
   std::string error;
+  std::vector<std::shared_ptr<const SpeechClip>> clips;
+  double speech_end = 0.0;
   auto check_errors = [&] {
     for (const Event& e : engine.poll_events()) {
       if (e.kind == Event::Kind::kError && error.empty()) error = e.text;
       if (e.kind == Event::Kind::kWarning) r.warnings.push_back(e.text);
+      if (e.kind == Event::Kind::kSpeechStart && e.speech) {
+        speech_end = std::max(speech_end, e.speech->end());
+        clips.push_back(e.speech);
+      }
     }
   };
   // Frame f shows the body at time f / fps.
@@ -59,12 +65,6 @@ Recording record(Engine& engine, const RecordOptions& options) {
   double idle_since = -1.0;
   for (;;) {
     const double t = static_cast<double>(frame) * dt;
-    double speech_end = 0.0;
-    for (int c = 0; c < engine.speech_count(); ++c) {
-      const SpeechClip& clip = engine.speech(c);
-      speech_end =
-          std::max(speech_end, clip.start + static_cast<double>(clip.samples.size()) / clip.sample_rate);
-    }
     if (engine.idle() && t + 1e-9 >= speech_end) {
       if (idle_since < 0.0) idle_since = t;
       if (t - idle_since + 1e-9 >= options.tail) break;
@@ -82,13 +82,13 @@ Recording record(Engine& engine, const RecordOptions& options) {
     if (options.progress && frame % 600 == 0) options.progress(engine.time());
   }
   // Audio on the same clock, as long as the frames.
-  for (int c = 0; c < engine.speech_count(); ++c) {
-    if (engine.speech(c).sample_rate > 0) r.sample_rate = engine.speech(c).sample_rate;
+  for (const auto& clip : clips) {
+    if (clip->sample_rate > 0) r.sample_rate = clip->sample_rate;
   }
   const std::size_t samples = static_cast<std::size_t>(std::llround(r.duration() * r.sample_rate));
   std::vector<std::int32_t> mix(samples, 0);
-  for (int c = 0; c < engine.speech_count(); ++c) {
-    const SpeechClip& clip = engine.speech(c);
+  for (const auto& c : clips) {
+    const SpeechClip& clip = *c;
     if (clip.sample_rate != r.sample_rate) throw Error("record: speech clips of different sample rates");
     const long long at = std::llround(clip.start * r.sample_rate);
     for (std::size_t k = 0; k < clip.samples.size(); ++k) {

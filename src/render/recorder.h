@@ -11,6 +11,7 @@
 
 #include "body/skeleton.h"
 #include "io/clip.h"
+#include "production/validation.h"
 
 namespace coverbal::render {
 
@@ -28,14 +29,15 @@ struct Recording {
 
 struct RecordOptions {
   double fps = 60.0;
-  double tail = 0.25;            // s recorded after the engine is idle, the body at rest
-  double max_duration = 3600.0;  // s: longer performances are an error
+  double tail = 0.25;                                 // s recorded after the engine is idle, the body at rest
+  double max_duration = production::kMaxPerformance;  // s: longer performances are an error
   // Called now and then with the simulated time (for progress on long inputs).
   std::function<void(double)> progress;
 };
 
-// Records until the engine is idle (and every phrase has played). Throws coverbal::Error when the
-// performance would exceed max_duration or the engine reported an error (the message says which).
+// Records until the engine is idle (and every phrase has played). The engine must record its timeline
+// (EngineOptions::record_timeline) for the Recording's timeline to hold everything. Throws coverbal::Error
+// when the performance would exceed max_duration or the engine reported an error (the message says which).
 Recording record(Engine& engine, const RecordOptions& options = {});
 
 // The speed (m/s) of a joint's position over the recorded frames (central differences; one-sided at the

@@ -48,6 +48,7 @@ RenderResult perform(const fs::path& input, const RenderOptions& options) {
   eo.clock = Clock::kSimulated;
   eo.voice = options.voice;
   eo.rate = options.rate;
+  eo.record_timeline = true;
   Engine engine(model, eo);
   SubmitResult submitted = engine.submit(read.utterance);
   r.diagnostics.insert(r.diagnostics.end(), submitted.diagnostics.begin(), submitted.diagnostics.end());

@@ -162,6 +162,7 @@ Phrase EspeakSynthesizer::synthesize(const PhraseRequest& request) {
   }
   phrase.voice = request.voice;
   phrase.samples = std::move(c.samples);
+  phrase.samples.shrink_to_fit();  // collected into 4 s reserved: a phrase keeps only its own audio
   const auto total = static_cast<std::int64_t>(phrase.samples.size());
 
   // Phonemes: each runs from its event's sample to the next one's (the last to the end of the audio).

@@ -83,14 +83,10 @@ void validate(const PhraseRequest& request, int max_words) {
   std::set<std::string> ids;
   for (const Token& t : request.tokens) {
     if (t.is_word()) {
-      const std::string what = "word " + std::to_string(words) + " " + quote(t.text);
-      if (t.text.empty()) throw Error("word " + std::to_string(words) + " is empty");
-      for (char32_t c : decode_utf8(t.text, what)) {
-        if (c == ' ' || c == '\t' || c == '\n' || c == '\r') throw Error(what + " contains whitespace");
-        if (!speakable(c)) {
-          throw Error(what + ": character " + code_point_name(c) +
-                      " cannot be spoken by the en and de voices");
-        }
+      if (const auto problem = unspeakable_word(t.text)) {
+        // The word is quoted only when it is valid UTF-8: an error message never echoes invalid bytes.
+        throw Error("word " + std::to_string(words) + (problem->utf8 ? " " + quote(t.text) : std::string()) +
+                    ": " + problem->reason);
       }
       ++words;
     } else {

@@ -98,4 +98,23 @@ std::string code_point_name(char32_t c) {
   return buf;
 }
 
+std::optional<Unspeakable> unspeakable_word(std::string_view word) {
+  if (word.empty()) return Unspeakable{0, "is empty", true};
+  std::vector<char32_t> text;
+  try {
+    text = decode_utf8(word, "the word");
+  } catch (const Error&) {
+    return Unspeakable{0, "is not valid UTF-8", false};
+  }
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char32_t c = text[k];
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') return Unspeakable{k, "contains whitespace", true};
+    if (!speakable(c)) {
+      return Unspeakable{k, "character " + code_point_name(c) + " cannot be spoken by the en and de voices",
+                         true};
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace coverbal::speech

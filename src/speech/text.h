@@ -2,7 +2,9 @@
 // the voices can speak, and where a word's trailing punctuation begins.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +25,17 @@ bool trailing_punctuation(char32_t c);
 
 // Does the word contain something to speak (a letter or digit), or only punctuation and signs?
 bool has_letters(std::string_view word);
+
+// Why a word cannot be spoken, and at which of its characters (code points from 0): empty, not valid UTF-8,
+// holding whitespace or a character the voices cannot speak (speakable()). The reason never repeats the
+// word's bytes, so it is safe to print whatever the word holds. The one rule the synthesizer's request check
+// and the production layer's validation of an utterance (before anything is synthesized) share.
+struct Unspeakable {
+  std::size_t character = 0;
+  std::string reason;  // "contains whitespace", "character U+2603 cannot be spoken by the en and de voices"
+  bool utf8 = true;    // false: the word is not valid UTF-8 (so it must not be printed)
+};
+std::optional<Unspeakable> unspeakable_word(std::string_view word);
 
 // "U+1F600": how errors name a character.
 std::string code_point_name(char32_t c);

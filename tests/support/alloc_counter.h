@@ -7,6 +7,8 @@
 namespace coverbal::testing {
 
 std::size_t allocation_count();
+// Bytes allocated by operator new and not yet freed (malloc's usable sizes).
+std::size_t live_bytes();
 
 // Allocations since construction.
 class AllocationCounter {

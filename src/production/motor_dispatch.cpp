@@ -1,0 +1,211 @@
+#include "production/motor_dispatch.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "common/error.h"
+
+namespace coverbal::production {
+
+namespace {
+
+const char* arm_name(spec::Arm a) { return a == spec::Arm::kRight ? "right_arm" : "left_arm"; }
+int side_index(spec::Arm a) { return a == spec::Arm::kRight ? 0 : 1; }
+
+}  // namespace
+
+MotorDispatch::MotorDispatch(const Model::Parts& model, motor::Agent& agent) : model_(model), agent_(agent) {
+  const body::Skeleton& s = model.skeleton;
+  eyes_ = 0.5f * (s.rest_positions()[s.require("l_eyeball_joint")] +
+                  s.rest_positions()[s.require("r_eyeball_joint")]);
+}
+
+void MotorDispatch::queue(const std::vector<int>& batch, bool more_to_come, double now, Blackboard& board,
+                          PerformanceLog& log) {
+  for (std::size_t k = 0; k < batch.size(); ++k) {
+    GestureEntry& g = *board.gesture(batch[k]);
+    for (const ArmStroke& a : g.plan->arms) {
+      const GestureEntry* next = nullptr;
+      for (std::size_t n = k + 1; n < batch.size() && next == nullptr; ++n) {
+        const GestureEntry* candidate = board.gesture(batch[n]);
+        if (candidate->plan->uses(a.arm)) next = candidate;
+      }
+      queue_arm(g, a, next, more_to_come, now, log);
+    }
+    queue_head(g, now, log);
+  }
+}
+
+void MotorDispatch::queue_arm(GestureEntry& g, const ArmStroke& a, const GestureEntry* next,
+                              bool more_to_come, double now, PerformanceLog& log) {
+  const int side = side_index(a.arm);
+  motor::ArmMcp& mcp = agent_.arm(a.arm);
+  // Absolute times, repetitions laid out; a movement relative to the hand starts where the hand is now.
+  const Vec3d x_s = a.start_from_current ? mcp.hand_state().position : a.start;
+  strokes_.clear();
+  orientation_.clear();
+  shapes_.clear();
+  for (int r = 0; r < g.repetitions; ++r) {
+    const double base = g.stroke_onset + r * g.period;
+    for (const motor::GuidingStroke& st : a.strokes) {
+      if (static_cast<int>(strokes_.size()) >= motor::ArmMcp::kMaxStrokes) break;
+      motor::GuidingStroke abs = st;
+      abs.end_time = base + st.end_time;
+      if (a.start_from_current) abs.end_position = x_s + st.end_position;
+      strokes_.push_back(abs);
+    }
+    for (const auto& key : a.orientation) {
+      const double t = base + key.time;
+      if (orientation_.size() < motor::kMaxKeys &&
+          (orientation_.empty() || t > orientation_.back().time + 1e-6)) {
+        orientation_.push_back({t, key.hand});
+      }
+    }
+    for (const auto& key : a.hand_shape) {
+      const double t = base + key.time;
+      if (shapes_.size() < motor::kMaxKeys && (shapes_.empty() || t > shapes_.back().time + 1e-6)) {
+        motor::HandShapeKey hk;
+        hk.time = t;
+        for (int j = 0; j < motor::kHandJoints; ++j) hk.shape[j] = key.posture.joints[j].rotation;
+        shapes_.push_back(hk);
+      }
+    }
+  }
+  motor::Retraction retraction = more_to_come ? motor::Retraction::kInterimRest : motor::Retraction::kRest;
+  if (next != nullptr) {
+    const ArmStroke* na = next->plan->arm(a.arm);
+    const Vec3d end = strokes_.empty() ? x_s : strokes_.back().end_position;
+    const Vec3d next_start = na->start_from_current ? end : na->start;
+    const double prepare_from =
+        next->stroke_onset - motor::preparation_duration(model_.trajectory, end, next_start);
+    retraction = prepare_from - g.hold_end <= model_.production.direct_threshold
+                     ? motor::Retraction::kNone
+                     : motor::Retraction::kInterimRest;
+  }
+  g.retraction[side] = retraction;
+  motor::ArmGesture ag;
+  ag.id = g.id;
+  ag.start_position = x_s;
+  ag.start_time = g.stroke_onset;
+  ag.strokes = strokes_;
+  ag.stroke_end = g.hold_start;
+  ag.hold_until = g.hold_end;
+  ag.retraction = retraction;
+  ag.orientation = orientation_;
+  ag.hand_shape = shapes_;
+  try {
+    mcp.add(ag);
+  } catch (const Error& e) {
+    log.warn(now, g.utterance, g.chunk, g.record.id,
+             "gesture '" + g.record.id + "' on the " + arm_name(a.arm) + " is left out: " + e.what());
+    arm_finished(g, side, Transition::kRest);
+  }
+}
+
+// The gaze keys of a gesture as a head gesture: from shortly before the stroke, back to the listener after
+// the hold.
+void MotorDispatch::queue_head(GestureEntry& g, double now, PerformanceLog& log) {
+  const GesturePlan& plan = *g.plan;
+  if (plan.gaze.empty()) return;
+  head_keys_.clear();
+  for (const auto& k : plan.gaze) {
+    motor::HeadKey hk;
+    hk.time = g.stroke_onset + k.time;
+    hk.gaze = plan.gaze_point_to ? body::Vec3(k.direction - eyes_) : k.direction;
+    if (head_keys_.empty() || hk.time > head_keys_.back().time + 1e-6) head_keys_.push_back(hk);
+  }
+  motor::HeadKey back;
+  back.time = std::max(g.hold_end, head_keys_.back().time) + 0.5;
+  head_keys_.push_back(back);
+  motor::HeadGesture hg;
+  hg.id = g.id;
+  hg.start_time = std::max(now, head_keys_.front().time - 0.4);
+  hg.keys = head_keys_;
+  try {
+    agent_.head().add(hg);
+  } catch (const Error& e) {
+    log.warn(now, g.utterance, g.chunk, g.record.id,
+             "gesture '" + g.record.id + "': its gaze is left out: " + e.what());
+  }
+}
+
+void MotorDispatch::drain(Blackboard& board, PerformanceLog& log) {
+  motor::MotorEvent e;
+  while (agent_.events().pop(&e)) on_event(e, board, log);
+}
+
+void MotorDispatch::arm_finished(GestureEntry& g, int side, Transition transition) {
+  g.record.transition = transition;
+  if (!g.arm_done[side]) {
+    g.arm_done[side] = true;
+    if (--g.arms_active <= 0) g.finished = true;
+  }
+}
+
+void MotorDispatch::on_event(const motor::MotorEvent& e, Blackboard& board, PerformanceLog& log) {
+  if (e.limb == motor::Limb::kHead) return;  // the gaze follows its gesture; the arms report its phases
+  GestureEntry* found = board.gesture(e.gesture);
+  if (found == nullptr) return;  // retired
+  GestureEntry& g = *found;
+  const int side = e.limb == motor::Limb::kRightArm ? 0 : 1;
+  const spec::Arm arm = side == 0 ? spec::Arm::kRight : spec::Arm::kLeft;
+  const GesturePhase phase = e.phase;
+  if (e.failed) {
+    if (!e.start) {
+      log.warn(e.time, g.utterance, g.chunk, g.record.id,
+               "gesture '" + g.record.id + "': the " + arm_name(arm) + " could not prepare it");
+      arm_finished(g, side, Transition::kRest);
+    }
+    return;
+  }
+  auto& phases = g.arm_phases[side];
+  Event ev;
+  ev.time = e.time;
+  ev.utterance = g.utterance;
+  ev.chunk = g.chunk;
+  ev.phase = phase;
+  ev.gesture = g.record.id;
+  ev.arm = arm_name(arm);
+  if (e.start) {
+    phases.push_back({phase, e.time, e.time});
+    join_phases(g);
+    if (phase == GesturePhase::kPreparation && e.delay > 1e-6 && e.delay > g.record.stroke_delay + 1e-6) {
+      g.record.stroke_delay = e.delay;
+      log.warn(
+          e.time, g.utterance, g.chunk, g.record.id,
+          "gesture '" + g.record.id + "': its stroke starts " +
+              std::to_string(static_cast<int>(e.delay * 1000)) + " ms after its synchrony point: the " +
+              arm_name(arm) +
+              " was still busy with an earlier gesture or could not prepare faster, so this gesture waits");
+    }
+    ev.kind = Event::Kind::kPhaseStart;
+    log.push(std::move(ev));
+    if (phase == GesturePhase::kPreparation) {
+      if (ChunkEntry* c = board.chunk(g.chunk); c && c->state == ChunkState::kLurking) {
+        board.set_state(*c, ChunkState::kInExec, e.time, log);
+      }
+    }
+    return;
+  }
+  for (auto it = phases.rbegin(); it != phases.rend(); ++it) {
+    if (it->type == phase) {
+      it->end = std::max(it->end, e.time);
+      break;
+    }
+  }
+  join_phases(g);
+  ev.kind = Event::Kind::kPhaseEnd;
+  log.push(std::move(ev));
+  // How the arm's movement ended.
+  if (phase == GesturePhase::kHold && (e.interrupted || g.retraction[side] == motor::Retraction::kNone)) {
+    arm_finished(g, side, Transition::kDirect);
+  } else if (phase == GesturePhase::kRetraction) {
+    arm_finished(g, side,
+                 e.interrupted
+                     ? Transition::kDirect
+                     : (g.retraction[side] == motor::Retraction::kInterimRest ? Transition::kInterimRest
+                                                                              : Transition::kRest));
+  }
+}
+
+}  // namespace coverbal::production

@@ -1,0 +1,50 @@
+// Between the scheduler and the motor layer: planned gestures handed to the motor control programs of the
+// arms and the head (absolute times, repetitions laid out, how each arm's movement ends), and the motor
+// layer's feedback — the start and end of every movement phase — brought back to the blackboard (the
+// gestures' phases, how their movements ended, a chunk's InExec when its first preparation begins).
+// Set-up work only: nothing here runs per frame except draining the motor events.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "motor/agent.h"
+#include "production/blackboard.h"
+#include "production/model_parts.h"
+#include "production/performance_log.h"
+
+namespace coverbal::production {
+
+class MotorDispatch {
+ public:
+  MotorDispatch(const Model::Parts& model, motor::Agent& agent);
+
+  // Hands gestures (ids, in stroke order) to the MCPs at time `now`. How each arm's movement ends: straight
+  // on when the arm's next gesture in the batch must begin preparing within the direct threshold of this
+  // one's hold (co-articulation: the hand holds until that preparation takes over), else a retraction to
+  // the interim rest when more is to come, else to the rest position. A next chunk's preparation may still
+  // cut a retraction off (it blends into it).
+  void queue(const std::vector<int>& batch, bool more_to_come, double now, Blackboard& board,
+             PerformanceLog& log);
+
+  // The motor layer's events since the last frame, onto the blackboard.
+  void drain(Blackboard& board, PerformanceLog& log);
+
+ private:
+  void queue_arm(GestureEntry& g, const ArmStroke& a, const GestureEntry* next, bool more_to_come, double now,
+                 PerformanceLog& log);
+  void queue_head(GestureEntry& g, double now, PerformanceLog& log);
+  void on_event(const motor::MotorEvent& e, Blackboard& board, PerformanceLog& log);
+  void arm_finished(GestureEntry& g, int side, Transition transition);
+
+  const Model::Parts& model_;
+  motor::Agent& agent_;
+  body::Vec3 eyes_ = body::Vec3::Zero();  // between the eyeballs, at rest
+  // Scratch for handing gestures over (set-up path, reused).
+  std::vector<motor::GuidingStroke> strokes_;
+  std::vector<motor::OrientationKey> orientation_;
+  std::vector<motor::HandShapeKey> shapes_;
+  std::vector<motor::HeadKey> head_keys_;
+};
+
+}  // namespace coverbal::production

@@ -1,0 +1,40 @@
+// The engine's feedback and its record: the events a caller polls and, when the engine records, the Timeline
+// of everything performed. Feedback is bounded: past `max_events` unpolled events the oldest are dropped,
+// and the next poll begins with a warning that says how many, so an engine nobody polls does not grow.
+#pragma once
+
+#include <coverbal/engine.h>
+#include <coverbal/timeline.h>
+
+#include <cstddef>
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace coverbal::production {
+
+class PerformanceLog {
+ public:
+  PerformanceLog(std::size_t max_events, bool record);
+
+  void push(Event e);
+  // A warning about `utterance` (and its chunk and gesture, when known) at time t.
+  void warn(double t, int utterance, int chunk, std::string gesture, std::string text);
+  // Every event since the last poll, in time order (a frame's events are sorted stably by time).
+  std::vector<Event> poll();
+
+  // Whether the whole performance is recorded, and the record of what is over (the engine adds the chunks
+  // and gestures it retires, and words, marks, visemes and accents as phrases are placed on the clock).
+  bool recording() const { return record_; }
+  Timeline& record() { return timeline_; }
+  const Timeline& record() const { return timeline_; }
+
+ private:
+  std::size_t max_events_;
+  bool record_;
+  std::deque<Event> events_;
+  std::size_t dropped_ = 0;
+  Timeline timeline_;
+};
+
+}  // namespace coverbal::production

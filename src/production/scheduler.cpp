@@ -1,0 +1,143 @@
+#include "production/scheduler.h"
+
+#include <algorithm>
+#include <memory>
+#include <string>
+
+namespace coverbal::production {
+
+PhraseOnset phrase_onset(const ChunkPlan& plan, double t, double earliest, double previous_speech_end,
+                         const motor::Agent& agent, const ProductionParams& params) {
+  PhraseOnset o;
+  o.normal = std::max(earliest, previous_speech_end + params.pause);
+  o.start = o.normal;
+  for (const PlannedGesture& pg : plan.gestures) {
+    for (const ArmStroke& a : pg.plan.arms) {
+      const motor::ArmMcp& mcp = agent.arm(a.arm);
+      const Vec3d x_s = a.start_from_current ? mcp.hand_state().position : a.start;
+      o.start = std::max(o.start, t + mcp.preparation_estimate(x_s) - pg.timing.stroke_onset);
+    }
+  }
+  return o;
+}
+
+GestureTiming timed_synchrony(GesturePlan& plan, const spec::Timing& timing, const ProductionParams& params) {
+  const double span = timing.end - timing.onset;
+  if (plan.stroke_duration > span) scale_stroke(plan, std::max(0.5, span / plan.stroke_duration));
+  GestureTiming t;
+  t.affiliate_start = timing.onset;
+  t.affiliate_end = timing.end;
+  t.stroke_onset = timing.onset;
+  t.repetitions = repetitions(plan, span, params);
+  t.hold_start = timing.onset + std::max(plan.stroke_duration, kMinStroke) * t.repetitions;
+  t.stroke_end = std::max(t.hold_start, timing.end);
+  return t;
+}
+
+bool Scheduler::previous_over(const UtteranceEntry& u, Blackboard& board) const {
+  const UtteranceEntry* previous = board.utterance(u.id - 1);
+  return previous == nullptr || previous->done;  // retired ones are over
+}
+
+void Scheduler::run(double t, Blackboard& board, PerformanceLog& log) {
+  for (ChunkEntry& c : board.chunks()) {
+    if (c.state != ChunkState::kPending) continue;
+    const ChunkEntry* previous = board.chunk(c.id - 1);
+    if (previous && previous->state != ChunkState::kSubsiding && previous->state != ChunkState::kDone) break;
+    UtteranceEntry& u = *board.utterance(c.utterance);
+    if (!u.started) {
+      if (!previous_over(u, board)) break;
+      start_utterance(u, t, board, log);
+    }
+    place(c, t, board, log);
+  }
+}
+
+void Scheduler::start_chunkless(double t, Blackboard& board, PerformanceLog& log) {
+  for (UtteranceEntry& u : board.utterances()) {
+    if (u.started || u.chunk_count > 0) continue;
+    if (!previous_over(u, board)) break;
+    start_utterance(u, t, board, log);
+  }
+}
+
+void Scheduler::start_utterance(UtteranceEntry& u, double t, Blackboard& board, PerformanceLog& log) {
+  if (u.started) return;
+  u.started = true;
+  u.start = t;
+  std::vector<int> timed;
+  for (GesturePlan& plan : u.timed_plans) {
+    const spec::Gesture& g = u.data->spec.gestures[plan.gesture];
+    const GestureTiming timing = timed_synchrony(plan, *g.timing, model_.production);
+    timed.push_back(add_gesture(u, -1, plan, timing, t, board));
+  }
+  std::sort(timed.begin(), timed.end(),
+            [&](int a, int b) { return board.gesture(a)->stroke_onset < board.gesture(b)->stroke_onset; });
+  dispatch_.queue(timed, board.more_to_come(u.first_chunk - 1), t, board, log);
+}
+
+void Scheduler::place(ChunkEntry& c, double t, Blackboard& board, PerformanceLog& log) {
+  board.set_state(c, ChunkState::kLurking, t, log);
+  UtteranceEntry& u = *board.utterance(c.utterance);
+  const ChunkPlan& plan = *c.plan;
+  const double previous_end = board.previous_speech_end(c);
+  const PhraseOnset onset = phrase_onset(plan, t, t + (c.local == 0 ? model_.production.lead_in : 0.0),
+                                         previous_end, agent_, model_.production);
+  const double start = onset.start;
+  c.speech_start = start;
+  c.speech_end = start + plan.speech_duration();
+  c.record.speech_start = c.speech_start;
+  c.record.speech_end = c.speech_end;
+  c.record.pause_before = previous_end > -1e299 ? start - previous_end : 0.0;
+  c.record.pause_stretch = start - onset.normal;
+  if (plan.phrase.nucleus >= 0) c.record.nucleus = start + plan.phrase.seconds(plan.phrase.nucleus);
+  auto clip = std::make_shared<SpeechClip>();
+  clip->start = start;
+  clip->sample_rate = plan.phrase.sample_rate;
+  clip->samples = plan.phrase.samples;
+  clip->utterance = c.utterance;
+  clip->chunk = c.id;
+  c.clip = std::move(clip);
+  if (log.recording()) add_phrase(c, log.record());
+  for (const PlannedGesture& pg : plan.gestures) {
+    c.gestures.push_back(add_gesture(u, c.id, pg.plan, pg.timing, start, board));
+  }
+  std::sort(c.gestures.begin(), c.gestures.end(),
+            [&](int a, int b) { return board.gesture(a)->stroke_onset < board.gesture(b)->stroke_onset; });
+  dispatch_.queue(c.gestures, board.more_to_come(c.id), t, board, log);
+}
+
+int Scheduler::add_gesture(UtteranceEntry& u, int chunk, const GesturePlan& plan, const GestureTiming& timing,
+                           double origin, Blackboard& board) {
+  GestureEntry& g = board.add_gesture();
+  const spec::Gesture& spec_gesture = u.data->spec.gestures[plan.gesture];
+  g.chunk = chunk;
+  g.utterance = u.id;
+  g.plan = &plan;
+  g.record.id = plan.id;
+  g.record.chunk = chunk;
+  g.record.affiliate_start = origin + timing.affiliate_start;
+  g.record.affiliate_end = origin + timing.affiliate_end;
+  if (spec_gesture.affiliate) g.record.focus = spec_gesture.affiliate->focus;
+  g.record.repetitions = timing.repetitions;
+  g.stroke_onset = origin + timing.stroke_onset;
+  g.hold_start = origin + timing.hold_start;
+  g.hold_end = origin + timing.stroke_end;
+  g.period = plan.stroke_duration;
+  g.repetitions = timing.repetitions;
+  // The wrist's segmentation points: the preparation's end, then the stroke's breakpoints.
+  g.record.breakpoints.push_back(g.stroke_onset);
+  for (int r = 0; r < timing.repetitions; ++r) {
+    for (const double b : plan.breakpoints) g.record.breakpoints.push_back(g.stroke_onset + r * g.period + b);
+  }
+  for (const ArmStroke& a : plan.arms) {
+    ++g.arms_active;
+    g.record.arms.push_back(a.arm == spec::Arm::kRight ? "right_arm" : "left_arm");
+  }
+  // A gesture without arms (gaze or face only) has no movement for the arms to finish.
+  g.finished = g.arms_active == 0;
+  u.gestures.push_back(g.id);
+  return g.id;
+}
+
+}  // namespace coverbal::production
