@@ -1,15 +1,15 @@
-// coverbal check FILE...: reads, segments into chunks and resolves each MURML file as render does, and
-// prints every problem as
-// FILE:LINE:COLUMN: severity: message. Exit 0 when all files are valid, 1 otherwise.
+// coverbal check FILE... [--rate WPM]: reads each MURML file and checks it with the engine's own validation
+// (production/validation.h: chunks, affiliates, foci, timings, symbols on the body, speakable words,
+// markable time tags, the length of the speech), so that check accepts exactly what render can perform, and
+// prints every problem as FILE:LINE:COLUMN: severity: message. Exit 0 when all files are valid, 1 otherwise.
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "cli/command.h"
 #include "murml/reader.h"
-#include "murml/resolver.h"
 #include "production/model_parts.h"
-#include "production/segmentation.h"
+#include "production/validation.h"
 
 namespace coverbal::cli {
 namespace {
@@ -17,6 +17,7 @@ namespace {
 std::vector<std::string> files;
 bool quiet = false;
 bool verbose = false;
+int rate = 160;
 
 // One line per gesture: what was read, for -v.
 void describe(const murml::ResolvedGesture& g) {
@@ -37,17 +38,16 @@ void describe(const murml::ResolvedGesture& g) {
 
 int run() {
   int invalid = 0;
+  const auto model = Model::builtin();
   for (const auto& file : files) {
     std::vector<spec::Diagnostic> diagnostics;
-    auto read = murml::parse_file(file, Model::builtin()->parts().vocabulary);
+    auto read = murml::parse_file(file, model->parts().vocabulary);
     diagnostics = std::move(read.diagnostics);
-    murml::ResolveResult resolved;
+    const std::size_t tokens = read.utterance.tokens.size(), gestures = read.utterance.gestures.size();
+    production::Validation validation;
     if (!spec::has_errors(diagnostics)) {
-      // What render checks before performing: chunks, affiliates within a chunk, foci, timings.
-      const production::Segmentation seg = production::segment(read.utterance);
-      diagnostics.insert(diagnostics.end(), seg.diagnostics.begin(), seg.diagnostics.end());
-      resolved = murml::resolve(read.utterance, Model::builtin()->parts().body_vocabulary);
-      diagnostics.insert(diagnostics.end(), resolved.diagnostics.begin(), resolved.diagnostics.end());
+      validation = production::validate(std::move(read.utterance), model->parts(), {.rate = rate});
+      diagnostics.insert(diagnostics.end(), validation.diagnostics.begin(), validation.diagnostics.end());
     }
     const bool ok = !spec::has_errors(diagnostics);
     invalid += ok ? 0 : 1;
@@ -56,9 +56,11 @@ int run() {
       std::cerr << spec::to_string(d) << "\n";
     }
     if (verbose) {
-      std::cout << file << ": " << (ok ? "valid" : "invalid") << ", " << read.utterance.tokens.size()
-                << " tokens, " << read.utterance.gestures.size() << " gestures\n";
-      for (const auto& g : resolved.gestures) describe(g);
+      std::cout << file << ": " << (ok ? "valid" : "invalid") << ", " << tokens << " tokens, " << gestures
+                << " gestures\n";
+      if (validation.ok()) {
+        for (const auto& g : validation.utterance->resolved) describe(g);
+      }
     }
   }
   if (verbose || files.size() > 1) {
@@ -80,6 +82,9 @@ const Register reg{{
           sub->add_flag("-q,--quiet", quiet, "Print errors only (no warnings or notes)");
           sub->add_flag("-v,--verbose", verbose,
                         "Also print what each file holds: gestures, body parts, strokes");
+          sub->add_option("--rate", rate,
+                          "Speech rate the length is checked at, words per minute (as render)")
+              ->check(CLI::Range(80, 450));
           return sub;
         },
     .run = run,

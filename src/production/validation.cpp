@@ -30,10 +30,9 @@ void check_tokens(const spec::Utterance& u, std::vector<spec::Diagnostic>& out) 
     std::optional<spec::Diagnostic> d;
     if (t.kind == spec::Token::Kind::kWord) {
       if (const auto problem = speech::unspeakable_word(t.text)) {
-        d = spec::Diagnostic{spec::Severity::kError, at_character(t.where, problem->character),
-                             (problem->utf8 ? "the word '" + t.text + "' " : std::string("a word ")) +
-                                 (problem->reason.rfind("character", 0) == 0 ? "holds a " : "") +
-                                 problem->reason};
+        d = spec::Diagnostic{
+            spec::Severity::kError, at_character(t.where, problem->character),
+            (problem->utf8 ? "the word '" + t.text + "' " : std::string("a word ")) + problem->reason};
       }
     } else if (!speech::valid_mark_id(t.text)) {
       d = spec::Diagnostic{spec::Severity::kError, t.where,
@@ -44,9 +43,10 @@ void check_tokens(const spec::Utterance& u, std::vector<spec::Diagnostic>& out) 
     out.push_back(std::move(*d));
   }
   if (errors > kMaxWordErrors) {
-    out.push_back({spec::Severity::kNote,
-                   {u.file, 0, 0},
-                   std::to_string(errors - kMaxWordErrors) + " more words or time tags cannot be spoken"});
+    out.push_back(
+        {spec::Severity::kNote,
+         {u.file, 0, 0},
+         std::to_string(errors - kMaxWordErrors) + " more words or time tags cannot be spoken or marked"});
   }
 }
 

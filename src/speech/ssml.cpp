@@ -86,7 +86,7 @@ void validate(const PhraseRequest& request, int max_words) {
       if (const auto problem = unspeakable_word(t.text)) {
         // The word is quoted only when it is valid UTF-8: an error message never echoes invalid bytes.
         throw Error("word " + std::to_string(words) + (problem->utf8 ? " " + quote(t.text) : std::string()) +
-                    ": " + problem->reason);
+                    " " + problem->reason);
       }
       ++words;
     } else {

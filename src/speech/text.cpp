@@ -110,7 +110,7 @@ std::optional<Unspeakable> unspeakable_word(std::string_view word) {
     const char32_t c = text[k];
     if (c == ' ' || c == '\t' || c == '\n' || c == '\r') return Unspeakable{k, "contains whitespace", true};
     if (!speakable(c)) {
-      return Unspeakable{k, "character " + code_point_name(c) + " cannot be spoken by the en and de voices",
+      return Unspeakable{k, "holds " + code_point_name(c) + ", a character the en and de voices cannot speak",
                          true};
     }
   }

@@ -32,7 +32,7 @@ bool has_letters(std::string_view word);
 // and the production layer's validation of an utterance (before anything is synthesized) share.
 struct Unspeakable {
   std::size_t character = 0;
-  std::string reason;  // "contains whitespace", "character U+2603 cannot be spoken by the en and de voices"
+  std::string reason;  // "contains whitespace", "holds U+2603, a character the en and de voices cannot speak"
   bool utf8 = true;    // false: the word is not valid UTF-8 (so it must not be printed)
 };
 std::optional<Unspeakable> unspeakable_word(std::string_view word);

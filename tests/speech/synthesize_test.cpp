@@ -354,6 +354,9 @@ TEST(SynthesizeBadInput, CharactersTheVoicesCannotSpeak) {
   EXPECT_THAT([] { synthesize(request({"bell\x07"})); },
               ::testing::ThrowsMessage<Error>(HasSubstr("U+0007")));
   EXPECT_THAT([] { synthesize(request({"bad\xC3"})); }, ::testing::ThrowsMessage<Error>(HasSubstr("UTF-8")));
+  // The message does not repeat bytes that are not UTF-8.
+  EXPECT_THAT([] { synthesize(request({"bad\xC3"})); },
+              ::testing::ThrowsMessage<Error>(::testing::Not(HasSubstr("bad"))));
   EXPECT_THAT([] { synthesize(request({"over\xC0\xAFlong"})); },
               ::testing::ThrowsMessage<Error>(HasSubstr("UTF-8")));
   EXPECT_THAT([] { synthesize(request({"two words"})); },

@@ -1,0 +1,153 @@
+// The one validation pipeline of `coverbal check` and the engine: what it accepts an engine performs, and it
+// refuses what planning could not perform, before anything is synthesized, at the line and column of the
+// cause. Through production::validate, then through the command (check and render agree).
+#include "production/validation.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "../support/builtin.h"
+#include "murml/reader.h"
+#include "run.h"
+
+namespace coverbal::production {
+namespace {
+
+namespace fs = std::filesystem;
+
+const Model::Parts& model() { return Model::builtin()->parts(); }
+
+Validation validate_text(const std::string& text, const ValidationOptions& options = {}) {
+  murml::ReadResult r = murml::parse(text, "v.xml", model().vocabulary);
+  EXPECT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : spec::to_string(r.diagnostics[0]));
+  return validate(std::move(r.utterance), model(), options);
+}
+
+std::string utterance(const std::string& words) {
+  return "<definition><utterance><specification>" + words + "</specification></utterance></definition>";
+}
+
+const spec::Diagnostic* first_error(const Validation& v) {
+  for (const auto& d : v.diagnostics) {
+    if (d.severity == spec::Severity::kError) return &d;
+  }
+  return nullptr;
+}
+
+TEST(Validation, AValidUtteranceComesBackResolvedGestureByGesture) {
+  std::ifstream in(std::string(COVERBAL_SOURCE_DIR) + "/examples/figure2.xml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const Validation v = validate_text(ss.str());
+  ASSERT_TRUE(v.ok());
+  EXPECT_EQ(v.utterance->segmentation.chunks.size(), 2u);
+  ASSERT_EQ(v.utterance->by_gesture.size(), v.utterance->spec.gestures.size());
+  for (std::size_t k = 0; k < v.utterance->by_gesture.size(); ++k) {
+    ASSERT_NE(v.utterance->by_gesture[k], nullptr);
+    EXPECT_EQ(v.utterance->by_gesture[k]->id, v.utterance->spec.gestures[k].id);
+  }
+}
+
+TEST(Validation, CharactersNoVoiceSpeaksAreRefusedWhereTheyStand) {
+  // Emoji, CJK, a noncharacter: each an error at its own column, naming the code point.
+  for (const auto& [word, name] : std::vector<std::pair<std::string, std::string>>{
+           {"ok\U0001F600", "U+1F600"}, {"\u4E2D", "U+4E2D"}, {"a\uFFFE", "U+FFFE"}}) {
+    const Validation v = validate_text(utterance("Say " + word + " now."));
+    ASSERT_FALSE(v.ok()) << name;
+    const spec::Diagnostic* d = first_error(v);
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->where.line, 1);
+    const int word_column =
+        1 + static_cast<int>(std::string("<definition><utterance><specification>Say ").size());
+    const int offending = word == "\u4E2D" ? 0 : (word.rfind("ok", 0) == 0 ? 2 : 1);
+    EXPECT_EQ(d->where.column, word_column + offending) << name;
+    EXPECT_NE(d->message.find(name), std::string::npos) << d->message;
+  }
+}
+
+TEST(Validation, WordsAndTagsBuiltInCodeAreCheckedToo) {
+  spec::Utterance u;
+  u.file = "code";
+  u.tokens.push_back({spec::Token::Kind::kWord, "fine", false, {"code", 3, 4}});
+  u.tokens.push_back({spec::Token::Kind::kWord, "tab\tbed", false, {"code", 3, 9}});
+  u.tokens.push_back({spec::Token::Kind::kTimeTag, "no spaces", false, {"code", 3, 17}});
+  u.tokens.push_back({spec::Token::Kind::kWord, "\xff\xfe", false, {"code", 3, 30}});
+  const Validation v = validate(u, model(), {});
+  ASSERT_FALSE(v.ok());
+  std::vector<std::string> errors;
+  for (const auto& d : v.diagnostics) errors.push_back(spec::to_string(d));
+  ASSERT_EQ(errors.size(), 3u);
+  EXPECT_EQ(errors[0], "code:3:12: error: the word 'tab\tbed' contains whitespace");
+  EXPECT_NE(errors[1].find("code:3:17: error: time tag id 'no spaces'"), std::string::npos) << errors[1];
+  EXPECT_EQ(errors[2], "code:3:30: error: a word is not valid UTF-8");  // its bytes are not repeated
+}
+
+TEST(Validation, AnUtteranceLongerThanAnHourAtTheRateIsRefusedAtTheFirstWordPastIt) {
+  // 10,000 words at 160 words per minute take 3,750 s: word 9,601 is past the hour.
+  std::string words;
+  for (int k = 0; k < 10000; ++k) words += k % 20 == 19 ? "word\n" : "word ";
+  const Validation slow = validate_text(utterance(words), {.rate = 160});
+  ASSERT_FALSE(slow.ok());
+  const spec::Diagnostic* d = first_error(slow);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->where.line, 1 + 9600 / 20);  // word 9,601: the first of line 481
+  EXPECT_NE(d->message.find("10000 words takes about 3750 s"), std::string::npos) << d->message;
+  // At 450 words per minute the same words take 1,334 s.
+  EXPECT_TRUE(validate_text(utterance(words), {.rate = 450}).ok());
+}
+
+TEST(Validation, ErrorsAboutWordsAreBoundedOnHostileInput) {
+  std::string words;
+  for (int k = 0; k < 5000; ++k) words += "\U0001F600 ";
+  const Validation v = validate_text(utterance(words));
+  ASSERT_FALSE(v.ok());
+  EXPECT_LE(v.diagnostics.size(), 101u);
+  EXPECT_EQ(v.diagnostics.back().severity, spec::Severity::kNote);
+  EXPECT_NE(v.diagnostics.back().message.find("4900 more"), std::string::npos)
+      << v.diagnostics.back().message;
+}
+
+// check and render agree: what check refuses, render refuses with the same diagnostics, before synthesis,
+// and writes nothing.
+class CheckAndRender : public testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("coverbal-validation-test-" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  }
+  void expect_agree(const fs::path& file, const std::string& needle) {
+    const auto check = test::run_coverbal("check " + file.string());
+    EXPECT_EQ(check.status, 1) << check.out;
+    EXPECT_NE(check.out.find(file.string() + ":"), std::string::npos) << check.out;
+    EXPECT_NE(check.out.find(needle), std::string::npos) << check.out;
+    const fs::path out = dir / (file.stem().string() + "-out");
+    const auto render = test::run_coverbal("render " + file.string() + " -o " + out.string() + " -q");
+    EXPECT_EQ(render.status, 1) << render.out;
+    EXPECT_NE(render.out.find(check.out.substr(0, check.out.find('\n'))), std::string::npos)
+        << "check:\n"
+        << check.out << "render:\n"
+        << render.out;
+    EXPECT_FALSE(fs::exists(out));
+  }
+};
+
+TEST_F(CheckAndRender, AgreeOnWordsNoVoiceSpeaks) {
+  expect_agree(write("emoji.xml", utterance("Hello \U0001F600 there.")), "U+1F600");
+  expect_agree(write("cjk.xml", utterance("\n  Hello \u4E2D.")), ":2:9: error:");
+}
+
+TEST_F(CheckAndRender, AgreeOnTwoHundredKilobytesOfWords) {
+  std::string words;
+  for (int k = 0; k < 40000; ++k) words += k % 16 == 15 ? "and\n" : "and ";
+  expect_agree(write("long.xml", utterance(words)), "more than the limit of 3600 s");
+}
+
+}  // namespace
+}  // namespace coverbal::production
