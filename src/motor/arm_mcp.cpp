@@ -97,6 +97,9 @@ void ArmMcp::add(const ArmGesture& g) {
     throw Error(where + "all " + std::to_string(kMaxGestures) + " gesture slots are in use");
 
   Slot& s = *free;
+  const int needed = static_cast<int>(g.strokes.size()) + 1 + kCircumventionStrokes;  // the preparation too
+  for (Trajectory& t : trajectories_) t.reserve(needed);
+  s.trajectory = -1;
   s.orientation.reset();
   s.swivel.reset(1);
   s.hand.reset(fingers_.channels());
@@ -143,7 +146,7 @@ void ArmMcp::clear_pending() {
 }
 
 const Trajectory* ArmMcp::active_trajectory() const {
-  if (source_ == Source::kGesture) return &slots_[current_].trajectory;
+  if (source_ == Source::kGesture) return &trajectories_[slots_[current_].trajectory];
   if (source_ == Source::kRetraction) return &retraction_;
   return nullptr;
 }
@@ -282,8 +285,10 @@ void ArmMcp::activate(Slot& s, double t, EventQueue& events) {
   if (prepare) scratch_.push_back(preparatory_stroke(trajectory_params_, s.x_s, s.t_s));
   scratch_.insert(scratch_.end(), s.strokes.begin(), s.strokes.end());
   if (scratch_.empty()) scratch_.push_back(GuidingStroke::linear(position_, t + kMinBlend));
+  // Into the trajectory the gesture moving the arm now does not use (it is read no more once this one runs).
+  const int target = current_ >= 0 && slots_[current_].trajectory == 0 ? 1 : 0;
   const FormStatus status =
-      form_trajectory(trajectory_params_, {t, position_, velocity_}, scratch_, s.trajectory);
+      form_trajectory(trajectory_params_, {t, position_, velocity_}, scratch_, trajectories_[target]);
   if (status != FormStatus::kOk) {
     MotorEvent e = motor_event(t, s.id, limb(), Phase::kPreparation, true);
     e.failed = true;
@@ -297,6 +302,7 @@ void ArmMcp::activate(Slot& s, double t, EventQueue& events) {
 
   // The new LMP takes the wrist over: whatever moved it ends.
   end_current(t, true, events);
+  s.trajectory = target;
   MotorEvent e = motor_event(t, s.id, limb(), Phase::kPreparation, true);
   e.delay = delay;
   events.push(e);
@@ -331,7 +337,7 @@ void ArmMcp::start_retraction(Slot& s, double t, EventQueue& events) {
   // there on the gesture's trajectory; not before the last frame, which the hold already drove.
   const double t0 = std::clamp(s.hold_until, std::max(time_, s.stroke_end), t);
   Vec3d from, from_velocity;
-  s.trajectory.evaluate(t0, &from, &from_velocity);
+  trajectories_[s.trajectory].evaluate(t0, &from, &from_velocity);
   const Vec3d target = params_.retraction_target(arm_.side, s.retraction, from);
   const double end = t0 + params_.retraction_duration(from, target);
   scratch_.clear();
@@ -385,7 +391,8 @@ void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> loca
 
   // The wrist's commanded state at t from the LMP driving it.
   auto commanded = [&] {
-    if (source_ == Source::kGesture) slots_[current_].trajectory.evaluate(t, &position_, &velocity_);
+    if (source_ == Source::kGesture)
+      trajectories_[slots_[current_].trajectory].evaluate(t, &position_, &velocity_);
     if (source_ == Source::kRetraction) retraction_.evaluate(t, &position_, &velocity_);
   };
   commanded();

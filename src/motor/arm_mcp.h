@@ -80,6 +80,8 @@ class ArmMcp {
  public:
   static constexpr int kMaxGestures = 4;  // pending and running at once
   static constexpr int kMaxStrokes = 32;  // per gesture, before preparation and circumvention
+  // Guiding strokes step 2 may insert into one movement to circumvent the torso.
+  static constexpr int kCircumventionStrokes = 24;
 
   ArmMcp(const body::Skeleton& skeleton, spec::Arm side, const MotorParams& params,
          const TrajectoryParams& trajectory, const ik::ArmParameters& ik);
@@ -128,7 +130,7 @@ class ArmMcp {
     RotationTrack orientation;
     AngleTrack swivel, hand;
     bool has_orientation = false, has_swivel = false, has_hand = false;
-    Trajectory trajectory{kMaxStrokes + 24};
+    int trajectory = -1;  // into trajectories_, once active
     bool stroke_started = false, stroke_ended = false;
   };
   enum class Source : std::uint8_t { kNone, kGesture, kRetraction };
@@ -168,6 +170,11 @@ class ArmMcp {
   std::array<Slot, kMaxGestures> slots_;
   int current_ = -1;  // the slot of the gesture moving the arm (or whose retraction does)
   Source source_ = Source::kNone;
+  // The wrist-position LMPs' trajectories: only the gesture moving the arm needs its own, and the next one
+  // forms its trajectory into the other when it activates. Their storage grows in add() to what the largest
+  // gesture added needs (set-up path), so an arm that never gestured holds little and forming never
+  // allocates.
+  std::array<Trajectory, 2> trajectories_{Trajectory(1), Trajectory(1)};
   Trajectory retraction_{8};
   RotationTrack wrist_retraction_;
   AngleTrack relax_;

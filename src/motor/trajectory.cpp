@@ -121,7 +121,11 @@ const char* to_string(FormStatus status) {
   return "?";
 }
 
-Trajectory::Trajectory(int max_strokes) : capacity_(std::max(1, max_strokes)) {
+Trajectory::Trajectory(int max_strokes) : capacity_(0) { reserve(std::max(1, max_strokes)); }
+
+void Trajectory::reserve(int max_strokes) {
+  if (max_strokes <= capacity_) return;
+  capacity_ = max_strokes;
   const auto n = static_cast<std::size_t>(capacity_);
   strokes_.reserve(n);
   origins_.reserve(n);

@@ -98,6 +98,8 @@ class Trajectory {
 
   // Storage for movement phases of up to `max_strokes` guiding strokes, circumventing ones included.
   explicit Trajectory(int max_strokes = kDefaultCapacity);
+  // Grows the storage to `max_strokes` if it is smaller (set-up path: allocates; never shrinks).
+  void reserve(int max_strokes);
   // Not copyable: a copy would not keep the reserved storage (and allocate when formed again).
   Trajectory(const Trajectory&) = delete;
   Trajectory& operator=(const Trajectory&) = delete;
