@@ -479,7 +479,7 @@ bool GestureResolver::resolve_dynamic(const spec::Constraint& c, ResolvedConstra
   std::vector<std::string> keys;
   for (const auto& e : c.elements) {
     std::string key = element_type_name(e.type);
-    for (const auto& v : e.values) key += "|" + value_type_name(v.type) + "=" + v.name;
+    for (const auto& v : e.values) key.append("|").append(value_type_name(v.type)).append("=").append(v.name);
     keys.push_back(key);
   }
   if (const int p = period_of(keys); p > 0) {
@@ -1074,7 +1074,7 @@ void GestureResolver::mirror_keyframes(ResolvedConstraint& r, const Mirror& m) {
   const auto counterpart = [&](int joint) {
     const std::string& name = skeleton.name(joint);
     if (name.size() < 2 || name[1] != '_' || (name[0] != 'r' && name[0] != 'l')) return -1;
-    return skeleton.find(std::string(name[0] == 'r' ? "l" : "r") + name.substr(1));
+    return skeleton.find(std::string(1, name[0] == 'r' ? 'l' : 'r').append(name, 1));
   };
   for (auto& k : r.keyframes) {
     for (auto& phase : k.phases) {
