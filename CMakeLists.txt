@@ -13,9 +13,16 @@ option(COVERBAL_TESTS "Build the tests" ON)
 option(COVERBAL_BENCH "Build coverbal-bench (Google Benchmark)" ON)
 option(COVERBAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COVERBAL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# Off by default: a user's newer or older compiler may warn where ours does not, and that must not break
+# their build. CI turns it on (.ci/run).
+option(COVERBAL_WERROR "Treat compiler warnings as errors" OFF)
 
 # -fno-math-errno: nothing reads errno, and it lets sqrt and friends compile to single instructions.
-add_compile_options(-Wall -Wextra -Werror -fno-math-errno)
+set(_warnings -Wall -Wextra)
+if(COVERBAL_WERROR)
+  list(APPEND _warnings -Werror)
+endif()
+add_compile_options(${_warnings} -fno-math-errno)
 if(COVERBAL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   # GCC 12's sanitizer instrumentation makes -Wmaybe-uninitialized report false positives inside libstdc++

@@ -22,6 +22,7 @@ mkdir -p "$build"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCOVERBAL_FUZZ=ON -DCOVERBAL_SANITIZE=ON -DCOVERBAL_TESTS=OFF -DCOVERBAL_BENCH=OFF \
+  -DCOVERBAL_WERROR="${COVERBAL_WERROR:-OFF}" \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link" -DCOVERBAL_SHARED_DIR="$shared" > "$build/configure.log" 2>&1 ||
   { cat "$build/configure.log" >&2; exit 3; }
 cmake --build "$build" --target fuzz_murml

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test on a fresh Debian 12 machine: set up, build, run all tests (unit, end-to-end, browser), then the
 # unit tests again under AddressSanitizer and UndefinedBehaviorSanitizer (build-asan/), and the MURML fuzzer
-# for a bounded time. Exit status 0 only when everything passed.
+# for a bounded time. Exit status 0 only when everything passed. COVERBAL_WERROR=ON (as .ci/run sets it) makes
+# compiler warnings errors in every build folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -14,10 +15,8 @@ bash scripts/build.sh
 ./build/bench/coverbal-bench --benchmark_min_time=0.001 >/dev/null
 
 # Sanitizers: the unit tests again, in a second build folder.
-if [ ! -f build-asan/build.ninja ]; then
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCOVERBAL_SANITIZE=ON -DCOVERBAL_BENCH=OFF \
-    -DCMAKE_CXX_FLAGS="-O1"
-fi
+bash scripts/configure.sh build-asan -DCMAKE_BUILD_TYPE=Debug -DCOVERBAL_SANITIZE=ON -DCOVERBAL_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS="-O1"
 cmake --build build-asan
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure --no-tests=error -j "$jobs" -L unit)
