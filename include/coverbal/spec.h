@@ -30,30 +30,13 @@ struct Diagnostic {
   std::string message;
 };
 
-inline std::string_view severity_name(Severity s) {
-  return s == Severity::kError ? "error" : (s == Severity::kWarning ? "warning" : "note");
-}
+// "error", "warning" or "note".
+std::string_view severity_name(Severity s);
 
 // "FILE:LINE:COLUMN: severity: message"; the line and column are left out when unknown.
-inline std::string to_string(const Diagnostic& d) {
-  std::string out = d.where.file.empty() ? std::string("<input>") : d.where.file;
-  if (d.where.line > 0) {
-    out += ':' + std::to_string(d.where.line);
-    if (d.where.column > 0) out += ':' + std::to_string(d.where.column);
-  }
-  out += ": ";
-  out += severity_name(d.severity);
-  out += ": ";
-  out += d.message;
-  return out;
-}
+std::string to_string(const Diagnostic& d);
 
-inline bool has_errors(const std::vector<Diagnostic>& diagnostics) {
-  for (const auto& d : diagnostics) {
-    if (d.severity == Severity::kError) return true;
-  }
-  return false;
-}
+bool has_errors(const std::vector<Diagnostic>& diagnostics);
 
 // The body part a constraint or gesture addresses (MURML `scope`).
 enum class Scope : std::uint8_t {
@@ -85,17 +68,11 @@ enum class Arm : std::uint8_t { kRight, kLeft };
 // plane (S: left/right, x), the transversal plane (T: up/down, y) and/or the frontal plane (F: front/back,
 // z); Sym alone copies them without mirroring (translated by the center's offset, if one is given).
 enum class Symmetry : std::uint8_t { kSym, kSymMS, kSymMT, kSymMF, kSymMST, kSymMSF, kSymMTF, kSymMSTF };
-inline bool mirrors_left_right(Symmetry s) {
-  return s == Symmetry::kSymMS || s == Symmetry::kSymMST || s == Symmetry::kSymMSF || s == Symmetry::kSymMSTF;
-}
+bool mirrors_left_right(Symmetry s);
 // The transversal (horizontal) plane: SymMT.
-inline bool mirrors_up_down(Symmetry s) {
-  return s == Symmetry::kSymMT || s == Symmetry::kSymMST || s == Symmetry::kSymMTF || s == Symmetry::kSymMSTF;
-}
+bool mirrors_up_down(Symmetry s);
 // The frontal plane: SymMF.
-inline bool mirrors_front_back(Symmetry s) {
-  return s == Symmetry::kSymMF || s == Symmetry::kSymMSF || s == Symmetry::kSymMTF || s == Symmetry::kSymMSTF;
-}
+bool mirrors_front_back(Symmetry s);
 
 enum class ElementType : std::uint8_t { kLinear, kCurve, kChop, kVia };
 

@@ -1,0 +1,1 @@
+coverbal_add_test(test_spec MODULES data SOURCES spec_test.cpp)
