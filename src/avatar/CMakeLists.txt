@@ -54,5 +54,5 @@ ${_table}  }};
 " @ONLY)
 set_source_files_properties(${_generated} PROPERTIES OBJECT_DEPENDS "${_viewer_files}")
 
-coverbal_module(avatar SOURCES avatar.cpp face.cpp glb.cpp head.cpp mesh_builder.cpp viewer.cpp ${_generated}
+coverbal_module(avatar WRITERS SOURCES avatar.cpp face.cpp glb.cpp head.cpp mesh_builder.cpp viewer.cpp ${_generated}
   DEPS body io LIBS TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -3,5 +3,8 @@
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(coverbal_cli main.cpp ${command_sources})
 set_target_properties(coverbal_cli PROPERTIES OUTPUT_NAME coverbal RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(coverbal_cli PRIVATE coverbal CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_include_directories(coverbal_cli PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The engine and the writers; the subcommands also call module functions (headers in src/).
+target_link_libraries(coverbal_cli PRIVATE coverbal_writers coverbal coverbal_internal CLI11::CLI11)
+if(BUILD_SHARED_LIBS)
+  set_target_properties(coverbal_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
