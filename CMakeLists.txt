@@ -128,6 +128,7 @@ add_library(coverbal::writers ALIAS coverbal_writers)
 target_link_libraries(coverbal_writers PUBLIC coverbal coverbal_internal PRIVATE TinyGLTF::TinyGLTF)
 
 add_subdirectory(src/cli)
+include(CoverbalInstall)
 
 if(COVERBAL_TESTS)
   enable_testing()
