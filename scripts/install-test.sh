@@ -20,8 +20,7 @@ fail() {
   exit 1
 }
 # A consumer sees coverbal's headers only: nothing beside include/coverbal/, and no path of the source or
-# build tree in the installed CMake and pkg-config files (the build folder may lie inside the source tree,
-# so the source folder's name catches both).
+# build tree in the installed CMake and pkg-config files.
 [ -f "$prefix/include/coverbal/engine.h" ] || fail "include/coverbal/engine.h was not installed"
 stray=$(find "$prefix/include" -mindepth 1 -not -path "$prefix/include/coverbal" -not -path "$prefix/include/coverbal/*")
 [ -z "$stray" ] || fail "installed outside include/coverbal/: $stray"
@@ -42,7 +41,9 @@ echo "== examples/embed with pkg-config"
 PKG_CONFIG_PATH="$(dirname "$(find "$prefix" -name coverbal.pc)")"
 export PKG_CONFIG_PATH
 # --static: libcoverbal.a brings what it links (espeak-ng, pugixml, threads) only through the private fields.
+# The rpath finds a shared libcoverbal (-DBUILD_SHARED_LIBS=ON) in the prefix.
+# shellcheck disable=SC2046  # pkg-config's output is meant to be split into arguments
 g++ -std=c++20 -O2 "$root/examples/embed/embed.cpp" -o "$work/embed-pkg-config" \
-  $(pkg-config --static --cflags --libs coverbal)
+  $(pkg-config --static --cflags --libs coverbal) -Wl,-rpath,"$(pkg-config --variable=libdir coverbal)"
 "$work/embed-pkg-config"
 echo "== the installed library works"
