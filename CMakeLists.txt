@@ -120,7 +120,7 @@ set_target_properties(coverbal PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 # coverbal_writers (coverbal::writers): BVH, WAV, glTF with the avatar, timeline JSON, SVG, the viewer and
-# offline rendering, for the command line and the tests; not installed (its headers live in src/).
+# offline rendering, for the command line and the benchmarks; not installed (its headers live in src/).
 list(TRANSFORM _writers PREPEND "$<TARGET_OBJECTS:coverbal_" OUTPUT_VARIABLE _writer_objects)
 list(TRANSFORM _writer_objects APPEND ">")
 add_library(coverbal_writers STATIC ${_writer_objects})
