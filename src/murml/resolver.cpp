@@ -15,19 +15,9 @@ using body::Quat;
 using body::Vec3;
 using spec::SourceLocation;
 
-// The location `offset` characters into `text`, which starts at `base`.
+// The location `offset` bytes into `text`, which starts at `base` (unknown stays unknown).
 SourceLocation shifted(const SourceLocation& base, std::string_view text, std::size_t offset) {
-  SourceLocation at = base;
-  if (at.line <= 0) return at;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++at.line;
-      at.column = 1;
-    } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
-      ++at.column;
-    }
-  }
-  return at;
+  return base.line <= 0 ? base : advance(base, text, offset);
 }
 
 std::string_view slot_name(spec::Slot s) {

@@ -4,7 +4,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+
+#include "common/utf8.h"
 
 namespace coverbal::murml {
 namespace {
@@ -17,80 +18,16 @@ std::string lowercase(std::string_view s) {
   return out;
 }
 
-std::string hex_byte(unsigned char b) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "0x%02X", b);
-  return buf;
-}
-
-// Length of the valid UTF-8 sequence at s[i], or 0 when it is not valid (overlong forms, surrogates and
-// code points past U+10FFFF are invalid).
-std::size_t utf8_sequence(std::string_view s, std::size_t i) {
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = b(i);
-  if (c < 0x80) return 1;
-  std::size_t n = 0;
-  unsigned cp = 0;
-  if (c >= 0xC2 && c <= 0xDF) {
-    n = 2;
-    cp = c & 0x1F;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    n = 3;
-    cp = c & 0x0F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    n = 4;
-    cp = c & 0x07;
-  } else {
-    return 0;
-  }
-  if (i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((b(i + k) & 0xC0) != 0x80) return 0;
-    cp = (cp << 6) | (b(i + k) & 0x3F);
-  }
-  if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF))) return 0;
-  if (cp >= 0xD800 && cp <= 0xDFFF) return 0;
-  return n;
-}
-
-// Offset of the first byte that is not valid UTF-8, or npos.
-std::size_t first_invalid_utf8(std::string_view s) {
-  for (std::size_t i = 0; i < s.size();) {
-    const std::size_t n = utf8_sequence(s, i);
-    if (n == 0) return i;
-    i += n;
-  }
-  return std::string_view::npos;
-}
-
 std::string latin1_to_utf8(std::string_view s) {
   std::string out;
   out.reserve(s.size() + s.size() / 8);
-  for (char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c < 0x80) {
-      out.push_back(ch);
-    } else {
-      out.push_back(static_cast<char>(0xC0 | (c >> 6)));
-      out.push_back(static_cast<char>(0x80 | (c & 0x3F)));
-    }
-  }
+  for (const char ch : s) utf8::append(out, static_cast<unsigned char>(ch));  // ISO-8859-1 is U+0000..U+00FF
   return out;
 }
 
-// Line and column of a byte offset in undecoded input; columns count characters as UTF-8 would (every byte
-// but continuation bytes), as the decoded text's LineIndex does.
+// Line and column of a byte offset in undecoded input, as the decoded text's LineIndex would count them.
 spec::SourceLocation raw_location(std::string_view bytes, std::size_t offset, const std::string& file) {
-  spec::SourceLocation at{file, 1, 1};
-  for (std::size_t i = 0; i < offset && i < bytes.size(); ++i) {
-    if (bytes[i] == '\n') {
-      ++at.line;
-      at.column = 1;
-    } else if ((static_cast<unsigned char>(bytes[i]) & 0xC0) != 0x80) {
-      ++at.column;
-    }
-  }
-  return at;
+  return advance({file, 1, 1}, bytes, offset);
 }
 
 // The encoding named by an XML declaration at the start of the input, lowercased; "" when none.
@@ -132,8 +69,7 @@ void Diagnostics::add(spec::Severity severity, const spec::SourceLocation& where
   constexpr std::size_t kMaxMessage = 1000;
   if (message.size() > kMaxMessage) {
     std::size_t cut = kMaxMessage;
-    while (cut > 0 && (static_cast<unsigned char>(message[cut]) & 0xC0) == 0x80)
-      --cut;  // not inside a character
+    while (cut > 0 && utf8::is_continuation(message[cut])) --cut;  // not inside a character
     message.resize(cut);
     message += "...";
   }
@@ -157,7 +93,7 @@ Decoded decode(std::string_view bytes, const std::string& file, Diagnostics& dia
     const auto c = static_cast<unsigned char>(bytes[i]);
     if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F) {
       diagnostics.error(raw_location(bytes, i, file),
-                        "binary data (byte " + hex_byte(c) + "): expected a MURML text document");
+                        "binary data (byte " + utf8::byte_name(c) + "): expected a MURML text document");
       return d;
     }
   }
@@ -167,8 +103,9 @@ Decoded decode(std::string_view bytes, const std::string& file, Diagnostics& dia
   const bool utf8 = encoding.empty() || encoding == "utf-8" || encoding == "utf8" || encoding == "us-ascii" ||
                     encoding == "ascii";
   if (!latin1 && !utf8) {
-    diagnostics.error({file, 1, 1},
-                      "unsupported encoding '" + encoding + "': coverbal reads UTF-8 and ISO-8859-1");
+    // The name is read before the bytes are known to be text: quoted with any non-UTF-8 byte in hex.
+    diagnostics.error({file, 1, 1}, "unsupported encoding '" + utf8::escaped(encoding) +
+                                        "': coverbal reads UTF-8 and ISO-8859-1");
     return d;
   }
   if (latin1) {
@@ -177,19 +114,19 @@ Decoded decode(std::string_view bytes, const std::string& file, Diagnostics& dia
     d.ok = true;
     return d;
   }
-  const std::size_t bad = first_invalid_utf8(bytes);
-  if (bad == std::string_view::npos) {
+  const std::size_t bad = utf8::first_invalid(bytes).offset;
+  if (bad == bytes.size()) {
     d.utf8 = std::string(bytes);
   } else if (encoding.empty()) {
     diagnostics.warning(raw_location(bytes, bad, file),
-                        "byte " + hex_byte(static_cast<unsigned char>(bytes[bad])) +
+                        "byte " + utf8::byte_name(static_cast<unsigned char>(bytes[bad])) +
                             " is not UTF-8 and no encoding is declared: the file "
                             "is read as ISO-8859-1");
     d.utf8 = latin1_to_utf8(bytes);
     d.converted = true;
   } else {
     diagnostics.error(raw_location(bytes, bad, file),
-                      "byte " + hex_byte(static_cast<unsigned char>(bytes[bad])) +
+                      "byte " + utf8::byte_name(static_cast<unsigned char>(bytes[bad])) +
                           " is not valid UTF-8, but the file declares encoding '" + encoding +
                           "' (declare encoding=\"ISO-8859-1\" if that is what it is)");
     return d;
@@ -213,10 +150,7 @@ spec::SourceLocation LineIndex::at(std::size_t offset) const {
   // Columns count characters from the line's start; the reader asks in document order, so counting resumes
   // from the previous answer on the same line (linear time even for a file on one long line).
   const auto characters = [&](std::size_t from, std::size_t to) {
-    int n = 0;
-    for (std::size_t i = from; i < to; ++i)
-      n += (static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80 ? 1 : 0;
-    return n;
+    return static_cast<int>(utf8::count_characters(text_.substr(from, to - from)));
   };
   int column = 0;
   if (cached_line_ == line && cached_offset_ <= offset) {
@@ -230,6 +164,19 @@ spec::SourceLocation LineIndex::at(std::size_t offset) const {
   cached_offset_ = offset;
   cached_column_ = column;
   return {file_, static_cast<int>(line), column};
+}
+
+spec::SourceLocation advance(spec::SourceLocation from, std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++from.line;
+      from.column = 1;
+    } else if (!utf8::is_continuation(text[i])) {
+      ++from.column;
+    }
+  }
+  return from;
 }
 
 bool parse_number(std::string_view token, double& out) {

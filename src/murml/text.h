@@ -70,6 +70,10 @@ class LineIndex {
   mutable int cached_column_ = 1;
 };
 
+// `from` moved over the first `offset` bytes of `text`: the location of text[offset] when text starts at
+// `from` (a line feed starts a line; columns count characters, every byte but UTF-8 continuation bytes).
+spec::SourceLocation advance(spec::SourceLocation from, std::string_view text, std::size_t offset);
+
 // A whole token as a finite number (no trailing characters, no hex, no inf/nan); false otherwise.
 bool parse_number(std::string_view token, double& out);
 

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "common/error.h"
+#include "common/utf8.h"
 #include "speech/inventory.h"
 #include "speech/text.h"
 
@@ -16,7 +17,7 @@ struct Writer {
 
   void raw(std::string_view s) {
     text += s;
-    for (char c : s) chars += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+    chars += static_cast<int>(utf8::count_characters(s));
   }
   void escaped(std::string_view s) {
     for (char c : s) {
@@ -50,10 +51,7 @@ std::size_t core_length(const std::string& word) {
   while (n > 0 && trailing_punctuation(cps[n - 1])) --n;
   if (n == 0) return word.size();  // all punctuation: keep it whole
   std::size_t bytes = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const char32_t c = cps[k];
-    bytes += c < 0x80 ? 1 : c < 0x800 ? 2 : c < 0x10000 ? 3 : 4;
-  }
+  for (std::size_t k = 0; k < n; ++k) bytes += utf8::encoded_length(cps[k]);
   return bytes;
 }
 

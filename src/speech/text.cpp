@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "common/error.h"
+#include "common/utf8.h"
 
 namespace coverbal::speech {
 namespace {
@@ -17,36 +18,16 @@ bool latin_letter(char32_t c) {
 std::vector<char32_t> decode_utf8(std::string_view s, std::string_view what) {
   std::vector<char32_t> out;
   out.reserve(s.size());
-  std::size_t i = 0;
-  auto fail = [&](const char* why) {
-    throw Error(std::string(what) + ": not valid UTF-8 (" + why + " at byte " + std::to_string(i) + ")");
-  };
-  while (i < s.size()) {
-    const auto b = static_cast<unsigned char>(s[i]);
-    int n = 0;
-    char32_t c = 0;
-    if (b < 0x80) {
-      n = 1, c = b;
-    } else if ((b & 0xE0) == 0xC0) {
-      n = 2, c = b & 0x1F;
-    } else if ((b & 0xF0) == 0xE0) {
-      n = 3, c = b & 0x0F;
-    } else if ((b & 0xF8) == 0xF0) {
-      n = 4, c = b & 0x07;
-    } else {
-      fail("invalid lead byte");
+  for (std::size_t i = 0; i < s.size();) {
+    const utf8::Sequence q = utf8::decode_at(s, i);
+    if (q.problem != utf8::Problem::kNone) {
+      // `what` may quote `s`: its bad bytes are named in hex, never echoed.
+      throw Error(utf8::escaped(what) + ": not valid UTF-8 (" + std::string(utf8::to_string(q.problem)) +
+                  ": byte " + utf8::byte_name(static_cast<unsigned char>(s[i])) + " at column " +
+                  std::to_string(out.size() + 1) + ")");
     }
-    if (i + n > s.size()) fail("truncated sequence");
-    for (int k = 1; k < n; ++k) {
-      const auto t = static_cast<unsigned char>(s[i + k]);
-      if ((t & 0xC0) != 0x80) fail("invalid continuation byte");
-      c = (c << 6) | (t & 0x3F);
-    }
-    static constexpr char32_t kMinForLength[5] = {0, 0, 0x80, 0x800, 0x10000};
-    if (c < kMinForLength[n]) fail("overlong form");
-    if (c > 0x10FFFF || (c >= 0xD800 && c <= 0xDFFF)) fail("not a Unicode scalar value");
-    out.push_back(c);
-    i += n;
+    out.push_back(q.code_point);
+    i += q.length;
   }
   return out;
 }

@@ -9,8 +9,9 @@
 
 namespace coverbal::speech {
 
-// The code points of `s`; throws coverbal::Error naming `what` when `s` is not valid UTF-8 (overlong
-// forms, surrogates and values above U+10FFFF included).
+// The code points of `s`; throws coverbal::Error naming `what` when `s` is not valid UTF-8 (as
+// common/utf8.h defines it: overlong forms, surrogates and values above U+10FFFF refused). The message names
+// the first bad byte in hex and its column (in characters), and quotes `what` with its bad bytes in hex.
 std::vector<char32_t> decode_utf8(std::string_view s, std::string_view what);
 
 // Characters a phrase may hold: printable ASCII, Latin-1 and Latin Extended-A/B letters (ä ö ü ß é ...),
