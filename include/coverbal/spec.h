@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -116,6 +117,33 @@ enum class ValueType : std::uint8_t {
 enum class StaticMode : std::uint8_t { kDefault, kPointTo };
 enum class KeyframeMode : std::uint8_t { kSpline, kLinear };
 
+// MURML's names of the enumerations' values: one table per enumeration (defined in
+// src/common/spec_names.cpp), which the reader parses by and every message prints by. Scope (scope=
+// "right_arm"), Slot (slot="HandShape"), Arm (dominant="left_arm"), Symmetry (symmetry="SymMS"),
+// ElementType (<dynamicElement type="curve">), ValueType (<value type="end">), StaticMode (mode="pointTo"),
+// KeyframeMode (<keyframing mode="spline">) and NodeKind (the elements <parallel> ... <dynamic>).
+template <class E>
+struct Spelling {
+  std::string_view name;
+  E value;
+};
+// Every named value of E in MURML's order; Scope::kNone, Slot::kNone and StaticMode::kDefault stand for an
+// attribute left out and have no name. Instantiated for the nine enumerations above only.
+template <class E>
+std::span<const Spelling<E>> spellings();
+// The value named `name` (exactly: MURML's names are case-sensitive), or nullopt.
+template <class E>
+std::optional<E> from_string(std::string_view name);
+// A value's MURML name; "" for one that has none.
+std::string_view to_string(Scope scope);
+std::string_view to_string(Slot slot);
+std::string_view to_string(Arm arm);
+std::string_view to_string(Symmetry symmetry);
+std::string_view to_string(ElementType type);
+std::string_view to_string(ValueType type);
+std::string_view to_string(StaticMode mode);
+std::string_view to_string(KeyframeMode mode);
+
 struct Value {
   ValueType type = ValueType::kStart;
   std::string name;  // the symbol(s) or number(s) as written, e.g. "LocChest LocCenterRight LocNorm"
@@ -163,6 +191,7 @@ struct Keyframing {
 };
 
 enum class NodeKind : std::uint8_t { kParallel, kSequence, kSymmetrical, kStatic, kDynamic };
+std::string_view to_string(NodeKind kind);  // the element's name: "parallel", ... "dynamic"
 
 // A node of a gesture's constraint tree. Which fields apply depends on `kind`.
 struct Constraint {

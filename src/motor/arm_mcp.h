@@ -98,7 +98,7 @@ class ArmMcp {
   void update(double t, const body::Transform& torso, std::span<body::Quat> local, EventQueue& events);
 
   spec::Arm side() const { return arm_.side; }
-  Limb limb() const { return arm_.side == spec::Arm::kRight ? Limb::kRightArm : Limb::kLeftArm; }
+  Limb limb() const { return limb_of(arm_.side); }
   const ik::ArmModel& arm() const { return arm_; }
 
   // The wrist's current position and velocity (commanded; as the trajectory gives them) and the time.

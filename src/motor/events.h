@@ -3,11 +3,14 @@
 // a fixed-size queue the MCPs fill during their frames and the scheduler drains.
 #pragma once
 
+#include <coverbal/spec.h>
 #include <coverbal/timeline.h>
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 namespace coverbal::motor {
 
@@ -15,7 +18,11 @@ enum class Limb : std::uint8_t { kRightArm, kLeftArm, kHead };
 // The movement phases are the public timeline's (coverbal::to_string names them).
 using Phase = GesturePhase;
 
-const char* to_string(Limb limb);
+// The limb's MURML scope: "right_arm", "left_arm", "head".
+std::string_view to_string(Limb limb);
+Limb limb_of(spec::Arm arm);
+// The arm a limb is; nullopt for the head.
+std::optional<spec::Arm> arm_of(Limb limb);
 
 struct MotorEvent {
   double time = 0.0;  // when the phase starts or ends (seconds on the MCP's clock; exact, not the frame time)

@@ -27,56 +27,18 @@ std::string_view local_name(const char* name) {
   return colon == std::string_view::npos ? n : n.substr(colon + 1);
 }
 
+// Attributes taking true or false (not a spec enumeration).
+constexpr spec::Spelling<bool> kBooleans[] = {{"true", true}, {"false", false}};
+
 template <class T>
-struct EnumName {
-  std::string_view name;
-  T value;
-};
-
-constexpr EnumName<spec::Scope> kScopes[] = {
-    {"right_arm", spec::Scope::kRightArm}, {"left_arm", spec::Scope::kLeftArm}, {"hand", spec::Scope::kHand},
-    {"head", spec::Scope::kHead},          {"neck", spec::Scope::kNeck},        {"face", spec::Scope::kFace},
-    {"body", spec::Scope::kBody},          {"undef", spec::Scope::kUndef}};
-constexpr EnumName<spec::Slot> kSlots[] = {{"HandShape", spec::Slot::kHandShape},
-                                           {"HandLocation", spec::Slot::kHandLocation},
-                                           {"PalmOrientation", spec::Slot::kPalmOrientation},
-                                           {"ExtFingerOrientation", spec::Slot::kExtFingerOrientation},
-                                           {"GazeDirection", spec::Slot::kGazeDirection},
-                                           {"Neck", spec::Slot::kNeck}};
-constexpr EnumName<spec::Arm> kArms[] = {{"right_arm", spec::Arm::kRight}, {"left_arm", spec::Arm::kLeft}};
-constexpr EnumName<spec::Symmetry> kSymmetries[] = {
-    {"Sym", spec::Symmetry::kSym},       {"SymMS", spec::Symmetry::kSymMS},
-    {"SymMT", spec::Symmetry::kSymMT},   {"SymMF", spec::Symmetry::kSymMF},
-    {"SymMST", spec::Symmetry::kSymMST}, {"SymMSF", spec::Symmetry::kSymMSF},
-    {"SymMTF", spec::Symmetry::kSymMTF}, {"SymMSTF", spec::Symmetry::kSymMSTF}};
-constexpr EnumName<spec::ElementType> kElementTypes[] = {{"linear", spec::ElementType::kLinear},
-                                                         {"curve", spec::ElementType::kCurve},
-                                                         {"chop", spec::ElementType::kChop},
-                                                         {"via", spec::ElementType::kVia}};
-constexpr EnumName<spec::ValueType> kValueTypes[] = {{"start", spec::ValueType::kStart},
-                                                     {"end", spec::ValueType::kEnd},
-                                                     {"via", spec::ValueType::kVia},
-                                                     {"direction", spec::ValueType::kDirection},
-                                                     {"distance", spec::ValueType::kDistance},
-                                                     {"normal", spec::ValueType::kNormal},
-                                                     {"shape", spec::ValueType::kShape},
-                                                     {"extent", spec::ValueType::kExtent},
-                                                     {"roundness", spec::ValueType::kRoundness},
-                                                     {"skewedness", spec::ValueType::kSkewedness}};
-constexpr EnumName<spec::StaticMode> kModes[] = {{"pointTo", spec::StaticMode::kPointTo}};
-constexpr EnumName<spec::KeyframeMode> kKeyframeModes[] = {{"spline", spec::KeyframeMode::kSpline},
-                                                           {"linear", spec::KeyframeMode::kLinear}};
-constexpr EnumName<bool> kBooleans[] = {{"true", true}, {"false", false}};
-
-constexpr std::string_view kConstraintElements[] = {"parallel", "sequence", "symmetrical", "static",
-                                                    "dynamic"};
-
-template <class T, std::size_t N>
-std::vector<std::string_view> names_of(const EnumName<T> (&table)[N]) {
+std::vector<std::string_view> names_of(std::span<const spec::Spelling<T>> table) {
   std::vector<std::string_view> out;
   for (const auto& e : table) out.push_back(e.name);
   return out;
 }
+
+// The constraint elements, as NodeKind names them.
+std::vector<std::string_view> constraint_elements() { return names_of(spec::spellings<spec::NodeKind>()); }
 
 std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
 std::string element(std::string_view s) { return "<" + std::string(s) + ">"; }
@@ -182,9 +144,16 @@ class Reader {
   void check_attributes(const pugi::xml_node& n, std::initializer_list<std::string_view> allowed);
   std::optional<double> number(const pugi::xml_node& n, std::string_view name, double lo, double hi,
                                std::string_view unit, bool is_required);
-  template <class T, std::size_t N>
-  bool enumeration(const pugi::xml_node& n, std::string_view name, const EnumName<T> (&table)[N],
+  // An attribute naming a value of `table`; an alias of `alias_kind` is read with a warning.
+  template <class T>
+  bool enumeration(const pugi::xml_node& n, std::string_view name, std::span<const spec::Spelling<T>> table,
                    std::string_view alias_kind, T& out, bool is_required);
+  // The same for a spec enumeration, by its one table.
+  template <class T>
+  bool enumeration(const pugi::xml_node& n, std::string_view name, std::string_view alias_kind, T& out,
+                   bool is_required) {
+    return enumeration(n, name, spec::spellings<T>(), alias_kind, out, is_required);
+  }
   // Reports entity references other than the predefined and numeric ones in the raw text [begin, end).
   void check_entities(std::size_t begin, std::size_t end);
   // The same for a text node (CDATA holds no references).
@@ -303,9 +272,10 @@ std::optional<double> Reader::number(const pugi::xml_node& n, std::string_view n
   return d;
 }
 
-template <class T, std::size_t N>
-bool Reader::enumeration(const pugi::xml_node& n, std::string_view name, const EnumName<T> (&table)[N],
-                         std::string_view alias_kind, T& out, bool is_required) {
+template <class T>
+bool Reader::enumeration(const pugi::xml_node& n, std::string_view name,
+                         std::span<const spec::Spelling<T>> table, std::string_view alias_kind, T& out,
+                         bool is_required) {
   // The list of choices is only built for a message.
   const auto expected = [&] { return alternatives(names_of(table)); };
   const auto v = is_required ? required(n, name, std::string_view(), expected) : attr(n, name);
@@ -510,7 +480,7 @@ void Reader::read_specification(const pugi::xml_node& n, std::vector<spec::Token
     }
     const auto id = required(c, "id", "the time tag's name");
     bool chunkborder = false;
-    enumeration(c, "chunkborder", kBooleans, "", chunkborder, false);
+    enumeration<bool>(c, "chunkborder", kBooleans, "", chunkborder, false);
     if (!id) continue;
     if (const auto it = defined.find(*id); it != defined.end()) {
       diag_.error(attr_at(c, "id"), "time tag " + in_quotes(*id) + " is defined twice (first at line " +
@@ -550,7 +520,7 @@ std::optional<spec::Gesture> Reader::read_gesture(const pugi::xml_node& n, spec:
   g.form = form;
   g.where = at(n);
   g.id = attr(n, "id").value_or("");
-  bool ok = enumeration(n, "scope", kScopes, "scope", g.scope, false);
+  bool ok = enumeration(n, "scope", "scope", g.scope, false);
   bool have_constraints = false;
   for (pugi::xml_node c : n.children()) {
     if (diag_.saturated()) return std::nullopt;
@@ -611,7 +581,7 @@ std::optional<spec::Gesture> Reader::read_gesture(const pugi::xml_node& n, spec:
         }
       }
       spec::Scope scope = spec::Scope::kNone;
-      ok = enumeration(c, "scope", kScopes, "scope", scope, false) && ok;
+      ok = enumeration(c, "scope", "scope", scope, false) && ok;
       g.constraints = read_constraint_children(c, 1);
       if (!g.constraints) {
         ok = false;
@@ -642,8 +612,8 @@ std::optional<spec::Gesture> Reader::read_description(const pugi::xml_node& n, s
   g.form = form;
   g.where = at(n);
   g.id = attr(n, "id").value_or("");
-  bool ok = enumeration(n, "scope", kScopes, "scope", g.scope, false);
-  ok = enumeration(n, "pointStroke", kBooleans, "", g.point_stroke, false) && ok;
+  bool ok = enumeration(n, "scope", "scope", g.scope, false);
+  ok = enumeration<bool>(n, "pointStroke", kBooleans, "", g.point_stroke, false) && ok;
   g.constraints = read_constraint_children(n, 1);
   if (!g.constraints || !ok) return std::nullopt;
   return g;
@@ -699,7 +669,7 @@ std::optional<spec::Constraint> Reader::read_constraint_children(const pugi::xml
     // Children that failed were reported already; a node with none at all is reported here.
     if (!has_element_child(n)) {
       diag_.error(at(n), element(local_name(n.name())) + " holds no constraint: expected " +
-                             alternatives(kConstraintElements));
+                             alternatives(constraint_elements()));
     }
     return std::nullopt;
   }
@@ -729,10 +699,11 @@ std::optional<spec::Constraint> Reader::read_constraint(const pugi::xml_node& n,
     diag_.error(c.where, "constraints nested deeper than " + std::to_string(options_.max_depth) + " levels");
     return std::nullopt;
   }
-  if (name == "parallel" || name == "sequence") {
-    c.kind = name == "parallel" ? spec::NodeKind::kParallel : spec::NodeKind::kSequence;
+  const std::optional<spec::NodeKind> kind = spec::from_string<spec::NodeKind>(name);
+  if (kind == spec::NodeKind::kParallel || kind == spec::NodeKind::kSequence) {
+    c.kind = *kind;
     check_attributes(n, {"scope", "start", "end"});
-    bool ok = enumeration(n, "scope", kScopes, "scope", c.scope, false);
+    bool ok = enumeration(n, "scope", "scope", c.scope, false);
     const double limit = vocabulary_.limits().seconds;
     c.start = number(n, "start", 0.0, limit, "seconds", false);
     c.end = number(n, "end", 0.0, limit, "seconds", false);
@@ -744,18 +715,18 @@ std::optional<spec::Constraint> Reader::read_constraint(const pugi::xml_node& n,
     read_constraints(n, c.children, depth + 1);
     if (c.children.empty()) {
       if (!has_element_child(n))
-        diag_.error(c.where, "empty " + element(name) + ": expected " + alternatives(kConstraintElements));
+        diag_.error(c.where, "empty " + element(name) + ": expected " + alternatives(constraint_elements()));
       return std::nullopt;
     }
     if (!ok) return std::nullopt;
     return c;
   }
-  if (name == "symmetrical") {
-    c.kind = spec::NodeKind::kSymmetrical;
+  if (kind == spec::NodeKind::kSymmetrical) {
+    c.kind = *kind;
     check_attributes(n, {"dominant", "symmetry", "center", "scope"});
-    bool ok = enumeration(n, "scope", kScopes, "scope", c.scope, false);
-    ok = enumeration(n, "dominant", kArms, "", c.dominant, true) && ok;
-    ok = enumeration(n, "symmetry", kSymmetries, "", c.symmetry, true) && ok;
+    bool ok = enumeration(n, "scope", "scope", c.scope, false);
+    ok = enumeration(n, "dominant", "", c.dominant, true) && ok;
+    ok = enumeration(n, "symmetry", "", c.symmetry, true) && ok;
     if (const auto center = attr(n, "center")) {
       const std::string written = source_value(n, "center", *center);
       for (const Word& w : split_words(written)) {
@@ -789,18 +760,18 @@ std::optional<spec::Constraint> Reader::read_constraint(const pugi::xml_node& n,
     if (!ok) return std::nullopt;
     return c;
   }
-  if (name == "static") {
-    c.kind = spec::NodeKind::kStatic;
+  if (kind == spec::NodeKind::kStatic) {
+    c.kind = *kind;
     if (!read_static(n, c)) return std::nullopt;
     return c;
   }
-  if (name == "dynamic") {
-    c.kind = spec::NodeKind::kDynamic;
+  if (kind == spec::NodeKind::kDynamic) {
+    c.kind = *kind;
     if (!read_dynamic(n, c)) return std::nullopt;
     return c;
   }
   diag_.error(c.where, "unknown constraint " + element(name) + ": expected " +
-                           alternatives(kConstraintElements) + suggest(name, kConstraintElements));
+                           alternatives(constraint_elements()) + suggest(name, constraint_elements()));
   return std::nullopt;
 }
 
@@ -809,9 +780,9 @@ bool Reader::read_static(const pugi::xml_node& n, spec::Constraint& c) {
   for (pugi::xml_node k : n.children()) {
     if (k.type() == pugi::node_element) unexpected(k, n, {});
   }
-  bool ok = enumeration(n, "scope", kScopes, "scope", c.scope, false);
-  ok = enumeration(n, "slot", kSlots, "slot", c.slot, true) && ok;
-  ok = enumeration(n, "mode", kModes, "", c.mode, false) && ok;
+  bool ok = enumeration(n, "scope", "scope", c.scope, false);
+  ok = enumeration(n, "slot", "slot", c.slot, true) && ok;
+  ok = enumeration(n, "mode", "", c.mode, false) && ok;
   const auto value = required(n, "value", "the slot's value");
   if (!value) return false;
   c.value = source_value(n, "value", *value);
@@ -821,9 +792,9 @@ bool Reader::read_static(const pugi::xml_node& n, spec::Constraint& c) {
 
 bool Reader::read_dynamic(const pugi::xml_node& n, spec::Constraint& c) {
   check_attributes(n, {"slot", "scope", "value"});
-  bool ok = enumeration(n, "scope", kScopes, "scope", c.scope, false);
+  bool ok = enumeration(n, "scope", "scope", c.scope, false);
   const bool has_slot = static_cast<bool>(attribute(n, "slot"));
-  if (has_slot) ok = enumeration(n, "slot", kSlots, "slot", c.slot, true) && ok;
+  if (has_slot) ok = enumeration(n, "slot", "slot", c.slot, true) && ok;
   for (pugi::xml_node k : n.children()) {
     if (diag_.saturated()) return false;
     if (k.type() == pugi::node_pcdata) text_ignored(k, n);
@@ -869,7 +840,8 @@ bool Reader::read_dynamic(const pugi::xml_node& n, spec::Constraint& c) {
     return false;
   }
   if (!has_slot && !c.keyframing) {
-    diag_.error(c.where, "<dynamic> needs the attribute slot (" + alternatives(names_of(kSlots)) + ")");
+    diag_.error(c.where, "<dynamic> needs the attribute slot (" +
+                             alternatives(names_of(spec::spellings<spec::Slot>())) + ")");
     return false;
   }
   return true;
@@ -879,8 +851,8 @@ std::optional<spec::DynamicElement> Reader::read_element(const pugi::xml_node& n
   check_attributes(n, {"type", "scope"});
   spec::DynamicElement e;
   e.where = at(n);
-  bool ok = enumeration(n, "scope", kScopes, "scope", e.scope, false);
-  ok = enumeration(n, "type", kElementTypes, "element_type", e.type, false) && ok;
+  bool ok = enumeration(n, "scope", "scope", e.scope, false);
+  ok = enumeration(n, "type", "element_type", e.type, false) && ok;
   for (pugi::xml_node k : n.children()) {
     if (diag_.saturated()) return std::nullopt;
     if (k.type() == pugi::node_pcdata) text_ignored(k, n);
@@ -897,7 +869,7 @@ std::optional<spec::DynamicElement> Reader::read_element(const pugi::xml_node& n
     }
     spec::Value v;
     v.where = at(k);
-    const bool type_ok = enumeration(k, "type", kValueTypes, "value_type", v.type, true);
+    const bool type_ok = enumeration(k, "type", "value_type", v.type, true);
     const auto name = required(k, "name", "the value: symbols or numbers");
     if (!type_ok || !name) {
       ok = false;
@@ -920,8 +892,8 @@ std::optional<spec::Keyframing> Reader::read_keyframing(const pugi::xml_node& n)
   check_attributes(n, {"mode", "applymode", "name", "scope", "priority", "easescale", "easeturningpoint"});
   spec::Keyframing k;
   k.where = at(n);
-  bool ok = enumeration(n, "mode", kKeyframeModes, "", k.mode, false);
-  ok = enumeration(n, "scope", kScopes, "scope", k.scope, false) && ok;
+  bool ok = enumeration(n, "mode", "", k.mode, false);
+  ok = enumeration(n, "scope", "scope", k.scope, false) && ok;
   k.applymode = std::string(trim(attr(n, "applymode").value_or("")));
   k.name = std::string(trim(attr(n, "name").value_or("")));
   if (attribute(n, "easescale")) {

@@ -20,7 +20,11 @@ namespace coverbal::murml {
 
 enum class Part : std::uint8_t { kRightArm, kLeftArm, kHead, kNeck, kFace, kBody };
 inline constexpr int kPartCount = 6;
-std::string_view part_name(Part p);  // right_arm, left_arm, head, neck, face, body
+// The part's MURML scope name: right_arm, left_arm, head, neck, face, body.
+std::string_view part_name(Part p);
+Part part_of(spec::Arm arm);
+// The arm a part is; nullopt for the head, neck, face and body.
+std::optional<spec::Arm> arm_of(Part p);
 
 // One finger joint of a hand shape: its local rotation within the joint's limits and the same rotation as the
 // limit's angles (radians; Euler angles in the limit's axis order, or the hinge angle).

@@ -20,24 +20,9 @@ SourceLocation shifted(const SourceLocation& base, std::string_view text, std::s
   return base.line <= 0 ? base : advance(base, text, offset);
 }
 
-std::string_view slot_name(spec::Slot s) {
-  switch (s) {
-    case spec::Slot::kHandShape:
-      return "HandShape";
-    case spec::Slot::kHandLocation:
-      return "HandLocation";
-    case spec::Slot::kPalmOrientation:
-      return "PalmOrientation";
-    case spec::Slot::kExtFingerOrientation:
-      return "ExtFingerOrientation";
-    case spec::Slot::kGazeDirection:
-      return "GazeDirection";
-    case spec::Slot::kNeck:
-      return "Neck";
-    case spec::Slot::kNone:
-      break;
-  }
-  return "keyframing";
+// A slot as messages name it; a keyframed dynamic has none.
+std::string slot_name(spec::Slot s) {
+  return s == spec::Slot::kNone ? std::string("keyframing") : std::string(spec::to_string(s));
 }
 
 bool is_arm_slot(spec::Slot s) {
@@ -46,28 +31,12 @@ bool is_arm_slot(spec::Slot s) {
 }
 
 spec::Arm other(spec::Arm a) { return a == spec::Arm::kRight ? spec::Arm::kLeft : spec::Arm::kRight; }
-Part part_of(spec::Arm a) { return a == spec::Arm::kRight ? Part::kRightArm : Part::kLeftArm; }
-spec::Arm arm_of(Part p) { return p == Part::kLeftArm ? spec::Arm::kLeft : spec::Arm::kRight; }
 
-std::string element_type_name(spec::ElementType t) {
-  switch (t) {
-    case spec::ElementType::kLinear:
-      return "linear";
-    case spec::ElementType::kCurve:
-      return "curve";
-    case spec::ElementType::kChop:
-      return "chop";
-    case spec::ElementType::kVia:
-      return "via";
-  }
-  return "";
-}
+// The arm whose side places a constraint's symbols: its own, or the right arm's for the head, neck, face
+// and body (a gaze target such as LocCenterRight is read from the right arm's side).
+spec::Arm placing_arm(Part p) { return arm_of(p).value_or(spec::Arm::kRight); }
 
-std::string value_type_name(spec::ValueType t) {
-  constexpr const char* kNames[] = {"start",  "end",   "via",    "direction", "distance",
-                                    "normal", "shape", "extent", "roundness", "skewedness"};
-  return kNames[static_cast<int>(t)];
-}
+std::string value_type_name(spec::ValueType t) { return std::string(spec::to_string(t)); }
 
 bool is_zero_vector(std::string_view text) {
   const auto words = split_words(text);
@@ -277,7 +246,7 @@ int GestureResolver::walk_node(const spec::Constraint& c, int parent, Context ct
 
 std::optional<Part> GestureResolver::part_for(const spec::Constraint& c, const Context& ctx) {
   const spec::Scope scope = ctx.scope;
-  const std::string slot(slot_name(c.slot));
+  const std::string slot = slot_name(c.slot);
   if (c.slot == spec::Slot::kGazeDirection) {
     if (scope == spec::Scope::kRightArm || scope == spec::Scope::kLeftArm) {
       diag_.warning(c.where, "GazeDirection is the head's: the scope of an arm is ignored");
@@ -381,7 +350,7 @@ std::optional<Vec3> GestureResolver::direction_value(std::string_view text, cons
 
 bool GestureResolver::resolve_static(const spec::Constraint& c, ResolvedConstraint& rc) {
   const std::string_view value = trim(c.value);
-  const spec::Arm arm = arm_of(rc.part);
+  const spec::Arm arm = placing_arm(rc.part);
   if (!value.empty() && value.front() == '$') {
     if (value.find_first_not_of('$') == std::string_view::npos) {
       error(c.value_where, "expected a parameter name after '$'");
@@ -468,7 +437,7 @@ bool GestureResolver::resolve_dynamic(const spec::Constraint& c, ResolvedConstra
   if (c.keyframing) return resolve_keyframes(*c.keyframing, rc);
   std::vector<std::string> keys;
   for (const auto& e : c.elements) {
-    std::string key = element_type_name(e.type);
+    std::string key(spec::to_string(e.type));
     for (const auto& v : e.values) key += "|" + value_type_name(v.type) + "=" + v.name;
     keys.push_back(key);
   }
@@ -477,7 +446,7 @@ bool GestureResolver::resolve_dynamic(const spec::Constraint& c, ResolvedConstra
     repetitions = static_cast<int>(keys.size()) / p;
   }
   if (c.slot == spec::Slot::kHandLocation) return resolve_locations(c, rc);
-  const spec::Arm arm = arm_of(rc.part);
+  const spec::Arm arm = placing_arm(rc.part);
   bool good = true;
   for (const auto& e : c.elements) {
     const spec::Value* start = nullptr;
@@ -492,11 +461,11 @@ bool GestureResolver::resolve_dynamic(const spec::Constraint& c, ResolvedConstra
         slot = &v;
       } else {
         diag_.warning(v.where, "value type " + value_type_name(v.type) + " does not apply to " +
-                                   std::string(slot_name(c.slot)) + " and is ignored");
+                                   slot_name(c.slot) + " and is ignored");
       }
     }
     if (end == nullptr) {
-      error(e.where, "a " + std::string(slot_name(c.slot)) + " dynamicElement needs an end value");
+      error(e.where, "a " + slot_name(c.slot) + " dynamicElement needs an end value");
       good = false;
       continue;
     }
@@ -535,7 +504,7 @@ bool GestureResolver::resolve_dynamic(const spec::Constraint& c, ResolvedConstra
 }
 
 bool GestureResolver::resolve_locations(const spec::Constraint& c, ResolvedConstraint& rc) {
-  const spec::Arm arm = arm_of(rc.part);
+  const spec::Arm arm = placing_arm(rc.part);
   bool good = true;
   for (const auto& e : c.elements) {
     auto s = location_segment(e, arm);
@@ -579,8 +548,8 @@ std::optional<LocationSegment> GestureResolver::location_segment(const spec::Dyn
                             type == spec::ValueType::kSkewedness;
     if (curve_only && !curve) {
       diag_.warning(v->where, "value type " + value_type_name(type) +
-                                  " applies to curves only; ignored on a " + element_type_name(e.type) +
-                                  " element");
+                                  " applies to curves only; ignored on a " +
+                                  std::string(spec::to_string(e.type)) + " element");
     }
   }
   const spec::Value* start = get(spec::ValueType::kStart);
@@ -680,7 +649,8 @@ std::optional<LocationSegment> GestureResolver::location_segment(const spec::Dyn
     s.has_start = false;
     return s;
   } else {
-    error(e.where, "a " + element_type_name(e.type) + " element needs an end, or a direction and a distance");
+    error(e.where, "a " + std::string(spec::to_string(e.type)) +
+                       " element needs an end, or a direction and a distance");
     return std::nullopt;
   }
   if (distance != nullptr && direction == nullptr) {
@@ -1095,11 +1065,11 @@ void GestureResolver::compare_explicit(const ResolvedConstraint& mirrored, const
     differs = mirrored.hand_shapes.back().end_symbol != given.hand_shapes.back().end_symbol;
   }
   if (differs) {
-    diag_.warning(given.where, std::string(part_name(given.part)) + " " + std::string(slot_name(given.slot)) +
-                                   " " + given.value +
+    diag_.warning(given.where, std::string(part_name(given.part)) + " " + slot_name(given.slot) + " " +
+                                   given.value +
                                    " is given inside the symmetry and differs from the mirrored " +
-                                   std::string(part_name(part_of(other(arm_of(given.part))))) + " value " +
-                                   mirrored.value + "; the given value is used");
+                                   std::string(part_name(part_of(other(placing_arm(given.part))))) +
+                                   " value " + mirrored.value + "; the given value is used");
   }
 }
 
@@ -1108,19 +1078,27 @@ void GestureResolver::compare_explicit(const ResolvedConstraint& mirrored, const
 std::string_view part_name(Part p) {
   switch (p) {
     case Part::kRightArm:
-      return "right_arm";
+      return spec::to_string(spec::Scope::kRightArm);
     case Part::kLeftArm:
-      return "left_arm";
+      return spec::to_string(spec::Scope::kLeftArm);
     case Part::kHead:
-      return "head";
+      return spec::to_string(spec::Scope::kHead);
     case Part::kNeck:
-      return "neck";
+      return spec::to_string(spec::Scope::kNeck);
     case Part::kFace:
-      return "face";
+      return spec::to_string(spec::Scope::kFace);
     case Part::kBody:
-      return "body";
+      return spec::to_string(spec::Scope::kBody);
   }
   return "";
+}
+
+Part part_of(spec::Arm arm) { return arm == spec::Arm::kRight ? Part::kRightArm : Part::kLeftArm; }
+
+std::optional<spec::Arm> arm_of(Part p) {
+  if (p == Part::kRightArm) return spec::Arm::kRight;
+  if (p == Part::kLeftArm) return spec::Arm::kLeft;
+  return std::nullopt;
 }
 
 bool ResolvedGesture::uses(Part p) const {

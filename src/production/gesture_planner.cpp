@@ -10,13 +10,12 @@ namespace {
 using body::Quat;
 using body::Vec3;
 using murml::Part;
+using murml::part_of;
 using murml::ResolvedConstraint;
 using murml::SegmentKind;
 using murml::TimingNode;
 
 Vec3d d(const Vec3& v) { return v.cast<double>(); }
-
-Part part_of(spec::Arm arm) { return arm == spec::Arm::kRight ? Part::kRightArm : Part::kLeftArm; }
 
 // A constraint's place on the stroke's clock.
 struct Placement {

@@ -717,5 +717,16 @@ TEST(Agent, LogDimensionlessJerkOfEveryBallisticSegmentThroughIk) {
   EXPECT_GE(segments, 5);  // preparation, three curves, retraction
 }
 
+TEST(MotorEvents, LimbsAreTheArmsAndTheHead) {
+  for (const Arm a : {Arm::kRight, Arm::kLeft}) {
+    EXPECT_EQ(arm_of(limb_of(a)), a);
+    EXPECT_EQ(to_string(limb_of(a)), spec::to_string(a));  // named as the arm's scope
+  }
+  EXPECT_EQ(arm_of(Limb::kHead), std::nullopt);
+  EXPECT_EQ(to_string(Limb::kHead), "head");
+  EXPECT_EQ(to_string(Limb::kRightArm), "right_arm");
+  EXPECT_NE(limb_of(Arm::kRight), limb_of(Arm::kLeft));
+}
+
 }  // namespace
 }  // namespace coverbal::motor

@@ -259,6 +259,20 @@ TEST(Resolver, CurvesGetTheirPlaneAndInnerPoints) {
   EXPECT_FLOAT_EQ(t.curve.extent, 0.5f);  // the default
 }
 
+TEST(Resolver, PartsAreNamedAsTheirScopes) {
+  for (int i = 0; i < kPartCount; ++i) {
+    const Part p = static_cast<Part>(i);
+    EXPECT_TRUE(spec::from_string<spec::Scope>(part_name(p)).has_value()) << i;
+    const auto arm = arm_of(p);
+    EXPECT_EQ(arm.has_value(), p == Part::kRightArm || p == Part::kLeftArm) << part_name(p);
+    if (arm) {
+      EXPECT_EQ(part_of(*arm), p);
+      EXPECT_EQ(part_name(p), spec::to_string(*arm));
+    }
+  }
+  EXPECT_EQ(part_name(Part::kNeck), "neck");
+}
+
 TEST(Resolver, FindsRepetitions) {
   // The corpus's perfume gesture: the hand opens and closes three times; the zipper goes up and down twice.
   const ResolvedGesture g = resolve_one(description(R"(<parallel><sequence>
