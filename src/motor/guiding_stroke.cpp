@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <string_view>
 
 namespace coverbal::motor {
 namespace {
@@ -88,30 +87,6 @@ std::array<Eigen::Vector2d, 2> sample_at_length(const IdealCurve& c, double f) {
 
 }  // namespace
 
-const char* to_string(CurveForm form) {
-  switch (form) {
-    case CurveForm::kLeftC:
-      return "LeftC";
-    case CurveForm::kRightC:
-      return "RightC";
-    case CurveForm::kLeftS:
-      return "LeftS";
-    case CurveForm::kRightS:
-      return "RightS";
-  }
-  return "?";
-}
-
-bool parse_curve_form(std::string_view name, CurveForm* form) {
-  for (CurveForm f : {CurveForm::kLeftC, CurveForm::kRightC, CurveForm::kLeftS, CurveForm::kRightS}) {
-    if (name == to_string(f)) {
-      *form = f;
-      return true;
-    }
-  }
-  return false;
-}
-
 bool strokes_valid(const HandState& start, std::span<const GuidingStroke> strokes, std::string* why) {
   // `why` is written only on failure, so the check allocates nothing on the frame path.
   auto fail = [&](std::size_t i, const char* what) {
@@ -184,14 +159,14 @@ std::array<Vec3d, 2> curve_inner_points(const Vec3d& start, const GuidingStroke&
   const Vec3d normal = (stroke.normal - stroke.normal.dot(along) * along).normalized();
   const Vec3d left = normal.cross(along);  // the mover's left, seen from the normal's side
   IdealCurve c;
-  c.s_form = stroke.form == CurveForm::kLeftS || stroke.form == CurveForm::kRightS;
+  c.s_form = arcs(stroke.form) == 2;
   c.theta = std::clamp(curvature, 0.0, 1.0) * kPi * (c.s_form ? kSHalfArc : 1.0);
   c.roundness = stroke.roundness;
   c.skewness = stroke.skewness;
-  const double side = (stroke.form == CurveForm::kLeftC || stroke.form == CurveForm::kLeftS) ? 1.0 : -1.0;
+  const auto bulge = static_cast<double>(side(stroke.form)) * left;
   const auto q = sample_at_length(c, kInnerArcFraction);
-  return {start + length * (q[0].x() * along + side * q[0].y() * left),
-          start + length * (q[1].x() * along + side * q[1].y() * left)};
+  return {start + length * (q[0].x() * along + q[0].y() * bulge),
+          start + length * (q[1].x() * along + q[1].y() * bulge)};
 }
 
 }  // namespace coverbal::motor

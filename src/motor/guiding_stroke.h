@@ -14,6 +14,8 @@
 #include <span>
 #include <string>
 
+#include "common/curve_shape.h"
+
 namespace coverbal::motor {
 
 using Vec3d = Eigen::Vector3d;
@@ -22,14 +24,8 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 enum class StrokeKind : std::uint8_t { kLinear, kCurvilinear };
 
-// The form of a curvilinear stroke, seen from the side the plane normal points to: a C bulges to one side
-// of the direction of motion (Left: towards normal x direction, the mover's left), an S first to that side
-// and then to the other.
-enum class CurveForm : std::uint8_t { kLeftC, kRightC, kLeftS, kRightS };
-
-const char* to_string(CurveForm form);
-// Parses "LeftC", "RightC", "LeftS", "RightS" (MURML's names); false if none.
-bool parse_curve_form(std::string_view name, CurveForm* form);
+// The form of a curvilinear stroke: MURML's curve shape (common/curve_shape.h: names, side, arcs, mirror).
+using CurveForm = CurveShape;
 
 struct GuidingStroke {
   StrokeKind kind = StrokeKind::kLinear;

@@ -35,9 +35,9 @@ std::vector<StrokeSequence> parse_stroke_sequences(std::string_view text, std::s
         g.kind = StrokeKind::kCurvilinear;
         g.normal = r.vec3(s, "normal");
         const std::string shape = r.string(s, "shape");
-        if (!parse_curve_form(shape, &g.form)) {
-          r.fail(where + ".strokes.shape", "'" + shape + "' is none of LeftC, RightC, LeftS, RightS");
-        }
+        const auto form = curve_shape_from_string(shape);
+        if (!form) r.fail(where + ".strokes.shape", "'" + shape + "' is none of " + curve_shape_choices());
+        g.form = *form;
         g.curvature = r.number_or(s, "curvature", -1e9, 1e9, kNaN);
         g.roundness = r.number_or(s, "roundness", -1e9, 1e9, 0.0);
         g.skewness = r.number_or(s, "skewness", -1e9, 1e9, 0.0);

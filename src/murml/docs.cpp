@@ -124,9 +124,9 @@ std::string vocabulary_markdown(const BodyVocabulary& bv) {
   line("");
   line(
       "A curve needs start (or a previous segment), end and shape; normal (the plane's normal, default the "
-      "frontal plane), extent, roundness and skewedness are optional. Extent: the arc's height is extent × "
-      "chord "
-      "/ 2. Two inner points per curve (3 position constraints with the end) are computed from these.");
+      "frontal plane), extent, roundness and skewedness are optional. Extent: the arc's central angle is "
+      "extent × π (1 a semicircle; each arc of an S takes 0.45 of that). The motor layer places two inner "
+      "points per curve (3 position constraints with the end) from these.");
   line("");
   line("| Shape | Description |");
   line("|---|---|");

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "body/math.h"
+#include "common/curve_shape.h"
 
 namespace coverbal::murml {
 
@@ -50,17 +51,16 @@ enum class SegmentKind : std::uint8_t {
   kVia,  // a point passed through
 };
 
-// A curvilinear guiding stroke (paper, "Trajectory Formation"): the movement plane's normal, the form
-// (LeftC/RightC: one arc; LeftS/RightS: two opposite arcs), the degree of curvature, roundness and skewness,
-// and the two inner data points the stroke passes (3 position constraints per curve, with the end).
+// A curvilinear guiding stroke's form features (paper, "Trajectory Formation"): the movement plane's normal,
+// the shape (LeftC/RightC: one arc; LeftS/RightS: two opposite arcs), the degree of curvature, roundness and
+// skewness. The motor layer places the curve's two inner data points from these when it forms the
+// trajectory (motor::curve_inner_points), from wherever the stroke then starts.
 struct CurveForm {
-  std::string shape;  // LeftC, RightC, LeftS, RightS
-  body::Vec3 normal = body::Vec3::UnitY();
-  body::Vec3 bulge = body::Vec3::UnitX();  // unit, in the plane, towards the (first) arc
-  float extent = 0.5f;      // 0 straight .. 1 semicircle: the arc's height is extent * chord / 2
+  CurveShape shape = CurveShape::kLeftC;
+  body::Vec3 normal = body::Vec3::UnitY();  // unit and perpendicular to the chord once the start is known
+  float extent = 0.5f;      // 0 nearly straight .. 1 semicircle: the arc's central angle is extent * pi
   float roundness = 0.0f;   // -1 nearly rectangular .. 1 nearly triangular
   float skewedness = 0.0f;  // -1 flattened at the start .. 1 at the end
-  std::array<body::Vec3, 2> inner{body::Vec3::Zero(), body::Vec3::Zero()};
 };
 
 // One segment of a wrist movement (or a static target). Positions are body-frame metres of the wrist; when

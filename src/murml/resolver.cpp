@@ -98,10 +98,8 @@ struct Mirror {
     if (any()) m.flip[0] = true;
     return m;
   }
-  // An odd number of reflections turns left-handed curves into right-handed ones.
-  bool swaps_handedness() const {
-    return ((flip[0] ? 1 : 0) + (flip[1] ? 1 : 0) + (flip[2] ? 1 : 0)) % 2 == 1;
-  }
+  // How many planes it reflects at (a curve's shape follows the parity: common/curve_shape.h).
+  int reflections() const { return (flip[0] ? 1 : 0) + (flip[1] ? 1 : 0) + (flip[2] ? 1 : 0); }
   Vec3 vector(const Vec3& v) const {
     return Vec3(flip[0] ? -v.x() : v.x(), flip[1] ? -v.y() : v.y(), flip[2] ? -v.z() : v.z());
   }
@@ -197,7 +195,7 @@ class GestureResolver {
   ResolvedConstraint mirror(const ResolvedConstraint& c, int index, spec::Arm to, const Mirror& m);
   void mirror_keyframes(ResolvedConstraint& r, const Mirror& m);
   void compare_explicit(const ResolvedConstraint& mirrored, const ResolvedConstraint& given);
-  void curve_inner_points(LocationSegment& s) const;
+  void curve_plane(LocationSegment& s) const;
 
   const BodyVocabulary& bv_;
   const ResolveOptions& options_;
@@ -516,7 +514,7 @@ bool GestureResolver::resolve_locations(const spec::Constraint& c, ResolvedConst
     if (!s->has_start && !s->relative && !rc.locations.empty() && !rc.locations.back().relative) {
       s->start = rc.locations.back().end;
       s->has_start = true;
-      if (s->kind == SegmentKind::kCurve) curve_inner_points(*s);
+      if (s->kind == SegmentKind::kCurve) curve_plane(*s);
     }
     rc.locations.push_back(*s);
   }
@@ -661,14 +659,14 @@ std::optional<LocationSegment> GestureResolver::location_segment(const spec::Dyn
   // Curves: shape (required), plane normal, extent, roundness, skewedness.
   const spec::Value* shape = get(spec::ValueType::kShape);
   if (shape == nullptr) {
-    error(e.where, "a curve element needs a shape value (LeftC, RightC, LeftS, RightS)");
+    error(e.where, "a curve element needs a shape value (" + curve_shape_choices() + ")");
     return std::nullopt;
   }
   SymbolProblems problems;
   const CurveShapeSymbol* form = bv_.curve_shape(shape->name, problems);
   if (!report(problems, shape->name_where, shape->name, "curve shape") || form == nullptr)
     return std::nullopt;
-  s.curve.shape = form->name;
+  s.curve.shape = form->shape;
   const auto& defaults = bv_.vocabulary().curve_defaults();
   float* params[3] = {&s.curve.extent, &s.curve.roundness, &s.curve.skewedness};
   const spec::ValueType types[3] = {spec::ValueType::kExtent, spec::ValueType::kRoundness,
@@ -691,7 +689,7 @@ std::optional<LocationSegment> GestureResolver::location_segment(const spec::Dyn
   } else {
     s.curve.normal = Vec3::Zero();  // default: chosen from the chord below
   }
-  curve_inner_points(s);
+  curve_plane(s);
   if (s.has_start || s.relative) {
     const Vec3 chord = s.end - s.start;
     if (chord.norm() > 1e-6f && s.curve.normal.norm() > 0.5f &&
@@ -704,60 +702,24 @@ std::optional<LocationSegment> GestureResolver::location_segment(const spec::Dyn
   return s;
 }
 
-// Places a curve in its plane: the normal made perpendicular to the chord, the bulge side from the shape,
-// and the two inner data points from extent, roundness and skewedness (the stroke's 3 position constraints
-// are these two and the end).
-void GestureResolver::curve_inner_points(LocationSegment& s) const {
+// Places a curve in its plane: the normal made perpendicular to the chord, or, when none is given, the
+// plane facing forward (the horizontal plane for a chord that runs forward). The motor layer forms the
+// curve in that plane from the shape, extent, roundness and skewedness.
+void GestureResolver::curve_plane(LocationSegment& s) const {
   if (!s.has_start && !s.relative) return;  // placed once the start is known
   const Vec3 chord = s.end - s.start;
   const float length = chord.norm();
-  if (length < 1e-6f) {
-    s.curve.inner = {s.start, s.end};
-    return;
-  }
+  if (length < 1e-6f) return;
   const Vec3 u = chord / length;
   Vec3 n = s.curve.normal;
   if (n.norm() < 0.5f) {
-    // No normal given: the plane facing forward (seen from the front), or the horizontal plane for a chord
-    // that runs forward.
     n = Vec3::UnitZ() - u * u.z();
     if (n.norm() < 1e-3f) n = Vec3::UnitY() - u * u.y();
   } else {
     n = n - u * n.dot(u);
   }
   if (n.norm() < 1e-6f) return;  // parallel to the chord: reported by the caller
-  n.normalize();
-  s.curve.normal = n;
-  int side = 1;
-  int halves = 1;
-  for (const auto& shape : bv_.vocabulary().curve_shapes()) {
-    if (shape.name == s.curve.shape) {
-      side = shape.side;
-      halves = shape.halves;
-    }
-  }
-  // Left of the movement, seen along it with the normal up: n x u.
-  s.curve.bulge = static_cast<float>(side) * n.cross(u);
-  const float height = s.curve.extent * 0.5f * length;
-  // The arc's profile at the inner points: a sine for round curves, towards a triangle (roundness 1) or a
-  // rectangle (roundness -1); skewedness shifts the inner points towards the start or the end.
-  const float r = s.curve.roundness;
-  const auto profile = [&](float t) {
-    const float round = std::sin(body::kPi * t);
-    const float sharp = 1.0f - std::abs(2.0f * t - 1.0f);
-    return r >= 0.0f ? (1.0f - r) * round + r * sharp : (1.0f + r) * round - r;
-  };
-  const float shift = 0.15f * s.curve.skewedness;
-  if (halves == 1) {
-    const float t1 = 0.25f + shift, t2 = 0.75f + shift;
-    s.curve.inner[0] = s.start + chord * t1 + s.curve.bulge * height * profile(t1);
-    s.curve.inner[1] = s.start + chord * t2 + s.curve.bulge * height * profile(t2);
-  } else {
-    // An S: two half arcs of opposite sides, their apexes the inner points.
-    const float t1 = 0.25f + 0.5f * shift, t2 = 0.75f + 0.5f * shift;
-    s.curve.inner[0] = s.start + chord * t1 + s.curve.bulge * height;
-    s.curve.inner[1] = s.start + chord * t2 - s.curve.bulge * height;
-  }
+  s.curve.normal = n.normalized();
 }
 
 bool GestureResolver::resolve_keyframes(const spec::Keyframing& k, ResolvedConstraint& rc) {
@@ -985,18 +947,8 @@ ResolvedConstraint GestureResolver::mirror(const ResolvedConstraint& c, int inde
       }
     }
     if (s.kind == SegmentKind::kCurve) {
-      if (m.swaps_handedness()) {
-        // A reflection turns a left curve into a right one.
-        std::string& shape = s.curve.shape;
-        if (shape.rfind("Left", 0) == 0) {
-          shape = "Right" + shape.substr(4);
-        } else if (shape.rfind("Right", 0) == 0) {
-          shape = "Left" + shape.substr(5);
-        }
-      }
+      s.curve.shape = reflected(s.curve.shape, m.reflections());
       s.curve.normal = m.vector(s.curve.normal);
-      s.curve.bulge = m.vector(s.curve.bulge);
-      for (auto& p : s.curve.inner) p = s.relative ? m.vector(p) : m.point(p);
     }
   }
   for (auto& d : r.directions) {

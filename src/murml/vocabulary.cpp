@@ -105,11 +105,18 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
   for (const auto& e : array_of(j, kTable, "file", "curve_shapes")) {
     CurveShapeSymbol c;
     c.name = string_of(e, kTable, "curve_shapes", "name");
-    c.side = static_cast<int>(number_of(e, kTable, c.name, "side"));
-    c.halves = static_cast<int>(number_of(e, kTable, c.name, "halves"));
+    const auto shape = curve_shape_from_string(c.name);
+    if (!shape) fail(kTable, c.name, "not a curve shape: expected " + curve_shape_choices());
+    c.shape = *shape;
+    // The table states each shape's side and halves for its readers; the shape itself decides them.
+    const int side = static_cast<int>(number_of(e, kTable, c.name, "side"));
+    const int halves = static_cast<int>(number_of(e, kTable, c.name, "halves"));
+    if (side != coverbal::side(c.shape) || halves != arcs(c.shape)) {
+      fail(kTable, c.name,
+           "side and halves must be " + std::to_string(coverbal::side(c.shape)) + " and " +
+               std::to_string(arcs(c.shape)));
+    }
     c.description = optional_string(e, "description");
-    if ((c.side != 1 && c.side != -1) || (c.halves != 1 && c.halves != 2))
-      fail(kTable, c.name, "bad side/halves");
     v.curve_shapes_.push_back(std::move(c));
   }
   v.curve_extents_ = scalars(j, "curve_extents", "value");

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/curve_shape.h"
 #include "murml/handshape.h"
 
 namespace coverbal::murml {
@@ -53,10 +54,10 @@ struct PalmSymbol {
   std::string letters;  // a direction in Dir letters, e.g. "LU"
 };
 
+// A curve shape symbol: one of coverbal's shapes (common/curve_shape.h: its side and arcs) by MURML's name.
 struct CurveShapeSymbol {
   std::string name;
-  int side = 1;    // +1 bulges to the left of the movement, -1 to the right (for S shapes: the first half)
-  int halves = 1;  // 1 a C, 2 an S
+  CurveShape shape = CurveShape::kLeftC;
   std::string description;
 };
 

@@ -217,9 +217,7 @@ class Planner {
         const Vec3d end = seg->relative ? at + d(seg->end) : d(seg->end);
         t += span * natural_each[k] / natural_total;
         if (seg->kind == SegmentKind::kCurve) {
-          motor::CurveForm form = motor::CurveForm::kLeftC;
-          motor::parse_curve_form(seg->curve.shape, &form);
-          s.strokes.push_back(motor::GuidingStroke::curve(end, t, d(seg->curve.normal), form,
+          s.strokes.push_back(motor::GuidingStroke::curve(end, t, d(seg->curve.normal), seg->curve.shape,
                                                           std::clamp<double>(seg->curve.extent, 0.05, 1.0),
                                                           seg->curve.roundness, seg->curve.skewedness));
         } else {
@@ -299,6 +297,7 @@ class Planner {
     const auto fingers = direction_keys(part, spec::Slot::kExtFingerOrientation, duration);
     if (palm.empty() && fingers.empty()) return;
     std::vector<double> times;
+    times.reserve(palm.size() + fingers.size());
     for (const auto& k : palm) times.push_back(k.first);
     for (const auto& k : fingers) times.push_back(k.first);
     std::sort(times.begin(), times.end());

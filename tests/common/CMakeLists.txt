@@ -1,3 +1,3 @@
 # The lowest layer (src/common): UTF-8, the spec enumerations' names, curve shapes; and the two modules that
 # decode UTF-8 by it (murml, speech), checked to give the same verdict on the same bytes.
-coverbal_add_test(test_common MODULES murml speech SOURCES utf8_test.cpp spec_names_test.cpp)
+coverbal_add_test(test_common MODULES murml speech SOURCES utf8_test.cpp spec_names_test.cpp curve_shape_test.cpp)

@@ -65,16 +65,6 @@ TEST(GuidingStroke, ValidationNamesEveryProblem) {
   EXPECT_TRUE(mentions(problem({kind}), "kind"));
 }
 
-TEST(GuidingStroke, ParsesMurmlFormNames) {
-  CurveForm f;
-  for (CurveForm g : {CurveForm::kLeftC, CurveForm::kRightC, CurveForm::kLeftS, CurveForm::kRightS}) {
-    ASSERT_TRUE(parse_curve_form(to_string(g), &f));
-    EXPECT_EQ(f, g);
-  }
-  EXPECT_FALSE(parse_curve_form("leftc", &f));
-  EXPECT_FALSE(parse_curve_form("", &f));
-}
-
 // Chord coordinates of a point: along the chord (0 start, 1 end) and towards the mover's left (normal x
 // chord), in chord lengths.
 Eigen::Vector2d chord_coordinates(const Vec3d& s, const Vec3d& e, const Vec3d& n, const Vec3d& p) {
@@ -177,6 +167,39 @@ TEST(GuidingStroke, RoundnessAndSkewnessReshapeTheCurve) {
     EXPECT_GT(q[0].x(), 0.0);
     EXPECT_LT(q[1].x(), 1.0);
     EXPECT_LT(q[0].x(), q[1].x());  // still in order along the chord
+  }
+}
+
+// The mirror rule of curve shapes (common/curve_shape.h) is the geometry's: a stroke reflected at a plane
+// (start, end and normal) with its shape mirrored passes the reflected inner points; reflected at two planes
+// with its shape kept, too.
+TEST(GuidingStroke, AReflectedCurveWithTheMirroredShapeIsTheMirrorImage) {
+  const Vec3d s(0.1, 1.2, 0.3), e(-0.2, 1.3, 0.38), n(0.2, 0.1, 1.0);
+  const auto reflect = [](Vec3d v, std::initializer_list<int> axes) {
+    for (const int a : axes) v[a] = -v[a];
+    return v;
+  };
+  for (const std::initializer_list<int> axes :
+       {std::initializer_list<int>{0}, {1}, {2}, {0, 1}, {0, 2}, {0, 1, 2}}) {
+    for (const CurveForm form : curve_shapes()) {
+      for (const double roundness : {-0.7, 0.0, 0.6}) {
+        const auto p = curve_inner_points(s, GuidingStroke::curve(e, 0.5, n, form, 0.7, roundness, 0.4), 0.7);
+        const CurveForm image = reflected(form, static_cast<int>(axes.size()));
+        const auto q = curve_inner_points(
+            reflect(s, axes),
+            GuidingStroke::curve(reflect(e, axes), 0.5, reflect(n, axes), image, 0.7, roundness, 0.4), 0.7);
+        for (int k = 0; k < 2; ++k) {
+          EXPECT_LT((q[k] - reflect(p[k], axes)).norm(), 1e-12) << to_string(form) << " " << axes.size();
+        }
+        // The unmirrored shape would bulge the other way: the rule is not vacuous.
+        if (axes.size() % 2 == 1) {
+          const auto wrong = curve_inner_points(
+              reflect(s, axes),
+              GuidingStroke::curve(reflect(e, axes), 0.5, reflect(n, axes), form, 0.7, roundness, 0.4), 0.7);
+          EXPECT_GT((wrong[0] - reflect(p[0], axes)).norm(), 0.01) << to_string(form);
+        }
+      }
+    }
   }
 }
 

@@ -170,7 +170,7 @@ TEST(Corpus, BmlMurmlCurveAndFaceKeyframes) {
   const auto& seg = g.constraints.at(0).locations.at(0);
   EXPECT_EQ(seg.kind, SegmentKind::kCurve);
   EXPECT_FLOAT_EQ(seg.curve.extent, 0.6f);
-  EXPECT_EQ(seg.curve.shape, "LeftC");
+  EXPECT_EQ(seg.curve.shape, CurveShape::kLeftC);
   const auto face = resolve_file("bml-realizer-tester/testcases/bml-1/murml/murmlfacekeyframe.xml");
   const auto& frames = only(face).constraints.at(0).keyframes.at(0).phases.at(0).frames;
   ASSERT_EQ(frames.size(), 5u);

@@ -149,7 +149,7 @@ TEST(Resolver, SymmetriesMirrorTheirAxesAndCompose) {
     const bool mirrored = k.symmetry != "Sym";
     const int flips = mirrored + (k.symmetry.find('T', 3) != std::string::npos) +
                       (k.symmetry.find('F', 3) != std::string::npos);
-    EXPECT_EQ(curve.shape, flips % 2 == 1 ? "RightC" : "LeftC") << k.symmetry;
+    EXPECT_EQ(curve.shape, flips % 2 == 1 ? CurveShape::kRightC : CurveShape::kLeftC) << k.symmetry;
   }
 }
 
@@ -229,34 +229,40 @@ TEST(Resolver, LinearMovementsFromDirectionAndDistance) {
   EXPECT_EQ(g.stroke_count(Part::kRightArm), 3);
 }
 
-TEST(Resolver, CurvesGetTheirPlaneAndInnerPoints) {
+TEST(Resolver, CurvesGetTheirPlaneAndShape) {
   const ResolvedGesture g = resolve_one(description(R"(<dynamic slot="HandLocation">
 <dynamicElement type="curve"><value type="start" name="LocChest LocCenterRight LocNorm"/>
-<value type="end" name="LocChest LocCenterLeft LocNorm"/><value type="normal" name="DirA"/>
+<value type="end" name="LocChest LocCenterLeft LocNorm"/><value type="normal" name="DirAU"/>
 <value type="shape" name="LeftC"/><value type="extent" name="1.0"/></dynamicElement>
 <dynamicElement type="curve"><value type="end" name="LocChest LocCenterRight LocNorm"/>
-<value type="normal" name="DirA"/><value type="shape" name="RightS"/><value type="roundness" name="Sharp"/></dynamicElement>
+<value type="shape" name="RightS"/><value type="roundness" name="Sharp"/></dynamicElement>
+<dynamicElement type="curve"><value type="end" name="LocChest LocCenterRight LocFar"/>
+<value type="shape" name="LeftS"/></dynamicElement>
 </dynamic>)"));
   const auto& c = constraint(g, Part::kRightArm, spec::Slot::kHandLocation);
-  ASSERT_EQ(c.locations.size(), 2u);
+  ASSERT_EQ(c.locations.size(), 3u);
   const LocationSegment& s = c.locations[0];
   EXPECT_EQ(s.kind, SegmentKind::kCurve);
-  // Moving to the agent's left (+x) with the normal forward (+z): n x u = z x x = +y, so LeftC bulges up.
-  EXPECT_TRUE(s.curve.bulge.isApprox(Vec3::UnitY()));
-  const float chord = (s.end - s.start).norm();
-  for (const Vec3& p : s.curve.inner) {
-    EXPECT_NEAR((p - s.start).dot(s.curve.normal), 0.0f, 1e-5f);  // in the plane
-    EXPECT_GT((p - s.start).dot(s.curve.bulge), 0.0f);            // on the bulge side
-  }
-  // Extent 1 (a semicircle): at a quarter of the chord the round profile is sin(pi/4) of the radius.
-  EXPECT_NEAR((s.curve.inner[0] - s.start).dot(s.curve.bulge), 0.5f * chord * std::sin(body::kPi / 4), 1e-4f);
-  // The S continues from the C's end and has one inner point on each side.
+  EXPECT_EQ(s.curve.shape, CurveShape::kLeftC);
+  EXPECT_FLOAT_EQ(s.curve.extent, 1.0f);
+  // The given normal (forward and up) made perpendicular to the chord (to the agent's left, +x), and unit.
+  const Vec3 u = (s.end - s.start).normalized();
+  EXPECT_NEAR(s.curve.normal.dot(u), 0.0f, 1e-5f);
+  EXPECT_NEAR(s.curve.normal.norm(), 1.0f, 1e-5f);
+  EXPECT_GT(s.curve.normal.z(), 0.5f);
+  EXPECT_GT(s.curve.normal.y(), 0.5f);
+  // The S continues from the C's end; without a normal its plane faces forward (the frontal plane).
   const LocationSegment& t = c.locations[1];
   EXPECT_TRUE(t.start.isApprox(s.end));
-  EXPECT_GT((t.curve.inner[0] - t.start).dot(t.curve.bulge), 0.0f);
-  EXPECT_LT((t.curve.inner[1] - t.start).dot(t.curve.bulge), 0.0f);
+  EXPECT_EQ(t.curve.shape, CurveShape::kRightS);
+  EXPECT_TRUE(t.curve.normal.isApprox(Vec3::UnitZ(), 1e-5f)) << t.curve.normal.transpose();
   EXPECT_FLOAT_EQ(t.curve.roundness, 0.9f);
   EXPECT_FLOAT_EQ(t.curve.extent, 0.5f);  // the default
+  // A chord running forward has no frontal plane: the horizontal one.
+  const LocationSegment& f = c.locations[2];
+  EXPECT_EQ(f.curve.shape, CurveShape::kLeftS);
+  EXPECT_NEAR(std::abs(f.curve.normal.y()), 1.0f, 1e-3f) << f.curve.normal.transpose();
+  EXPECT_NEAR(f.curve.normal.dot((f.end - f.start).normalized()), 0.0f, 1e-5f);
 }
 
 TEST(Resolver, PartsAreNamedAsTheirScopes) {

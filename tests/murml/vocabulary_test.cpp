@@ -183,6 +183,32 @@ TEST(Vocabulary, DistancesAndCurveParameters) {
   EXPECT_EQ(problems.size(), 2u);  // -5 and Huge
 }
 
+TEST(Vocabulary, CurveShapeSymbolsAreCoverbalsShapes) {
+  // Every shape has its symbol, by its own name.
+  std::vector<CurveShape> seen;
+  for (const CurveShapeSymbol& c : builtin::vocabulary().curve_shapes()) {
+    EXPECT_EQ(c.name, to_string(c.shape));
+    seen.push_back(c.shape);
+  }
+  EXPECT_EQ(seen, std::vector<CurveShape>(curve_shapes().begin(), curve_shapes().end()));
+  SymbolProblems problems;
+  ASSERT_NE(bv().curve_shape("RightS", problems), nullptr);
+  EXPECT_EQ(bv().curve_shape("RightS", problems)->shape, CurveShape::kRightS);
+  // A table whose side or halves disagree with the shape, or that names no shape, is refused.
+  const std::string table(data::file("murml/vocabulary.json"));
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{R"("name": "LeftC", "side": 1)",
+                                            R"("name": "LeftC", "side": -1)"},
+        {R"("name": "LeftS", "side": 1, "halves": 2)", R"("name": "LeftS", "side": 1, "halves": 1)"},
+        {R"("name": "RightC")", R"("name": "RightU")"}}) {
+    std::string bad = table;
+    const std::size_t at = bad.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    bad.replace(at, from.size(), to);
+    EXPECT_THROW(Vocabulary::from_json(bad, data::file("murml/handshapes.json")), Error) << to;
+  }
+}
+
 TEST(Vocabulary, AliasesAreReadWithAWarning) {
   SymbolProblems problems;
   const auto stretched = bv().location("LocNeck LocCCenterRight LocStretched", spec::Arm::kRight, problems);

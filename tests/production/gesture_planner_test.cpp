@@ -82,5 +82,36 @@ TEST(GesturePlanner, ALinearMovementBecomesGuidingStrokesInTime) {
   EXPECT_FALSE(a.repeatable);
 }
 
+// A MURML curve reaches the motor layer with its shape and plane: LeftC moving to the agent's left (+x)
+// with the normal forward (+z) bulges up (normal x direction = z x x = +y), its mirror image on the left
+// arm (SymMS reflects once) is a RightC moving to the right that bulges up too.
+TEST(GesturePlanner, CurvesKeepTheirShapeAndPlaneOnBothArms) {
+  const auto g = resolve_one(description(R"xml(
+    <symmetrical dominant="right_arm" symmetry="SymMS">
+      <dynamic slot="HandLocation">
+        <dynamicElement type="curve">
+          <value type="start" name="LocChest LocCenterRight LocNorm"/>
+          <value type="end" name="LocChest LocCCenter LocNorm"/>
+          <value type="normal" name="DirA"/><value type="shape" name="LeftC"/>
+        </dynamicElement>
+      </dynamic>
+    </symmetrical>)xml"));
+  const GesturePlan plan = plan_gesture(g, 0, builtin::production_params(), builtin::body_vocabulary());
+  for (const spec::Arm arm : {spec::Arm::kRight, spec::Arm::kLeft}) {
+    const ArmStroke* a = plan.arm(arm);
+    ASSERT_NE(a, nullptr);
+    ASSERT_EQ(a->strokes.size(), 1u);
+    const motor::GuidingStroke& s = a->strokes[0];
+    ASSERT_EQ(s.kind, motor::StrokeKind::kCurvilinear);
+    EXPECT_EQ(s.form, arm == spec::Arm::kRight ? CurveShape::kLeftC : CurveShape::kRightC);
+    EXPECT_TRUE(s.normal.isApprox(Vec3d::UnitZ(), 1e-6)) << s.normal.transpose();
+    const Vec3d chord = s.end_position - a->start;
+    EXPECT_GT(arm == spec::Arm::kRight ? chord.x() : -chord.x(), 0.05);  // towards the middle
+    for (const Vec3d& p : motor::curve_inner_points(a->start, s, s.curvature)) {
+      EXPECT_GT(p.y() - a->start.y(), 0.01) << p.transpose();  // above the chord
+    }
+  }
+}
+
 }  // namespace
 }  // namespace coverbal::production
