@@ -15,39 +15,14 @@ using body::Quat;
 using body::Vec3;
 using spec::SourceLocation;
 
-// The location `offset` characters into `text`, which starts at `base`.
+// The location `offset` bytes into `text`, which starts at `base` (unknown stays unknown).
 SourceLocation shifted(const SourceLocation& base, std::string_view text, std::size_t offset) {
-  SourceLocation at = base;
-  if (at.line <= 0) return at;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++at.line;
-      at.column = 1;
-    } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
-      ++at.column;
-    }
-  }
-  return at;
+  return base.line <= 0 ? base : advance(base, text, offset);
 }
 
-std::string_view slot_name(spec::Slot s) {
-  switch (s) {
-    case spec::Slot::kHandShape:
-      return "HandShape";
-    case spec::Slot::kHandLocation:
-      return "HandLocation";
-    case spec::Slot::kPalmOrientation:
-      return "PalmOrientation";
-    case spec::Slot::kExtFingerOrientation:
-      return "ExtFingerOrientation";
-    case spec::Slot::kGazeDirection:
-      return "GazeDirection";
-    case spec::Slot::kNeck:
-      return "Neck";
-    case spec::Slot::kNone:
-      break;
-  }
-  return "keyframing";
+// A slot as messages name it; a keyframed dynamic has none.
+std::string slot_name(spec::Slot s) {
+  return s == spec::Slot::kNone ? std::string("keyframing") : std::string(spec::to_string(s));
 }
 
 bool is_arm_slot(spec::Slot s) {
@@ -56,28 +31,12 @@ bool is_arm_slot(spec::Slot s) {
 }
 
 spec::Arm other(spec::Arm a) { return a == spec::Arm::kRight ? spec::Arm::kLeft : spec::Arm::kRight; }
-Part part_of(spec::Arm a) { return a == spec::Arm::kRight ? Part::kRightArm : Part::kLeftArm; }
-spec::Arm arm_of(Part p) { return p == Part::kLeftArm ? spec::Arm::kLeft : spec::Arm::kRight; }
 
-std::string element_type_name(spec::ElementType t) {
-  switch (t) {
-    case spec::ElementType::kLinear:
-      return "linear";
-    case spec::ElementType::kCurve:
-      return "curve";
-    case spec::ElementType::kChop:
-      return "chop";
-    case spec::ElementType::kVia:
-      return "via";
-  }
-  return "";
-}
+// The arm whose side places a constraint's symbols: its own, or the right arm's for the head, neck, face
+// and body (a gaze target such as LocCenterRight is read from the right arm's side).
+spec::Arm placing_arm(Part p) { return arm_of(p).value_or(spec::Arm::kRight); }
 
-std::string value_type_name(spec::ValueType t) {
-  constexpr const char* kNames[] = {"start",  "end",   "via",    "direction", "distance",
-                                    "normal", "shape", "extent", "roundness", "skewedness"};
-  return kNames[static_cast<int>(t)];
-}
+std::string value_type_name(spec::ValueType t) { return std::string(spec::to_string(t)); }
 
 bool is_zero_vector(std::string_view text) {
   const auto words = split_words(text);
@@ -139,10 +98,8 @@ struct Mirror {
     if (any()) m.flip[0] = true;
     return m;
   }
-  // An odd number of reflections turns left-handed curves into right-handed ones.
-  bool swaps_handedness() const {
-    return ((flip[0] ? 1 : 0) + (flip[1] ? 1 : 0) + (flip[2] ? 1 : 0)) % 2 == 1;
-  }
+  // How many planes it reflects at (a curve's shape follows the parity: common/curve_shape.h).
+  int reflections() const { return (flip[0] ? 1 : 0) + (flip[1] ? 1 : 0) + (flip[2] ? 1 : 0); }
   Vec3 vector(const Vec3& v) const {
     return Vec3(flip[0] ? -v.x() : v.x(), flip[1] ? -v.y() : v.y(), flip[2] ? -v.z() : v.z());
   }
@@ -238,7 +195,7 @@ class GestureResolver {
   ResolvedConstraint mirror(const ResolvedConstraint& c, int index, spec::Arm to, const Mirror& m);
   void mirror_keyframes(ResolvedConstraint& r, const Mirror& m);
   void compare_explicit(const ResolvedConstraint& mirrored, const ResolvedConstraint& given);
-  void curve_inner_points(LocationSegment& s) const;
+  void curve_plane(LocationSegment& s) const;
 
   const BodyVocabulary& bv_;
   const ResolveOptions& options_;
@@ -287,7 +244,7 @@ int GestureResolver::walk_node(const spec::Constraint& c, int parent, Context ct
 
 std::optional<Part> GestureResolver::part_for(const spec::Constraint& c, const Context& ctx) {
   const spec::Scope scope = ctx.scope;
-  const std::string slot(slot_name(c.slot));
+  const std::string slot = slot_name(c.slot);
   if (c.slot == spec::Slot::kGazeDirection) {
     if (scope == spec::Scope::kRightArm || scope == spec::Scope::kLeftArm) {
       diag_.warning(c.where, "GazeDirection is the head's: the scope of an arm is ignored");
@@ -391,7 +348,7 @@ std::optional<Vec3> GestureResolver::direction_value(std::string_view text, cons
 
 bool GestureResolver::resolve_static(const spec::Constraint& c, ResolvedConstraint& rc) {
   const std::string_view value = trim(c.value);
-  const spec::Arm arm = arm_of(rc.part);
+  const spec::Arm arm = placing_arm(rc.part);
   if (!value.empty() && value.front() == '$') {
     if (value.find_first_not_of('$') == std::string_view::npos) {
       error(c.value_where, "expected a parameter name after '$'");
@@ -478,8 +435,8 @@ bool GestureResolver::resolve_dynamic(const spec::Constraint& c, ResolvedConstra
   if (c.keyframing) return resolve_keyframes(*c.keyframing, rc);
   std::vector<std::string> keys;
   for (const auto& e : c.elements) {
-    std::string key = element_type_name(e.type);
-    for (const auto& v : e.values) key.append("|").append(value_type_name(v.type)).append("=").append(v.name);
+    std::string key(spec::to_string(e.type));
+    for (const auto& v : e.values) key.append("|").append(spec::to_string(v.type)).append("=").append(v.name);
     keys.push_back(key);
   }
   if (const int p = period_of(keys); p > 0) {
@@ -487,7 +444,7 @@ bool GestureResolver::resolve_dynamic(const spec::Constraint& c, ResolvedConstra
     repetitions = static_cast<int>(keys.size()) / p;
   }
   if (c.slot == spec::Slot::kHandLocation) return resolve_locations(c, rc);
-  const spec::Arm arm = arm_of(rc.part);
+  const spec::Arm arm = placing_arm(rc.part);
   bool good = true;
   for (const auto& e : c.elements) {
     const spec::Value* start = nullptr;
@@ -502,11 +459,11 @@ bool GestureResolver::resolve_dynamic(const spec::Constraint& c, ResolvedConstra
         slot = &v;
       } else {
         diag_.warning(v.where, "value type " + value_type_name(v.type) + " does not apply to " +
-                                   std::string(slot_name(c.slot)) + " and is ignored");
+                                   slot_name(c.slot) + " and is ignored");
       }
     }
     if (end == nullptr) {
-      error(e.where, "a " + std::string(slot_name(c.slot)) + " dynamicElement needs an end value");
+      error(e.where, "a " + slot_name(c.slot) + " dynamicElement needs an end value");
       good = false;
       continue;
     }
@@ -545,7 +502,7 @@ bool GestureResolver::resolve_dynamic(const spec::Constraint& c, ResolvedConstra
 }
 
 bool GestureResolver::resolve_locations(const spec::Constraint& c, ResolvedConstraint& rc) {
-  const spec::Arm arm = arm_of(rc.part);
+  const spec::Arm arm = placing_arm(rc.part);
   bool good = true;
   for (const auto& e : c.elements) {
     auto s = location_segment(e, arm);
@@ -557,7 +514,7 @@ bool GestureResolver::resolve_locations(const spec::Constraint& c, ResolvedConst
     if (!s->has_start && !s->relative && !rc.locations.empty() && !rc.locations.back().relative) {
       s->start = rc.locations.back().end;
       s->has_start = true;
-      if (s->kind == SegmentKind::kCurve) curve_inner_points(*s);
+      if (s->kind == SegmentKind::kCurve) curve_plane(*s);
     }
     rc.locations.push_back(*s);
   }
@@ -589,8 +546,8 @@ std::optional<LocationSegment> GestureResolver::location_segment(const spec::Dyn
                             type == spec::ValueType::kSkewedness;
     if (curve_only && !curve) {
       diag_.warning(v->where, "value type " + value_type_name(type) +
-                                  " applies to curves only; ignored on a " + element_type_name(e.type) +
-                                  " element");
+                                  " applies to curves only; ignored on a " +
+                                  std::string(spec::to_string(e.type)) + " element");
     }
   }
   const spec::Value* start = get(spec::ValueType::kStart);
@@ -690,7 +647,8 @@ std::optional<LocationSegment> GestureResolver::location_segment(const spec::Dyn
     s.has_start = false;
     return s;
   } else {
-    error(e.where, "a " + element_type_name(e.type) + " element needs an end, or a direction and a distance");
+    error(e.where, "a " + std::string(spec::to_string(e.type)) +
+                       " element needs an end, or a direction and a distance");
     return std::nullopt;
   }
   if (distance != nullptr && direction == nullptr) {
@@ -701,14 +659,14 @@ std::optional<LocationSegment> GestureResolver::location_segment(const spec::Dyn
   // Curves: shape (required), plane normal, extent, roundness, skewedness.
   const spec::Value* shape = get(spec::ValueType::kShape);
   if (shape == nullptr) {
-    error(e.where, "a curve element needs a shape value (LeftC, RightC, LeftS, RightS)");
+    error(e.where, "a curve element needs a shape value (" + curve_shape_choices() + ")");
     return std::nullopt;
   }
   SymbolProblems problems;
   const CurveShapeSymbol* form = bv_.curve_shape(shape->name, problems);
   if (!report(problems, shape->name_where, shape->name, "curve shape") || form == nullptr)
     return std::nullopt;
-  s.curve.shape = form->name;
+  s.curve.shape = form->shape;
   const auto& defaults = bv_.vocabulary().curve_defaults();
   float* params[3] = {&s.curve.extent, &s.curve.roundness, &s.curve.skewedness};
   const spec::ValueType types[3] = {spec::ValueType::kExtent, spec::ValueType::kRoundness,
@@ -731,7 +689,7 @@ std::optional<LocationSegment> GestureResolver::location_segment(const spec::Dyn
   } else {
     s.curve.normal = Vec3::Zero();  // default: chosen from the chord below
   }
-  curve_inner_points(s);
+  curve_plane(s);
   if (s.has_start || s.relative) {
     const Vec3 chord = s.end - s.start;
     if (chord.norm() > 1e-6f && s.curve.normal.norm() > 0.5f &&
@@ -744,60 +702,24 @@ std::optional<LocationSegment> GestureResolver::location_segment(const spec::Dyn
   return s;
 }
 
-// Places a curve in its plane: the normal made perpendicular to the chord, the bulge side from the shape,
-// and the two inner data points from extent, roundness and skewedness (the stroke's 3 position constraints
-// are these two and the end).
-void GestureResolver::curve_inner_points(LocationSegment& s) const {
+// Places a curve in its plane: the normal made perpendicular to the chord, or, when none is given, the
+// plane facing forward (the horizontal plane for a chord that runs forward). The motor layer forms the
+// curve in that plane from the shape, extent, roundness and skewedness.
+void GestureResolver::curve_plane(LocationSegment& s) const {
   if (!s.has_start && !s.relative) return;  // placed once the start is known
   const Vec3 chord = s.end - s.start;
   const float length = chord.norm();
-  if (length < 1e-6f) {
-    s.curve.inner = {s.start, s.end};
-    return;
-  }
+  if (length < 1e-6f) return;
   const Vec3 u = chord / length;
   Vec3 n = s.curve.normal;
   if (n.norm() < 0.5f) {
-    // No normal given: the plane facing forward (seen from the front), or the horizontal plane for a chord
-    // that runs forward.
     n = Vec3::UnitZ() - u * u.z();
     if (n.norm() < 1e-3f) n = Vec3::UnitY() - u * u.y();
   } else {
     n = n - u * n.dot(u);
   }
   if (n.norm() < 1e-6f) return;  // parallel to the chord: reported by the caller
-  n.normalize();
-  s.curve.normal = n;
-  int side = 1;
-  int halves = 1;
-  for (const auto& shape : bv_.vocabulary().curve_shapes()) {
-    if (shape.name == s.curve.shape) {
-      side = shape.side;
-      halves = shape.halves;
-    }
-  }
-  // Left of the movement, seen along it with the normal up: n x u.
-  s.curve.bulge = static_cast<float>(side) * n.cross(u);
-  const float height = s.curve.extent * 0.5f * length;
-  // The arc's profile at the inner points: a sine for round curves, towards a triangle (roundness 1) or a
-  // rectangle (roundness -1); skewedness shifts the inner points towards the start or the end.
-  const float r = s.curve.roundness;
-  const auto profile = [&](float t) {
-    const float round = std::sin(body::kPi * t);
-    const float sharp = 1.0f - std::abs(2.0f * t - 1.0f);
-    return r >= 0.0f ? (1.0f - r) * round + r * sharp : (1.0f + r) * round - r;
-  };
-  const float shift = 0.15f * s.curve.skewedness;
-  if (halves == 1) {
-    const float t1 = 0.25f + shift, t2 = 0.75f + shift;
-    s.curve.inner[0] = s.start + chord * t1 + s.curve.bulge * height * profile(t1);
-    s.curve.inner[1] = s.start + chord * t2 + s.curve.bulge * height * profile(t2);
-  } else {
-    // An S: two half arcs of opposite sides, their apexes the inner points.
-    const float t1 = 0.25f + 0.5f * shift, t2 = 0.75f + 0.5f * shift;
-    s.curve.inner[0] = s.start + chord * t1 + s.curve.bulge * height;
-    s.curve.inner[1] = s.start + chord * t2 - s.curve.bulge * height;
-  }
+  s.curve.normal = n.normalized();
 }
 
 bool GestureResolver::resolve_keyframes(const spec::Keyframing& k, ResolvedConstraint& rc) {
@@ -1025,18 +947,8 @@ ResolvedConstraint GestureResolver::mirror(const ResolvedConstraint& c, int inde
       }
     }
     if (s.kind == SegmentKind::kCurve) {
-      if (m.swaps_handedness()) {
-        // A reflection turns a left curve into a right one.
-        std::string& shape = s.curve.shape;
-        if (shape.rfind("Left", 0) == 0) {
-          shape = "Right" + shape.substr(4);
-        } else if (shape.rfind("Right", 0) == 0) {
-          shape = "Left" + shape.substr(5);
-        }
-      }
+      s.curve.shape = reflected(s.curve.shape, m.reflections());
       s.curve.normal = m.vector(s.curve.normal);
-      s.curve.bulge = m.vector(s.curve.bulge);
-      for (auto& p : s.curve.inner) p = s.relative ? m.vector(p) : m.point(p);
     }
   }
   for (auto& d : r.directions) {
@@ -1105,11 +1017,11 @@ void GestureResolver::compare_explicit(const ResolvedConstraint& mirrored, const
     differs = mirrored.hand_shapes.back().end_symbol != given.hand_shapes.back().end_symbol;
   }
   if (differs) {
-    diag_.warning(given.where, std::string(part_name(given.part)) + " " + std::string(slot_name(given.slot)) +
-                                   " " + given.value +
+    diag_.warning(given.where, std::string(part_name(given.part)) + " " + slot_name(given.slot) + " " +
+                                   given.value +
                                    " is given inside the symmetry and differs from the mirrored " +
-                                   std::string(part_name(part_of(other(arm_of(given.part))))) + " value " +
-                                   mirrored.value + "; the given value is used");
+                                   std::string(part_name(part_of(other(placing_arm(given.part))))) +
+                                   " value " + mirrored.value + "; the given value is used");
   }
 }
 
@@ -1118,19 +1030,27 @@ void GestureResolver::compare_explicit(const ResolvedConstraint& mirrored, const
 std::string_view part_name(Part p) {
   switch (p) {
     case Part::kRightArm:
-      return "right_arm";
+      return spec::to_string(spec::Scope::kRightArm);
     case Part::kLeftArm:
-      return "left_arm";
+      return spec::to_string(spec::Scope::kLeftArm);
     case Part::kHead:
-      return "head";
+      return spec::to_string(spec::Scope::kHead);
     case Part::kNeck:
-      return "neck";
+      return spec::to_string(spec::Scope::kNeck);
     case Part::kFace:
-      return "face";
+      return spec::to_string(spec::Scope::kFace);
     case Part::kBody:
-      return "body";
+      return spec::to_string(spec::Scope::kBody);
   }
   return "";
+}
+
+Part part_of(spec::Arm arm) { return arm == spec::Arm::kRight ? Part::kRightArm : Part::kLeftArm; }
+
+std::optional<spec::Arm> arm_of(Part p) {
+  if (p == Part::kRightArm) return spec::Arm::kRight;
+  if (p == Part::kLeftArm) return spec::Arm::kLeft;
+  return std::nullopt;
 }
 
 bool ResolvedGesture::uses(Part p) const {
