@@ -4,13 +4,13 @@
 #include <random>
 
 #include "body/pose.h"
-#include "production/model_parts.h"
+#include "model.h"
 
 namespace coverbal::body {
 namespace {
 
 void BM_ForwardKinematics(benchmark::State& state) {
-  const Skeleton& s = coverbal::Model::builtin()->parts().skeleton;
+  const Skeleton& s = bench::model().skeleton;
   Pose pose(s);
   std::mt19937 rng(1);
   std::uniform_real_distribution<float> u(-0.3f, 0.3f);

@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "face/face_plan.h"
-#include "production/model_parts.h"
+#include "model.h"
 #include "speech/synthesizer.h"
 
 namespace {
@@ -26,8 +26,7 @@ void BM_VisemeTrack(benchmark::State& state) {
   static const auto p = phrases();
   const face::PlacedPhrase placed[] = {{&p[0], 0.0}, {&p[1], p[0].duration() + 0.2}};
   const face::Expression e[] = {{"happy", 0.5f, 0.5, 2.0}};
-  const face::FacePlan plan = face::FacePlan::build(coverbal::Model::builtin()->parts().face,
-                                                    coverbal::Model::builtin()->parts().skeleton, placed, e);
+  const face::FacePlan plan = face::FacePlan::build(bench::model().face, bench::model().skeleton, placed, e);
   std::vector<float> w(plan.channel_count());
   float jaw = 0.0f;
   double t = 0.0;
@@ -46,8 +45,7 @@ void BM_FacePlanBuild(benchmark::State& state) {
   static const auto p = phrases();
   const face::PlacedPhrase placed[] = {{&p[0], 0.0}, {&p[1], p[0].duration() + 0.2}};
   for (auto _ : state) {
-    const face::FacePlan plan = face::FacePlan::build(coverbal::Model::builtin()->parts().face,
-                                                      coverbal::Model::builtin()->parts().skeleton, placed);
+    const face::FacePlan plan = face::FacePlan::build(bench::model().face, bench::model().skeleton, placed);
     benchmark::DoNotOptimize(plan.duration());
   }
 }

@@ -7,7 +7,7 @@
 
 #include "ik/arm_ik.h"
 #include "ik/arm_sampling.h"
-#include "production/model_parts.h"
+#include "model.h"
 
 #ifdef COVERBAL_HAVE_KDL
 #include <kdl/chain.hpp>
@@ -19,9 +19,9 @@ namespace coverbal::ik {
 namespace {
 
 struct Goals {
-  const body::Skeleton& s = coverbal::Model::builtin()->parts().skeleton;
-  const ArmParameters& p = coverbal::Model::builtin()->parts().arm;
-  ArmModel arm = ArmModel::build(s, Arm::kRight, coverbal::Model::builtin()->parts().arm);
+  const body::Skeleton& s = bench::model().skeleton;
+  const ArmParameters& p = bench::model().arm;
+  ArmModel arm = ArmModel::build(s, Arm::kRight, p);
   body::Transform torso;
   std::vector<ArmSample> samples;
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "model.h"
 #include "motor/agent.h"
 #include "motor/trajectory.h"
-#include "production/model_parts.h"
 
 namespace coverbal::motor {
 namespace {
@@ -33,7 +33,7 @@ void BM_FormTrajectory(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const auto strokes = gesture(n);
   const HandState start{0.0, Vec3d(-0.15 + 0.12, 1.20, 0.35), Vec3d::Zero()};
-  const TrajectoryParams& params = coverbal::Model::builtin()->parts().trajectory;
+  const TrajectoryParams& params = bench::model().trajectory;
   Trajectory t(2 * n + 8);
   for (auto _ : state) {
     const FormStatus status = form_trajectory(params, start, strokes, t);
@@ -115,11 +115,10 @@ struct Scene {
 };
 
 void BM_AgentFrame(benchmark::State& state) {
-  const body::Skeleton& s = coverbal::Model::builtin()->parts().skeleton;
+  const body::Skeleton& s = bench::model().skeleton;
   const Scene scene(s);
-  auto agent = std::make_unique<Agent>(s, coverbal::Model::builtin()->parts().motor,
-                                       coverbal::Model::builtin()->parts().trajectory,
-                                       coverbal::Model::builtin()->parts().arm);
+  auto agent =
+      std::make_unique<Agent>(s, bench::model().motor, bench::model().trajectory, bench::model().arm);
   scene.add_to(*agent);
   // Start in the middle of the gesture: from here on every LMP is running.
   double t = 0.0;
@@ -138,9 +137,7 @@ void BM_AgentFrame(benchmark::State& state) {
     t += 1.0 / 240.0;
     if (t > Scene::kLength - 0.2) {  // replay the stroke phase
       state.PauseTiming();
-      agent = std::make_unique<Agent>(s, coverbal::Model::builtin()->parts().motor,
-                                      coverbal::Model::builtin()->parts().trajectory,
-                                      coverbal::Model::builtin()->parts().arm);
+      agent = std::make_unique<Agent>(s, bench::model().motor, bench::model().trajectory, bench::model().arm);
       scene.add_to(*agent);
       for (t = 0.0; t < start; t += 1.0 / 60.0) agent->update(t);
       state.ResumeTiming();

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "model.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
-#include "production/model_parts.h"
 
 namespace coverbal::murml {
 namespace {
@@ -50,15 +50,15 @@ void BM_ReadCorpus(benchmark::State& state) {
     state.SkipWithError("no corpus in COVERBAL_SHARED_DIR");
     return;
   }
-  coverbal::Model::builtin()->parts().body_vocabulary;  // built once per process, as in any program
+  bench::model().body_vocabulary;  // built once per process, as in any program
   std::size_t bytes = 0;
   for (const auto& f : files) bytes += std::filesystem::file_size(f);
   int gestures = 0;
   for (auto _ : state) {
     gestures = 0;
     for (const auto& f : files) {
-      const auto read = parse_file(f, coverbal::Model::builtin()->parts().vocabulary);
-      const auto resolved = resolve(read.utterance, coverbal::Model::builtin()->parts().body_vocabulary);
+      const auto read = parse_file(f, bench::model().vocabulary);
+      const auto resolved = resolve(read.utterance, bench::model().body_vocabulary);
       gestures += static_cast<int>(resolved.gestures.size());
       benchmark::DoNotOptimize(resolved.gestures.data());
     }
@@ -76,7 +76,7 @@ void BM_ParseCorpus(benchmark::State& state) {
   for (const auto& t : texts) bytes += t.size();
   for (auto _ : state) {
     for (const auto& t : texts) {
-      const auto read = parse(t, "corpus.xml", coverbal::Model::builtin()->parts().vocabulary);
+      const auto read = parse(t, "corpus.xml", bench::model().vocabulary);
       benchmark::DoNotOptimize(read.utterance.gestures.data());
     }
   }
@@ -88,8 +88,8 @@ BENCHMARK(BM_ParseCorpus)->Unit(benchmark::kMillisecond);
 void BM_ResolveCorpus(benchmark::State& state) {
   std::vector<spec::Utterance> utterances;
   for (const auto& t : corpus_texts(corpus_files()))
-    utterances.push_back(parse(t, "corpus.xml", coverbal::Model::builtin()->parts().vocabulary).utterance);
-  const BodyVocabulary& vocabulary = coverbal::Model::builtin()->parts().body_vocabulary;
+    utterances.push_back(parse(t, "corpus.xml", bench::model().vocabulary).utterance);
+  const BodyVocabulary& vocabulary = bench::model().body_vocabulary;
   for (auto _ : state) {
     for (const auto& u : utterances) {
       const auto resolved = resolve(u, vocabulary);
@@ -108,7 +108,7 @@ void BM_ParseOneLongLine(benchmark::State& state) {
   }
   text += "</parallel></murml-description>";
   for (auto _ : state) {
-    const auto read = parse(text, "long.xml", coverbal::Model::builtin()->parts().vocabulary);
+    const auto read = parse(text, "long.xml", bench::model().vocabulary);
     benchmark::DoNotOptimize(read.utterance.gestures.data());
   }
   state.SetComplexityN(state.range(0));
@@ -122,7 +122,7 @@ BENCHMARK(BM_ParseOneLongLine)
 
 // One hand shape expression to the 15 finger joint rotations of a hand.
 void BM_ResolveHandShape(benchmark::State& state) {
-  const BodyVocabulary& vocabulary = coverbal::Model::builtin()->parts().body_vocabulary;
+  const BodyVocabulary& vocabulary = bench::model().body_vocabulary;
   SymbolProblems problems;
   for (auto _ : state) {
     auto h = vocabulary.hand_shape("BSflat (FBround all o) (ThCpart o)", spec::Arm::kLeft, problems);
@@ -133,8 +133,8 @@ BENCHMARK(BM_ResolveHandShape);
 
 // Building the vocabulary on a skeleton (once per body).
 void BM_BuildBodyVocabulary(benchmark::State& state) {
-  const body::Skeleton& skeleton = coverbal::Model::builtin()->parts().skeleton;
-  const Vocabulary& vocabulary = coverbal::Model::builtin()->parts().vocabulary;
+  const body::Skeleton& skeleton = bench::model().skeleton;
+  const Vocabulary& vocabulary = bench::model().vocabulary;
   for (auto _ : state) {
     auto b = BodyVocabulary::build(skeleton, vocabulary);
     benchmark::DoNotOptimize(&b);

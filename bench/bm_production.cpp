@@ -8,10 +8,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "model.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
 #include "production/chunk_plan.h"
-#include "production/model_parts.h"
 #include "render/render.h"
 #include "speech/synthesizer.h"
 
@@ -36,25 +36,22 @@ double peak_rss_mb() {
 // Planning Figure 2's second chunk once its phrase is synthesized: the gesture planner, the synchrony and
 // the face plan (the InPrep work besides the TTS).
 void BM_PlanChunk(benchmark::State& state) {
-  auto read =
-      murml::parse(read_file(figure2_path()), "figure2.xml", coverbal::Model::builtin()->parts().vocabulary);
+  auto read = murml::parse(read_file(figure2_path()), "figure2.xml", bench::model().vocabulary);
   const auto seg = production::segment(read.utterance);
-  const auto resolved = murml::resolve(read.utterance, coverbal::Model::builtin()->parts().body_vocabulary);
+  const auto resolved = murml::resolve(read.utterance, bench::model().body_vocabulary);
   const auto& chunk = seg.chunks[1];
   const speech::Phrase phrase = speech::synthesize(production::phrase_request(chunk, {}));
-  const auto& params = coverbal::Model::builtin()->parts().production;
+  const auto& params = bench::model().production;
   for (auto _ : state) {
     std::vector<production::PlannedGesture> gestures;
     for (int g : chunk.gestures) {
       production::PlannedGesture pg;
-      pg.plan = production::plan_gesture(resolved.gestures[0], g, params,
-                                         coverbal::Model::builtin()->parts().body_vocabulary);
+      pg.plan = production::plan_gesture(resolved.gestures[0], g, params, bench::model().body_vocabulary);
       pg.timing = production::synchronize(pg.plan, seg.affiliates[g], phrase, params);
       gestures.push_back(std::move(pg));
     }
     const face::PlacedPhrase placed{&phrase, 0.0};
-    auto face = face::FacePlan::build(coverbal::Model::builtin()->parts().face,
-                                      coverbal::Model::builtin()->parts().skeleton,
+    auto face = face::FacePlan::build(bench::model().face, bench::model().skeleton,
                                       std::span<const face::PlacedPhrase>(&placed, 1));
     benchmark::DoNotOptimize(gestures);
     benchmark::DoNotOptimize(face);

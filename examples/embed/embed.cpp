@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <set>
 
@@ -29,12 +30,15 @@ constexpr const char* kUtterance = R"murml(<definition><utterance>
 }  // namespace
 
 int main() {
-  coverbal::Engine engine({.clock = coverbal::Clock::kSimulated, .voice = "en"});
+  // One model (the body, its limits, the vocabulary, the parameters), shared by every engine made from it.
+  const std::shared_ptr<const coverbal::Model> model = coverbal::Model::builtin();
+  coverbal::Engine engine(model, {.clock = coverbal::Clock::kSimulated, .voice = "en"});
   const coverbal::SubmitResult submitted = engine.submit_murml(kUtterance, "figure2.xml");
   for (const auto& d : submitted.diagnostics) std::printf("%s\n", coverbal::spec::to_string(d).c_str());
   if (!submitted.ok()) return 1;
 
   int words = 0, phases = 0, errors = 0;
+  double speech = 0.0;                    // seconds of audio handed out (play e.speech->samples)
   std::set<coverbal::GesturePhase> seen;  // which kinds of phase began
   double max_angle = 0.0;                 // the largest joint rotation (radians): the body did move
   while (!engine.idle() && engine.time() < 60.0) {
@@ -42,6 +46,7 @@ int main() {
     for (const coverbal::Event& e : engine.poll_events()) {
       using Kind = coverbal::Event::Kind;
       if (e.kind == Kind::kWord) ++words;
+      if (e.kind == Kind::kSpeechStart) speech += e.speech->end() - e.speech->start;
       if (e.kind == Kind::kPhaseStart) {
         ++phases;
         seen.insert(e.phase);
@@ -56,11 +61,12 @@ int main() {
     }
   }
 
-  std::printf("performed in %.2f s: %d words, %d gesture phases (", engine.time(), words, phases);
+  std::printf("performed in %.2f s: %d words (%.2f s of speech), %d gesture phases (", engine.time(), words,
+              speech, phases);
   for (coverbal::GesturePhase p : seen) std::printf(" %s", coverbal::to_string(p));
   std::printf(" ), %zu joints, largest rotation %.0f degrees, %d errors\n", engine.joint_rotations().size(),
               max_angle * 180.0 / std::numbers::pi, errors);
-  const bool performed = engine.idle() && words > 0 && seen.count(coverbal::GesturePhase::kStroke) > 0 &&
-                         errors == 0 && max_angle > 0;
+  const bool performed = engine.idle() && words > 0 && speech > 0.0 &&
+                         seen.count(coverbal::GesturePhase::kStroke) > 0 && errors == 0 && max_angle > 0;
   return performed ? 0 : 1;
 }

@@ -9,7 +9,8 @@ namespace coverbal::production {
 
 namespace {
 
-const char* arm_name(spec::Arm a) { return a == spec::Arm::kRight ? "right_arm" : "left_arm"; }
+std::string arm_name(spec::Arm a) { return std::string(spec::to_string(a)); }
+// An arm's index in GestureEntry's per-arm arrays.
 int side_index(spec::Arm a) { return a == spec::Arm::kRight ? 0 : 1; }
 
 }  // namespace
@@ -143,12 +144,12 @@ void MotorDispatch::arm_finished(GestureEntry& g, int side, Transition transitio
 }
 
 void MotorDispatch::on_event(const motor::MotorEvent& e, Blackboard& board, PerformanceLog& log) {
-  if (e.limb == motor::Limb::kHead) return;  // the gaze follows its gesture; the arms report its phases
+  if (!motor::arm_of(e.limb)) return;  // the head: the gaze follows its gesture; the arms report its phases
   GestureEntry* found = board.gesture(e.gesture);
   if (found == nullptr) return;  // retired
   GestureEntry& g = *found;
-  const int side = e.limb == motor::Limb::kRightArm ? 0 : 1;
-  const spec::Arm arm = side == 0 ? spec::Arm::kRight : spec::Arm::kLeft;
+  const spec::Arm arm = *motor::arm_of(e.limb);
+  const int side = side_index(arm);
   const GesturePhase phase = e.phase;
   if (e.failed) {
     if (!e.start) {

@@ -132,7 +132,7 @@ int Scheduler::add_gesture(UtteranceEntry& u, int chunk, const GesturePlan& plan
   }
   for (const ArmStroke& a : plan.arms) {
     ++g.arms_active;
-    g.record.arms.push_back(a.arm == spec::Arm::kRight ? "right_arm" : "left_arm");
+    g.record.arms.emplace_back(spec::to_string(a.arm));
   }
   // A gesture without arms (gaze or face only) has no movement for the arms to finish.
   g.finished = g.arms_active == 0;
