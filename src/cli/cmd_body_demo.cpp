@@ -83,8 +83,8 @@ const Register reg{{
         [](CLI::App& app) {
           auto* sub = app.add_subcommand("body-demo",
                                          "Write body-demo.bvh: the right wrist visiting a grid of targets");
-          sub->add_option("-o,--output", out_dir, "Output folder")->required();
-          sub->add_option("--fps", fps, "Frames per second")->check(CLI::Range(1.0f, 1000.0f));
+          sub->add_option("-o,--output", out_dir, "Output folder")->required()->check(non_empty());
+          sub->add_option("--fps", fps, "Frames per second")->check(finite_range(1.0, 1000.0));
           return sub;
         },
     .run = run,

@@ -74,8 +74,10 @@ const Register reg{{
                                          "Read and resolve MURML files; print every problem as "
                                          "FILE:LINE:COLUMN: severity: message");
           sub->add_option("files", files,
-                          "MURML files (utterances, murml-descriptions, BML, gesture lexicons)")
-              ->required();
+                          "MURML files (utterances, murml-descriptions, BML, gesture lexicons; -: standard "
+                          "input)")
+              ->required()
+              ->check(non_empty());
           sub->add_flag("-q,--quiet", quiet, "Print errors only (no warnings or notes)");
           sub->add_flag("-v,--verbose", verbose,
                         "Also print what each file holds: gestures, body parts, strokes");

@@ -249,9 +249,11 @@ const Register reg{{
           auto* sub =
               app.add_subcommand("figures", "Draw wrist paths and speed profiles of guiding strokes (SVG)");
           sub->add_option("-o,--output", out_dir, "Directory to write figure5.svg and figure7.svg into")
-              ->required();
+              ->required()
+              ->check(non_empty());
           sub->add_option("--data", data_file,
-                          "Stroke sequences (JSON, src/motor/stroke_json.h); default: built in");
+                          "Stroke sequences (JSON, src/motor/stroke_json.h); default: built in")
+              ->check(non_empty());
           return sub;
         },
     .run = run,

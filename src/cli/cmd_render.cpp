@@ -43,9 +43,10 @@ const Register reg{{
         [](CLI::App& app) {
           auto* sub = app.add_subcommand(
               "render", "Perform a MURML utterance and write audio, BVH, GLB, timeline and viewer");
-          sub->add_option("input", input, "MURML file")->required()->check(CLI::ExistingFile);
-          sub->add_option("-o,--output", out_dir, "Output folder")->required();
-          sub->add_option("--fps", fps, "Frames per second of the animation")->check(CLI::Range(1.0, 1000.0));
+          sub->add_option("input", input, "MURML file (-: standard input)")->required()->check(input_file());
+          sub->add_option("-o,--output", out_dir, "Output folder")->required()->check(non_empty());
+          sub->add_option("--fps", fps, "Frames per second of the animation")
+              ->check(finite_range(1.0, 1000.0));
           sub->add_option("--voice", voice, "Voice: en or de")->check(CLI::IsMember({"en", "de"}));
           sub->add_option("--rate", rate, "Speech rate, words per minute")->check(CLI::Range(80, 450));
           sub->add_flag("-q,--quiet", quiet, "No progress or summary");

@@ -62,7 +62,7 @@ const Register reg{{
         [](CLI::App& app) {
           auto* sub = app.add_subcommand("say", "Speak text with espeak-ng into a WAV file (mono, 16-bit)");
           sub->add_option("text", text, "The words to speak")->required();
-          sub->add_option("-o,--output", output, "The WAV file to write")->required();
+          sub->add_option("-o,--output", output, "The WAV file to write")->required()->check(non_empty());
           sub->add_option("--voice", voice, "en (English) or de (German)")
               ->check(CLI::IsMember({"en", "de"}))
               ->capture_default_str();

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <string>
 #include <thread>
@@ -249,10 +250,12 @@ const Register reg{{
               app.add_subcommand("view", "Serve a render's folder on 127.0.0.1 for the browser viewer");
           sub->add_option("OUTDIR", outdir_arg,
                           "The folder coverbal render wrote (index.html, animation.glb, ...)")
-              ->required();
+              ->required()
+              ->check(non_empty());
           sub->add_option("--port", port_arg, "The port to listen on (0: any free one)")
               ->capture_default_str();
-          sub->add_option("--for", for_seconds, "Stop after this many seconds (0: run until interrupted)");
+          sub->add_option("--for", for_seconds, "Stop after this many seconds (0: run until interrupted)")
+              ->check(finite_range(0.0, std::numeric_limits<double>::infinity()));
           return sub;
         },
     .run = [] { return run_view(); },

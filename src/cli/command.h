@@ -21,6 +21,15 @@ struct Command {
 
 std::vector<Command>& commands();
 
+// Checks of option values shared by the subcommands (a failed check is wrong usage: exit kUsage).
+// A finite number within [lo, hi] (hi may be infinity); unlike CLI::Range it refuses NaN, which passes
+// every comparison-based check.
+CLI::Validator finite_range(double lo, double hi);
+// Any text but the empty one (an empty file or folder name names nothing).
+CLI::Validator non_empty();
+// An input file: "-" (standard input) or an existing file (a FIFO or device counts).
+CLI::Validator input_file();
+
 struct Register {
   explicit Register(Command c) { commands().push_back(std::move(c)); }
 };

@@ -1,7 +1,9 @@
 // The coverbal command: dispatches to the self-registered subcommands (cli/command.h).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "cli/command.h"
 #include "common/error.h"
@@ -10,6 +12,41 @@ namespace coverbal::cli {
 std::vector<Command>& commands() {
   static std::vector<Command> list;
   return list;
+}
+
+CLI::Validator finite_range(double lo, double hi) {
+  std::ostringstream range;
+  if (std::isinf(hi)) {
+    range << "at least " << lo;
+  } else {
+    range << lo << " to " << hi;
+  }
+  return CLI::Validator(
+      [lo, hi, text = range.str()](std::string& value) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(value, v)) return "Value " + value + " is not a number";
+        if (!std::isfinite(v)) return "Value " + value + " is not a finite number";
+        if (v < lo || v > hi)
+          return "Value " + value + (std::isinf(hi) ? " is not " : " not in range ") + text;
+        return "";
+      },
+      "NUMBER " + range.str());
+}
+
+CLI::Validator non_empty() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string { return value.empty() ? "an empty name names nothing" : ""; },
+      "");
+}
+
+CLI::Validator input_file() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        if (value == "-") return "";
+        if (value.empty()) return "an empty name names no file";
+        return CLI::ExistingFile(value);
+      },
+      "FILE or -");
 }
 }  // namespace coverbal::cli
 

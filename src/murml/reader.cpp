@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <map>
@@ -1359,33 +1358,20 @@ ReadResult parse(std::string_view text, std::string_view file_name, const ReadOp
 }
 
 ReadResult parse_file(const std::filesystem::path& path, const ReadOptions& options) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
+  InputOptions input_options;
+  input_options.max_bytes = options.max_bytes;
+  input_options.wait = options.input_wait;
+  input_options.cancelled = options.cancelled;
+  const Input input = read_input(path, input_options);
+  if (!input.ok()) {
     ReadResult result;
-    result.utterance.file = name;
-    result.diagnostics.push_back({spec::Severity::kError, {name, 0, 0}, "is a directory, not a MURML file"});
+    result.utterance.file = input.name;
+    // The limit is a property of the text, reported where the text begins, as parse() reports it.
+    const int at = input.error == InputError::kTooLarge ? 1 : 0;
+    result.diagnostics.push_back({spec::Severity::kError, {input.name, at, at}, input.message});
     return result;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    ReadResult result;
-    result.utterance.file = name;
-    result.diagnostics.push_back({spec::Severity::kError, {name, 0, 0}, "cannot open the file"});
-    return result;
-  }
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > options.max_bytes) {
-    ReadResult result;
-    result.utterance.file = name;
-    result.diagnostics.push_back({spec::Severity::kError,
-                                  {name, 1, 1},
-                                  "the input is " + std::to_string(size) + " bytes, more than the limit of " +
-                                      std::to_string(options.max_bytes) + " bytes"});
-    return result;
-  }
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return parse(bytes, name, options);
+  return parse(input.bytes, input.name, options);
 }
 
 }  // namespace coverbal::murml

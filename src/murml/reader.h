@@ -6,16 +6,24 @@
 
 #include <coverbal/spec.h>
 
+#include <chrono>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string_view>
 #include <vector>
+
+#include "common/read_input.h"
 
 namespace coverbal::murml {
 
 struct ReadOptions {
-  std::size_t max_bytes = std::size_t{4} << 20;  // larger inputs are rejected (memory stays bounded)
-  int max_depth = 64;                            // constraint nesting deeper than this is rejected
+  std::size_t max_bytes = kMaxInputBytes;  // larger inputs are rejected (memory stays bounded)
+  int max_depth = 64;                      // constraint nesting deeper than this is rejected
+  // parse_file: how long a pipe, FIFO or device may stay silent, and what cancels the wait
+  // (common/read_input.h).
+  std::chrono::milliseconds input_wait = kInputWait;
+  std::function<bool()> cancelled;
 };
 
 struct ReadResult {
@@ -27,7 +35,8 @@ struct ReadResult {
 // Reads MURML from memory; `file_name` names the input in diagnostics.
 ReadResult parse(std::string_view text, std::string_view file_name, const ReadOptions& options = {});
 
-// Reads a file; a file that cannot be read is reported as a diagnostic too.
+// Reads a file, pipe, FIFO or device ("-": standard input, named <stdin>) with read_input; an input that
+// cannot be read is reported as a diagnostic too (`FILE: error: ...`, the size limit at line 1 column 1).
 ReadResult parse_file(const std::filesystem::path& path, const ReadOptions& options = {});
 
 }  // namespace coverbal::murml
