@@ -3,8 +3,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -19,14 +21,26 @@ namespace {
               (err ? std::string(": ") + std::strerror(err) : ""));
 }
 
+// Flushes a folder's entries to disk. Filesystems that cannot (EINVAL) have nothing to flush.
+int sync_folder(const std::filesystem::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return errno;
+  const int err = ::fsync(fd) != 0 && errno != EINVAL ? errno : 0;
+  ::close(fd);
+  return err;
+}
+
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
   static std::atomic<unsigned> counter{0};
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  const std::filesystem::path tmp = dir / ("." + path.filename().string() + ".tmp." +
-                                           std::to_string(::getpid()) + "." + std::to_string(counter++));
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  // A short name of fixed form, so that a target name of the filesystem's full length works too.
+  std::array<char, 64> name{};
+  std::snprintf(name.data(), name.size(), ".coverbal-tmp-%ld-%u", static_cast<long>(::getpid()), counter++);
+  const std::filesystem::path tmp = dir / name.data();
+  // 0666: the umask decides, as for any file a program creates.
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) fail(path, "cannot create a temporary file", errno);
   std::size_t done = 0;
   while (done < bytes.size()) {
@@ -56,6 +70,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
     ::unlink(tmp.c_str());
     fail(path, "rename failed", err);
   }
+  // The rename is durable only once the folder's entries are.
+  if (const int err = sync_folder(dir); err != 0) fail(path, "flush of the folder failed", err);
 }
 
 }  // namespace coverbal::io

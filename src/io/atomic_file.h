@@ -7,9 +7,11 @@
 
 namespace coverbal::io {
 
-// Writes `bytes` to `path` atomically (temporary file in the same directory, flushed, then renamed).
-// Throws coverbal::Error, naming the path and the system's reason, when the file cannot be written; the
-// temporary file is removed then.
+// Writes `bytes` to `path` atomically: a temporary file in the same folder (a short name, so `path` may
+// have the filesystem's longest name) is flushed, renamed over `path`, and the folder flushed, so the new
+// file survives a crash whole or not at all. The file's mode is 0666 less the umask. Throws coverbal::Error,
+// naming the path and the system's reason, when the file cannot be written; the temporary file is removed
+// then.
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
 
 }  // namespace coverbal::io
