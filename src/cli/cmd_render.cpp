@@ -1,5 +1,6 @@
 // coverbal render INPUT -o OUTDIR [--fps N] [--voice en|de] [--rate WPM] [--quiet]: performs a MURML
 // utterance and writes speech.wav, animation.bvh, animation.glb, timeline.json, timeline.svg and the viewer.
+#include <csignal>
 #include <iostream>
 
 #include "cli/command.h"
@@ -13,8 +14,35 @@ double fps = 60.0;
 int rate = 160;
 bool quiet = false;
 
+// SIGINT and SIGTERM only set this; the render asks it (between frames and files), removes its staging
+// folder, and the process then ends by the signal itself, so the shell sees what happened.
+volatile std::sig_atomic_t stop_signal = 0;
+
+extern "C" void on_stop_signal(int signal) { stop_signal = signal; }
+
+void catch_stop_signals() {
+  for (const int signal : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    // An ignored signal stays ignored (nohup, background jobs of a non-interactive shell).
+    if (::sigaction(signal, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    struct sigaction action {};
+    action.sa_handler = on_stop_signal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESTART;
+    ::sigaction(signal, &action, nullptr);
+  }
+}
+
+[[noreturn]] void die_of(int signal) {
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+  std::_Exit(128 + signal);
+}
+
 int run() {
+  catch_stop_signals();
   render::RenderOptions o;
+  o.cancelled = [] { return stop_signal != 0; };
   o.fps = fps;
   o.voice = voice;
   o.rate = rate;
@@ -26,6 +54,7 @@ int run() {
   const render::RenderResult r = render::render(input, out_dir, o);
   for (const auto& d : r.diagnostics) std::cerr << spec::to_string(d) << "\n";
   if (!r.message.empty()) std::cerr << r.message << "\n";
+  if (stop_signal != 0) die_of(stop_signal);
   if (r.status != 0) return r.status;
   if (!quiet) {
     const auto& rec = r.recording;

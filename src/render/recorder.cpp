@@ -71,6 +71,7 @@ Recording record(Engine& engine, const RecordOptions& options) {
     } else {
       idle_since = -1.0;
     }
+    if (options.cancelled && options.cancelled()) throw Cancelled();
     if (t > options.max_duration) {
       throw Error("record: the performance runs longer than " + std::to_string(options.max_duration) + " s");
     }

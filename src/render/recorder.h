@@ -9,6 +9,7 @@
 #include <functional>
 #include <vector>
 
+#include "common/error.h"
 #include "io/clip.h"
 
 namespace coverbal::render {
@@ -31,10 +32,19 @@ struct RecordOptions {
   double max_duration = 3600.0;  // s: longer performances are an error
   // Called now and then with the simulated time (for progress on long inputs).
   std::function<void(double)> progress;
+  // Asked once a frame: true stops the recording (Cancelled is thrown).
+  std::function<bool()> cancelled;
+};
+
+// What record() throws when its `cancelled` said so.
+class Cancelled : public Error {
+ public:
+  Cancelled() : Error("cancelled") {}
 };
 
 // Records until the engine is idle (and every phrase has played). Throws coverbal::Error when the
-// performance would exceed max_duration or the engine reported an error (the message says which).
+// performance would exceed max_duration or the engine reported an error (the message says which), Cancelled
+// when cancelled.
 Recording record(Engine& engine, const RecordOptions& options = {});
 
 // The speed (m/s) of a joint's position over the recorded frames (central differences; one-sided at the

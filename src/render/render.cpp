@@ -1,12 +1,11 @@
 #include "render/render.h"
 
-#include <unistd.h>
-
 #include <system_error>
 
 #include "avatar/glb.h"
 #include "avatar/viewer.h"
 #include "common/error.h"
+#include "common/read_input.h"
 #include "io/atomic_file.h"
 #include "io/bvh.h"
 #include "io/wav.h"
@@ -18,10 +17,27 @@ namespace coverbal::render {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+bool cancelled(const RenderOptions& options) { return options.cancelled && options.cancelled(); }
+
+RenderResult& stopped(RenderResult& r) {
+  r.status = 3;
+  r.cancelled = true;
+  r.message = "coverbal: the render was cancelled; nothing was written";
+  return r;
+}
+
+}  // namespace
+
 RenderResult perform(const fs::path& input, const RenderOptions& options) {
   RenderResult r;
-  murml::ReadResult read = murml::parse_file(input);
+  murml::ReadOptions read_options;
+  read_options.cancelled = options.cancelled;
+  murml::ReadResult read = murml::parse_file(input, read_options);
+  const std::string name = read.utterance.file;
   r.diagnostics = read.diagnostics;
+  if (cancelled(options)) return stopped(r);
   if (!read.ok()) {
     r.status = 1;
     return r;
@@ -56,17 +72,20 @@ RenderResult perform(const fs::path& input, const RenderOptions& options) {
   RecordOptions ro;
   ro.fps = options.fps;
   ro.progress = options.progress;
+  ro.cancelled = options.cancelled;
   try {
     r.recording = record(engine, ro);
     for (const auto& w : r.recording.warnings) {
-      r.diagnostics.push_back({spec::Severity::kWarning, spec::SourceLocation{input.string(), 0, 0}, w});
+      r.diagnostics.push_back({spec::Severity::kWarning, spec::SourceLocation{name, 0, 0}, w});
     }
+  } catch (const Cancelled&) {
+    return stopped(r);
   } catch (const speech::VoiceUnavailable& e) {
     r.status = 3;
     r.message = e.what();
   } catch (const Error& e) {
     r.status = 1;
-    r.message = input.string() + ": error: " + e.what();
+    r.message = name + ": error: " + e.what();
   }
   return r;
 }
@@ -75,70 +94,42 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
   RenderResult r = perform(input, options);
   if (r.status != 0) return r;
   const Recording& rec = r.recording;
-  // Stage everything beside the output folder, then move it in. ("out/" names the folder out.)
-  fs::path target = fs::absolute(outdir).lexically_normal();
-  if (target.filename().empty()) target = target.parent_path();
-  const fs::path parent = target.parent_path();
-  std::error_code ec;
-  fs::create_directories(parent, ec);
-  const std::string tag = std::to_string(::getpid()) + "-" + target.filename().string();
-  const fs::path staging = parent / (".coverbal-render-" + tag);
-  const fs::path previous = parent / (".coverbal-previous-" + tag);
-  fs::remove_all(staging, ec);
+  const std::string name = input_name(input);
   try {
-    if (!fs::create_directories(staging, ec) && ec)
-      throw Error("cannot create " + staging.string() + ": " + ec.message());
+    OutputFolder out(outdir);
+    const fs::path staging = out.files();
+    // Before each file: a cancelled render stops here, and `out` removes what it staged.
+    auto next = [&] {
+      if (cancelled(options)) throw Cancelled();
+    };
     const body::Skeleton& s = body::Skeleton::standard();
+    next();
     io::write_wav(staging / "speech.wav", rec.audio, rec.sample_rate);
+    next();
     io::write_bvh(staging / "animation.bvh", s, rec.motion);
+    next();
     avatar::write_glb(staging / "animation.glb", s, rec.motion, rec.face);
+    next();
     io::write_file_atomically(staging / "timeline.json", timeline_json(rec.timeline));
+    next();
     io::write_file_atomically(staging / "timeline.svg", timeline_svg(rec.timeline));
     if (options.viewer) {
       if (avatar::viewer_files().empty()) {
         // Everything else still serves: say what is missing and how to get it.
         r.diagnostics.push_back(
-            {spec::Severity::kWarning, spec::SourceLocation{input.string(), 0, 0},
+            {spec::Severity::kWarning, spec::SourceLocation{name, 0, 0},
              "the browser viewer was not built into this coverbal, so index.html is not written: "
              "run scripts/setup-web.sh and build again"});
       } else {
+        next();
         avatar::write_viewer(staging);
       }
     }
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(staging)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    if (!fs::exists(target)) {
-      fs::rename(staging, target);
-    } else {
-      // Into an existing folder: its files of the same names are moved aside first and put back if any
-      // step fails, so the folder holds either the old render or the new one; other files stay.
-      if (!fs::is_directory(target)) throw Error(target.string() + " exists and is not a folder");
-      fs::remove_all(previous, ec);
-      fs::create_directories(previous);
-      std::vector<std::string> moved_aside, moved_in;
-      try {
-        for (const auto& n : names) {
-          if (!fs::exists(fs::symlink_status(target / n))) continue;
-          fs::rename(target / n, previous / n);
-          moved_aside.push_back(n);
-        }
-        for (const auto& n : names) {
-          fs::rename(staging / n, target / n);
-          moved_in.push_back(n);
-        }
-      } catch (...) {
-        for (const auto& n : moved_in) fs::remove_all(target / n, ec);
-        for (const auto& n : moved_aside) fs::rename(previous / n, target / n, ec);
-        fs::remove_all(previous, ec);
-        throw;
-      }
-      fs::remove_all(previous, ec);
-      fs::remove_all(staging, ec);
-    }
-    r.files = names;
+    next();
+    r.files = out.commit();
+  } catch (const Cancelled&) {
+    stopped(r);
   } catch (const std::exception& e) {
-    fs::remove_all(staging, ec);
     r.status = 3;
     r.message = std::string("coverbal: error: ") + e.what();
   }
