@@ -70,6 +70,48 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run_coverbal("--help").status, 0);
 }
 
+// Values CLI11's own checks let through are wrong usage too: NaN passes every comparison, and an empty name
+// names no file or folder. Each is refused before anything runs, with the option named.
+TEST(Cli, NonFiniteNumbersAndEmptyNamesAreUsageErrors) {
+  const auto dir = scratch_dir("usage");
+  const std::string figure2 = std::string(COVERBAL_SOURCE_DIR) + "/examples/figure2.xml";
+  const std::string out = (dir / "out").string();
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"render " + figure2 + " -o " + out + " --fps nan", "--fps: Value nan is not a finite number"},
+      {"render " + figure2 + " -o " + out + " --fps inf", "--fps: Value inf is not a finite number"},
+      {"render " + figure2 + " -o " + out + " --fps -inf", "--fps: Value -inf is not a finite number"},
+      {"render " + figure2 + " -o " + out + " --fps -1", "--fps: Value -1 not in range 1 to 1000"},
+      {"render " + figure2 + " -o " + out + " --fps 2x", "--fps: Value 2x is not a number"},
+      {"render " + figure2 + " -o " + out + " --rate nan", "--rate"},
+      {"render " + figure2 + " -o ''", "--output: an empty name names nothing"},
+      {"render '' -o " + out, "input: an empty name names no file"},
+      {"render " + (dir / "missing.xml").string() + " -o " + out, "File does not exist"},
+      {"body-demo -o " + out + " --fps nan", "--fps: Value nan is not a finite number"},
+      {"body-demo -o ''", "--output: an empty name names nothing"},
+      {"say hello -o ''", "--output: an empty name names nothing"},
+      {"say hello -o " + out + ".wav --rate nan", "--rate"},
+      {"figures -o ''", "--output: an empty name names nothing"},
+      {"view " + out + " --for nan", "--for: Value nan is not a finite number"},
+      {"view " + out + " --for -1", "--for: Value -1 is not at least 0"},
+      {"view ''", "OUTDIR: an empty name names nothing"},
+      {"check ''", "files: an empty name names nothing"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_coverbal(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.out;
+    EXPECT_NE(r.out.find(c.message), std::string::npos) << c.args << "\n" << r.out;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.wav"));
+  // In range, the same options are fine.
+  const auto ok = run_coverbal("body-demo -o " + out + " --fps 30");
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, SkeletonJsonListsEveryJoint) {
   const auto r = run_coverbal("skeleton --json");
   ASSERT_EQ(r.status, 0) << r.out;

@@ -1,6 +1,7 @@
 #include "io/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <fstream>
 #include <sstream>
@@ -32,6 +33,35 @@ TEST(AtomicFile, WritesTheBytesAndLeavesNoTemporary) {
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(path.parent_path())) ++files;
   EXPECT_EQ(files, 1);
   std::filesystem::remove_all(path.parent_path());
+}
+
+TEST(AtomicFile, TheUmaskDecidesTheMode) {
+  const auto path = scratch("mode.txt");
+  for (const mode_t mask : {022, 002, 077, 0}) {
+    const mode_t old = ::umask(mask);
+    write_file_atomically(path, "x");
+    ::umask(old);
+    struct stat st {};
+    ASSERT_EQ(::stat(path.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask) << std::oct << mask;
+  }
+  std::filesystem::remove_all(path.parent_path());
+}
+
+TEST(AtomicFile, NamesOfTheFilesystemsFullLengthWork) {
+  const auto dir = scratch("long");
+  std::filesystem::create_directories(dir);
+  const std::string name(255, 'n');
+  write_file_atomically(dir / name, "long");
+  write_file_atomically(dir / name, "longer");
+  std::ifstream in(dir / name);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(ss.str(), "longer");
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1);
+  std::filesystem::remove_all(scratch("").parent_path());
 }
 
 TEST(AtomicFile, FailureNamesThePathAndLeavesNothing) {

@@ -1,5 +1,6 @@
 // coverbal check: prints every problem as FILE:LINE:COLUMN: severity: message; exit 0 valid, 1 invalid.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -15,8 +16,13 @@ struct Outcome {
   std::string output;
 };
 
+// Runs coverbal with `args` in bash (process substitution and redirections allowed), stderr merged into the
+// output.
 Outcome run(const std::string& args) {
-  const std::string command = std::string(COVERBAL_BINARY_DIR) + "/coverbal " + args + " 2>&1";
+  std::string script = std::string(COVERBAL_BINARY_DIR) + "/coverbal " + args;
+  std::string quoted;
+  for (const char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  const std::string command = "bash -c '" + quoted + "' 2>&1";
   Outcome r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -113,6 +119,55 @@ TEST_F(Check, EveryProblemIsPrintedAndTheExitIsOne) {
 TEST_F(Check, UsageErrorsExitTwo) {
   EXPECT_EQ(run("check").status, 2);
   EXPECT_EQ(run("check --no-such-flag x.xml").status, 2);
+  const Outcome empty = run("check ''");
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_NE(empty.output.find("an empty name names nothing"), std::string::npos) << empty.output;
+}
+
+// Every kind of input goes through the one reader: regular files, pipes, FIFOs, devices, standard input,
+// each read up to the 4 MiB limit and no further, none waited for forever.
+TEST_F(Check, EveryKindOfInputIsReadUpToTheLimit) {
+  const std::string figure2 = (test::test_dir() / "data" / "figure2.xml").string();
+  const std::string big = write("big.xml", std::string((std::size_t{4} << 20) + 1, ' '));
+  const Outcome over = run("check " + big);
+  EXPECT_EQ(over.status, 1);
+  EXPECT_NE(
+      over.output.find(big + ":1:1: error: the input is 4194305 bytes, more than the limit of 4194304 bytes"),
+      std::string::npos)
+      << over.output;
+  for (const std::string device : {"/dev/zero", "/dev/urandom"}) {
+    const Outcome r = run("check " + device);
+    EXPECT_EQ(r.status, 1) << device;
+    EXPECT_EQ(r.output, device + ":1:1: error: the input is more than the limit of 4194304 bytes\n");
+  }
+  // A pipe: bash's process substitution (a /dev/fd path), and standard input.
+  const Outcome substituted = run("check <(cat " + figure2 + ")");
+  EXPECT_EQ(substituted.status, 0) << substituted.output;
+  const Outcome stdin_file = run("check - < " + figure2);
+  EXPECT_EQ(stdin_file.status, 0) << stdin_file.output;
+  const Outcome stdin_pipe = run("check - < <(cat " + figure2 + ")");
+  EXPECT_EQ(stdin_pipe.status, 0) << stdin_pipe.output;
+  const Outcome endless = run("check - < /dev/zero");
+  EXPECT_EQ(endless.status, 1);
+  EXPECT_EQ(endless.output, "<stdin>:1:1: error: the input is more than the limit of 4194304 bytes\n");
+  const Outcome over_pipe = run("check <(head -c 5000000 /dev/zero | tr '\\0' ' ')");
+  EXPECT_EQ(over_pipe.status, 1);
+  EXPECT_NE(over_pipe.output.find(":1:1: error: the input is more than the limit of 4194304 bytes"),
+            std::string::npos)
+      << over_pipe.output;
+  const Outcome bad_stdin = run("check - < " + write("bad.xml",
+                                                     "<murml-description><static slot=\"HandShape\" "
+                                                     "value=\"BSfalt\"/></murml-description>"));
+  EXPECT_EQ(bad_stdin.status, 1);
+  EXPECT_NE(bad_stdin.output.find("<stdin>:1:52: error: HandShape: unknown hand shape 'BSfalt'"),
+            std::string::npos)
+      << bad_stdin.output;
+  // A FIFO whose writer comes a little later is read whole.
+  const std::string fifo = (dir_ / "later.fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Outcome later = run("check " + fifo + " & (sleep 0.3; cat " + figure2 + " > " + fifo + "); wait $!");
+  EXPECT_EQ(later.status, 0) << later.output;
+  EXPECT_EQ(later.output, "");
 }
 
 }  // namespace
