@@ -175,6 +175,17 @@ fs::path resolve(const fs::path& outdir) {
   return p;
 }
 
+// A folder of the user's where a render file goes is neither replaced (with what it holds) nor can a file be
+// renamed over it: refused before the commit point.
+void refuse_folders(const fs::path& target, const std::vector<std::string>& names) {
+  for (const auto& n : names) {
+    struct stat st {};
+    if (::lstat((target / n).c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+      throw Error((target / n).string() + " is a folder where the render writes a file");
+    }
+  }
+}
+
 // A dead render's staging folder: removed, after completing its moves when it had passed its commit point
 // (roll forward; only a staging folder inside its target has one).
 void finish_dead(const fs::path& dir, const fs::path& root) {
@@ -347,6 +358,7 @@ bool OutputFolder::exchange(const std::vector<std::string>& names) {
   if (!target_lock.open()) return false;
   struct stat t {};
   if (::fstat(target_lock.fd(), &t) != 0 || mount_point(target_, t) || current_folder(t)) return false;
+  refuse_folders(target_, names);
   const std::set<std::string> ours(names.begin(), names.end());
   const fs::path fresh = files();
   // OUTDIR's other entries come along as hard links: the same files, untouched.
@@ -413,13 +425,7 @@ void OutputFolder::move_inside(const std::vector<std::string>& names) {
 
 void OutputFolder::roll_forward(const std::vector<std::string>& names) {
   const FolderLock target_lock(target_);
-  // A folder where a render file goes cannot be replaced by a rename: refused before the commit point.
-  for (const auto& n : names) {
-    struct stat st {};
-    if (::lstat((target_ / n).c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-      throw Error((target_ / n).string() + " is a folder where the render writes a file");
-    }
-  }
+  refuse_folders(target_, names);
   const fs::path committed = root_ / "commit";
   if (::rename(files().c_str(), committed.c_str()) != 0) fail("cannot commit", root_, errno);
   committed_ = true;
