@@ -50,7 +50,9 @@ CLI::Validator input_file() {
 }
 }  // namespace coverbal::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace coverbal::cli;
   CLI::App app{"coverbal: synchronized speech and gesture for virtual humans (Kopp & Wachsmuth 2004)",
                "coverbal"};
@@ -60,6 +62,7 @@ int main(int argc, char** argv) {
   std::stable_sort(list.begin(), list.end(),
                    [](const Command& a, const Command& b) { return a.order < b.order; });
   std::vector<CLI::App*> subs;
+  subs.reserve(list.size());
   for (auto& c : list) subs.push_back(c.setup(app));
   try {
     app.parse(argc, argv);
@@ -82,4 +85,15 @@ int main(int argc, char** argv) {
     return kEnvironment;
   }
   return kUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    // Setting up the options failed (out of memory): nothing ran yet.
+    return coverbal::cli::kEnvironment;
+  }
 }

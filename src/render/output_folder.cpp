@@ -310,7 +310,7 @@ void OutputFolder::discard() {
 }
 
 std::vector<std::string> OutputFolder::commit() {
-  const std::vector<std::string> names = entries(files());
+  std::vector<std::string> names = entries(files());
   // Each file was flushed by its writer; their names in the staging folder now.
   sync(files());
   try {

@@ -30,12 +30,12 @@ class ReadInput : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const std::string& name, const std::string& bytes) {
-    const fs::path p = dir_ / name;
+    fs::path p = dir_ / name;
     std::ofstream(p, std::ios::binary) << bytes;
     return p;
   }
   fs::path fifo(const std::string& name) {
-    const fs::path p = dir_ / name;
+    fs::path p = dir_ / name;
     EXPECT_EQ(::mkfifo(p.c_str(), 0600), 0);
     return p;
   }

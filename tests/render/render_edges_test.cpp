@@ -83,6 +83,7 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
     ::dup2(fd, STDOUT_FILENO);
     ::dup2(fd, STDERR_FILENO);
     std::vector<char*> ptrs;
+    ptrs.reserve(argv.size() + 1);
     for (auto& a : argv) ptrs.push_back(a.data());
     ptrs.push_back(nullptr);
     ::execv(ptrs[0], ptrs.data());
