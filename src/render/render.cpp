@@ -1,6 +1,8 @@
 #include "render/render.h"
 
+#include <functional>
 #include <system_error>
+#include <vector>
 
 #include "avatar/glb.h"
 #include "avatar/viewer.h"
@@ -98,21 +100,14 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
   try {
     OutputFolder out(outdir);
     const fs::path staging = out.files();
-    // Before each file: a cancelled render stops here, and `out` removes what it staged.
-    auto next = [&] {
-      if (cancelled(options)) throw Cancelled();
-    };
     const body::Skeleton& s = body::Skeleton::standard();
-    next();
-    io::write_wav(staging / "speech.wav", rec.audio, rec.sample_rate);
-    next();
-    io::write_bvh(staging / "animation.bvh", s, rec.motion);
-    next();
-    avatar::write_glb(staging / "animation.glb", s, rec.motion, rec.face);
-    next();
-    io::write_file_atomically(staging / "timeline.json", timeline_json(rec.timeline));
-    next();
-    io::write_file_atomically(staging / "timeline.svg", timeline_svg(rec.timeline));
+    std::vector<std::function<void()>> writes = {
+        [&] { io::write_wav(staging / "speech.wav", rec.audio, rec.sample_rate); },
+        [&] { io::write_bvh(staging / "animation.bvh", s, rec.motion); },
+        [&] { avatar::write_glb(staging / "animation.glb", s, rec.motion, rec.face); },
+        [&] { io::write_file_atomically(staging / "timeline.json", timeline_json(rec.timeline)); },
+        [&] { io::write_file_atomically(staging / "timeline.svg", timeline_svg(rec.timeline)); },
+    };
     if (options.viewer) {
       if (avatar::viewer_files().empty()) {
         // Everything else still serves: say what is missing and how to get it.
@@ -121,11 +116,15 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
              "the browser viewer was not built into this coverbal, so index.html is not written: "
              "run scripts/setup-web.sh and build again"});
       } else {
-        next();
-        avatar::write_viewer(staging);
+        writes.emplace_back([&] { avatar::write_viewer(staging); });
       }
     }
-    next();
+    // A cancelled render stops before the next file (or the commit), and `out` removes what it staged.
+    for (const auto& write : writes) {
+      if (cancelled(options)) throw Cancelled();
+      write();
+    }
+    if (cancelled(options)) throw Cancelled();
     r.files = out.commit();
   } catch (const Cancelled&) {
     stopped(r);
