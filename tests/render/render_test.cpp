@@ -37,14 +37,23 @@ fs::path example(const std::string& name) {
   return fs::path(COVERBAL_SOURCE_DIR) / "examples" / (name + ".xml");
 }
 
+// One folder per test process, removed when the process ends (ctest runs every test in a process of its own,
+// so a folder left behind each time filled /tmp by gigabytes).
 const fs::path& scratch() {
-  static const fs::path dir = [] {
-    auto d = fs::temp_directory_path() / ("coverbal-render-test-" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const struct Folder {
+    fs::path dir = fs::temp_directory_path() / ("coverbal-render-test-" + std::to_string(::getpid()));
+    Folder() {
+      fs::remove_all(dir);
+      fs::create_directories(dir);
+    }
+    Folder(const Folder&) = delete;
+    Folder& operator=(const Folder&) = delete;
+    ~Folder() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } folder;
+  return folder.dir;
 }
 
 // One render per example, shared by the tests.
