@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "body/skeleton.h"
+#include "common/error.h"
 #include "io/clip.h"
 #include "production/validation.h"
 
@@ -33,11 +34,18 @@ struct RecordOptions {
   double max_duration = production::kMaxPerformance;  // s: longer performances are an error
   // Called now and then with the simulated time (for progress on long inputs).
   std::function<void(double)> progress;
+  // Asked once a frame: true stops the recording (Cancelled is thrown).
+  std::function<bool()> cancelled;
 };
 
-// Records until the engine is idle (and every phrase has played). The engine must record its timeline
-// (EngineOptions::record_timeline) for the Recording's timeline to hold everything. Throws coverbal::Error
-// when the performance would exceed max_duration or the engine reported an error (the message says which).
+// What record() throws when its `cancelled` said so.
+class Cancelled : public Error {
+ public:
+  Cancelled() : Error("cancelled") {}
+};
+
+#include "body/skeleton.h"
+#include "common/error.h"
 Recording record(Engine& engine, const RecordOptions& options = {});
 
 // The speed (m/s) of a joint's position over the recorded frames (central differences; one-sided at the
