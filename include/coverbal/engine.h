@@ -154,7 +154,8 @@ class Engine {
   // made; without, the utterances not yet retired. (Wrist speeds are not recorded here: see the recorder.)
   Timeline timeline() const;
 
-  const Model& model() const;
+  // The model the engine performs with.
+  const std::shared_ptr<const Model>& model() const;
 
   struct Impl;
 

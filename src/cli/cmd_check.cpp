@@ -18,6 +18,7 @@ std::vector<std::string> files;
 bool quiet = false;
 bool verbose = false;
 int rate = 160;
+std::string model_folder;
 
 // One line per gesture: what was read, for -v.
 void describe(const murml::ResolvedGesture& g) {
@@ -38,7 +39,8 @@ void describe(const murml::ResolvedGesture& g) {
 
 int run() {
   int invalid = 0;
-  const auto model = Model::builtin();
+  const auto model = model_from(model_folder);
+  if (!model) return kInvalidInput;
   for (const auto& file : files) {
     std::vector<spec::Diagnostic> diagnostics;
     auto read = murml::parse_file(file, model->parts().vocabulary);
@@ -87,6 +89,7 @@ const Register reg{{
           sub->add_option("--rate", rate,
                           "Speech rate the length is checked at, words per minute (as render)")
               ->check(CLI::Range(80, 450));
+          add_model_option(*sub, model_folder);
           return sub;
         },
     .run = run,

@@ -9,7 +9,7 @@
 namespace coverbal::cli {
 namespace {
 
-std::string input, out_dir, voice = "en";
+std::string input, out_dir, voice = "en", model_folder;
 double fps = 60.0;
 int rate = 160;
 bool quiet = false;
@@ -42,6 +42,8 @@ void catch_stop_signals() {
 int run() {
   catch_stop_signals();
   render::RenderOptions o;
+  o.model = model_from(model_folder);
+  if (!o.model) return kInvalidInput;
   o.cancelled = [] { return stop_signal != 0; };
   o.fps = fps;
   o.voice = voice;
@@ -78,6 +80,7 @@ const Register reg{{
               ->check(finite_range(1.0, 1000.0));
           sub->add_option("--voice", voice, "Voice: en or de")->check(CLI::IsMember({"en", "de"}));
           sub->add_option("--rate", rate, "Speech rate, words per minute")->check(CLI::Range(80, 450));
+          add_model_option(*sub, model_folder);
           sub->add_flag("-q,--quiet", quiet, "No progress or summary");
           return sub;
         },

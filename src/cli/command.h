@@ -2,8 +2,12 @@
 // `Command` whose setup adds a CLI11 subcommand and whose run is called when it was chosen.
 #pragma once
 
+#include <coverbal/model.h>
+
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace coverbal::cli {
@@ -29,6 +33,13 @@ CLI::Validator finite_range(double lo, double hi);
 CLI::Validator non_empty();
 // An input file: "-" (standard input) or an existing file (a FIFO or device counts).
 CLI::Validator input_file();
+
+// The model a subcommand performs with: Model::builtin(), or the model files of `folder` (laid out as data/)
+// in place of the built-in ones. Null, with the reason printed (`coverbal: error: FILE: ...`), when the
+// folder or one of its files is bad: the command then exits kInvalidInput.
+std::shared_ptr<const Model> model_from(const std::string& folder);
+// Adds `--model DIR` to a subcommand.
+void add_model_option(CLI::App& sub, std::string& folder);
 
 struct Register {
   explicit Register(Command c) { commands().push_back(std::move(c)); }

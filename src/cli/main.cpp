@@ -48,6 +48,23 @@ CLI::Validator input_file() {
       },
       "FILE or -");
 }
+
+std::shared_ptr<const Model> model_from(const std::string& folder) {
+  if (folder.empty()) return Model::builtin();
+  try {
+    return Model::load(folder);
+  } catch (const coverbal::Error& e) {
+    std::cerr << "coverbal: error: " << e.what() << "\n";
+    return nullptr;
+  }
+}
+
+void add_model_option(CLI::App& sub, std::string& folder) {
+  sub.add_option("--model", folder,
+                 "A folder of model files laid out as data/ (skeleton.json, murml/vocabulary.json, ...): "
+                 "they replace the built-in ones")
+      ->check(CLI::ExistingDirectory);
+}
 }  // namespace coverbal::cli
 
 namespace {

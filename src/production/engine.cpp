@@ -265,7 +265,7 @@ std::span<const float> Engine::face_weights() const { return impl_->face.weights
 std::span<const std::string> Engine::face_channels() const { return impl_->model_ptr->face_channels(); }
 std::vector<Event> Engine::poll_events() { return impl_->log.poll(); }
 Timeline Engine::timeline() const { return impl_->timeline(); }
-const Model& Engine::model() const { return *impl_->model_ptr; }
+const std::shared_ptr<const Model>& Engine::model() const { return impl_->model_ptr; }
 
 double SpeechClip::end() const {
   return sample_rate > 0 ? start + static_cast<double>(samples.size()) / sample_rate : start;

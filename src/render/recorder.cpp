@@ -105,7 +105,8 @@ Recording record(Engine& engine, const RecordOptions& options) {
   r.timeline = engine.timeline();
   r.timeline.fps = options.fps;
   r.timeline.duration = r.duration();
-  const body::Skeleton& s = engine.model().parts().skeleton;
+  r.model = engine.model();
+  const body::Skeleton& s = r.model->parts().skeleton;
   r.timeline.right_wrist_speed = joint_speed(s, r.motion, s.require("r_wrist"));
   r.timeline.left_wrist_speed = joint_speed(s, r.motion, s.require("l_wrist"));
   return r;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "body/skeleton.h"
@@ -22,7 +23,8 @@ struct Recording {
   int sample_rate = 22050;
   std::vector<std::int16_t> audio;  // mono; exactly duration * sample_rate samples
   Timeline timeline;
-  std::vector<std::string> warnings;  // the engine's kWarning events
+  std::vector<std::string> warnings;   // the engine's kWarning events
+  std::shared_ptr<const Model> model;  // the engine's: the skeleton of the motion
   double duration() const {
     return motion.fps > 0 ? motion.frame_count() / static_cast<double>(motion.fps) : 0.0;
   }

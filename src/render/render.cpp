@@ -35,7 +35,7 @@ RenderResult& stopped(RenderResult& r) {
 
 RenderResult perform(const fs::path& input, const RenderOptions& options) {
   RenderResult r;
-  const std::shared_ptr<const Model> model = Model::builtin();
+  const std::shared_ptr<const Model> model = options.model ? options.model : Model::builtin();
   murml::ReadOptions read_options;
   read_options.cancelled = options.cancelled;
   murml::ReadResult read = murml::parse_file(input, model->parts().vocabulary, read_options);
@@ -103,7 +103,7 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
   try {
     OutputFolder out(outdir);
     const fs::path staging = out.files();
-    const body::Skeleton& s = Model::builtin()->parts().skeleton;
+    const body::Skeleton& s = rec.model->parts().skeleton;
     std::vector<std::function<void()>> writes = {
         [&] { io::write_wav(staging / "speech.wav", rec.audio, rec.sample_rate); },
         [&] { io::write_bvh(staging / "animation.bvh", s, rec.motion); },

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 namespace coverbal::render {
 
 struct RenderOptions {
+  std::shared_ptr<const Model> model;  // what the engine performs with; null: Model::builtin()
   double fps = 60.0;
   std::string voice = "en";
   int rate = 160;

@@ -13,8 +13,8 @@
 #include <string>
 #include <thread>
 
-#include "murml/reader.h"
 #include "../support/builtin.h"
+#include "murml/reader.h"
 
 namespace coverbal {
 namespace {
@@ -244,7 +244,8 @@ TEST_F(ReadInput, ParseFileDiagnostics) {
       << spec::to_string(silent.diagnostics[0]);
   const auto good = murml::parse_file(write("good.xml",
                                             "<murml-description><static slot=\"HandShape\" "
-                                            "value=\"ASL5\"/></murml-description>"), builtin::vocabulary());
+                                            "value=\"ASL5\"/></murml-description>"),
+                                      builtin::vocabulary());
   EXPECT_TRUE(good.ok());
 }
 

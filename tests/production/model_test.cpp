@@ -104,8 +104,8 @@ TEST(Model, AFolderLaidOutAsDataReplacesTheFilesItHolds) {
 TEST(Model, EnginesShareOneModelAndPerformOnTheirOwn) {
   const auto tall = Model::from_files({{"skeleton.json", scaled_skeleton(1.1)}});
   Engine a(tall), b(tall);
-  EXPECT_EQ(&a.model(), tall.get());
-  EXPECT_EQ(&b.model(), tall.get());
+  EXPECT_EQ(a.model(), tall);
+  EXPECT_EQ(b.model(), tall);
   const std::string text =
       "<definition><utterance><specification>Hello <time id=\"a\"/> there <time id=\"b\"/></specification>"
       "<behaviorspec id=\"g\"><gesture><affiliate onset=\"a\" end=\"b\"/><constraints><parallel>"

@@ -8,9 +8,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "../support/builtin.h"
+#include "common/embedded_data.h"
 #include "murml/reader.h"
 #include "run.h"
 
@@ -147,6 +149,41 @@ TEST_F(CheckAndRender, AgreeOnTwoHundredKilobytesOfWords) {
   std::string words;
   for (int k = 0; k < 40000; ++k) words += k % 16 == 15 ? "and\n" : "and ";
   expect_agree(write("long.xml", utterance(words)), "more than the limit of 3600 s");
+}
+
+// A model of one's own: render and check take a folder laid out as data/; a bad file in it is invalid input.
+TEST_F(CheckAndRender, AModelFolderReplacesTheBuiltInFiles) {
+  const fs::path model = dir / "model";
+  fs::create_directories(model);
+  // The built-in skeleton with every offset one and a half times as long: so are the BVH's.
+  nlohmann::json skeleton = nlohmann::json::parse(data::file("skeleton.json"));
+  for (auto& joint : skeleton["joints"]) {
+    for (auto& v : joint["offset"]) v = 1.5 * v.get<double>();
+  }
+  std::ofstream(model / "skeleton.json") << skeleton.dump();
+  const fs::path input = write("hello.xml", utterance("Hello there."));
+  const auto tall = test::run_coverbal("render " + input.string() + " -o " + (dir / "tall").string() +
+                                       " -q --model " + model.string());
+  ASSERT_EQ(tall.status, 0) << tall.out;
+  // The sacroiliac sits 2 cm above the root in the built-in body.
+  std::ifstream bvh(dir / "tall" / "animation.bvh");
+  std::string word;
+  while (bvh >> word && word != "sacroiliac") {
+  }
+  double x = 0, y = 0, z = 0;
+  bvh >> word >> word >> x >> y >> z;  // "{" "OFFSET"
+  EXPECT_EQ(word, "OFFSET");
+  EXPECT_NEAR(y, 3.0, 1e-6);
+  std::ofstream(model / "skeleton.json") << "{ \"joints\": 5 }";
+  const auto check = test::run_coverbal("check " + input.string() + " --model " + model.string());
+  EXPECT_EQ(check.status, 1) << check.out;
+  EXPECT_NE(check.out.find((model / "skeleton.json").string()), std::string::npos) << check.out;
+  const auto render = test::run_coverbal("render " + input.string() + " -o " + (dir / "bad").string() +
+                                         " -q --model " + model.string());
+  EXPECT_EQ(render.status, 1) << render.out;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+  const auto missing = test::run_coverbal("check " + input.string() + " --model " + (dir / "none").string());
+  EXPECT_EQ(missing.status, 2) << missing.out;
 }
 
 }  // namespace
