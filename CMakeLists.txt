@@ -44,7 +44,7 @@ add_library(coverbal_data STATIC)
 target_include_directories(coverbal_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 coverbal_embed_data(coverbal_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # The lowest layer every module links: the embedded data and the names of the public enumerations.
-target_sources(coverbal_data PRIVATE src/common/embedded_data.cpp src/common/timeline_names.cpp)
+target_sources(coverbal_data PRIVATE src/common/embedded_data.cpp src/common/json_reader.cpp src/common/timeline_names.cpp)
 target_include_directories(coverbal_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 # coverbal_module(NAME SOURCES ... [DEPS module ...] [LIBS target ...]) defines coverbal_<NAME>.

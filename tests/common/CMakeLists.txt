@@ -1,0 +1,1 @@
+coverbal_add_test(test_common MODULES data SOURCES json_reader_test.cpp)
