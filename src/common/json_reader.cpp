@@ -291,6 +291,8 @@ void JsonValue::fail(std::string_view message) const { fail_at(source_, path_, m
 
 bool JsonValue::is_null() const { return node_->kind == JsonKind::kNull; }
 
+bool JsonValue::is_string() const { return node_->kind == JsonKind::kString; }
+
 JsonObject JsonValue::object() const {
   if (node_->kind != JsonKind::kObject) fail(std::string("must be an object, not ") + kind_name(*node_));
   return {node_, source_, path_};

@@ -46,6 +46,7 @@ class JsonValue {
   [[noreturn]] void fail(std::string_view message) const;
 
   bool is_null() const;
+  bool is_string() const;
   JsonObject object() const;
   JsonArray array() const;
   std::string string() const;

@@ -4,6 +4,8 @@
 
 #include <set>
 
+#include "../support/json_mutations.h"
+#include "common/embedded_data.h"
 #include "common/error.h"
 
 namespace coverbal::body {
@@ -49,6 +51,32 @@ TEST(Skeleton, RejectsInvalidData) {
        "center_twist": [-10, 10], "boundary": [{"direction": [1,-1,0], "twist": [0,1]},
        {"direction": [-1,-1,0], "twist": [0,1]}]}}]})"),
                Error);
+}
+
+// Unknown keys are errors at every level of data/skeleton.json, and every value of the wrong type or out of
+// range is refused with its path.
+TEST(Skeleton, EveryMistakeInTheBuiltInFileIsNamed) {
+  coverbal::testing::expect_every_mistake_refused(data::file("skeleton.json"), "skeleton.json", {},
+                                                  [](const std::string& text) { Skeleton::from_json(text); });
+}
+
+TEST(Skeleton, AMisspeltKeyIsNamedWithTheKeysOfItsObject) {
+  std::string text(data::file("skeleton.json"));
+  const std::string hinge = R"("type": "hinge")";
+  text.replace(text.find(hinge), hinge.size(), R"("knd": "hinge", "type": "hinge")");
+  try {
+    Skeleton::from_json(text);
+    FAIL() << "a misspelt key was accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "skeleton.json: joints[3].limits.knd: unknown key (expected type, axis, min, max)");
+  }
+}
+
+TEST(Skeleton, BuiltInFileLoads) {
+  const Skeleton s = Skeleton::from_json(data::file("skeleton.json"));
+  EXPECT_EQ(s.size(), 57);
+  EXPECT_FLOAT_EQ(s.height(), 1.75f);
 }
 
 TEST(Skeleton, StandardBodyHas57JointsAnd103Dof) {
