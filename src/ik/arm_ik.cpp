@@ -39,49 +39,68 @@ SwivelFrame swivel_frame(const ArmModel& arm, const Vec3& n) {
 }  // namespace
 
 ArmParameters ArmParameters::from_json(std::string_view text, std::string_view source) {
-  const JsonReader r(text, source);
-  const auto& root = r.root();
-  ArmParameters p;
-  const auto& s = r.object(root, "swivel");
-  p.a = static_cast<float>(r.number(s, "a", 0.0, 10.0));
-  p.b = static_cast<float>(r.number(s, "b", 0.0, 10.0));
-  p.d_min = static_cast<float>(r.number(s, "d_min", -1.0, 2.0));
-  p.d_max = static_cast<float>(r.number(s, "d_max", -1.0, 2.0));
-  if (!(p.d_max > p.d_min)) r.fail("swivel.d_max", "must exceed d_min");
-  const Vec3 direction = r.vec3(s, "reference_direction").cast<float>();
-  if (!(direction.norm() > 1e-3f)) r.fail("swivel.reference_direction", "must not be the zero vector");
-  p.reference_direction = direction.normalized();
-  p.reference_elbow = r.vec3(s, "reference_elbow").cast<float>();
-  if (!(p.reference_elbow.cross(p.reference_direction).norm() > 1e-3f * p.reference_elbow.norm()) ||
-      !(p.reference_elbow.norm() > 1e-3f)) {
-    r.fail("swivel.reference_elbow", "must be a direction not parallel to reference_direction");
-  }
-  const auto& sf = r.object(root, "soechting_flanders");
-  const auto& th = r.object(sf, "theta");
-  const auto& et = r.object(sf, "eta");
-  p.theta_c = static_cast<float>(r.number(th, "constant", -360.0, 360.0));
-  p.theta_R = static_cast<float>(r.number(th, "R", -10.0, 10.0));
-  p.theta_psi = static_cast<float>(r.number(th, "psi", -10.0, 10.0));
-  p.eta_c = static_cast<float>(r.number(et, "constant", -360.0, 360.0));
-  p.eta_chi = static_cast<float>(r.number(et, "chi", -10.0, 10.0));
-  p.eta_psi = static_cast<float>(r.number(et, "psi", -10.0, 10.0));
-  const auto& c = r.object(root, "clavicle");
-  p.clavicle_elevation_max = static_cast<float>(r.number(c, "elevation_max", 0.0, 90.0)) * kDegToRad;
-  p.clavicle_elevation_from = static_cast<float>(r.number(c, "elevation_from", -2.0, 2.0));
-  p.clavicle_elevation_to = static_cast<float>(r.number(c, "elevation_to", -2.0, 2.0));
-  p.clavicle_protraction_max = static_cast<float>(r.number(c, "protraction_max", 0.0, 90.0)) * kDegToRad;
-  p.clavicle_protraction_from = static_cast<float>(r.number(c, "protraction_from", -2.0, 2.0));
-  p.clavicle_protraction_to = static_cast<float>(r.number(c, "protraction_to", -2.0, 2.0));
-  if (!(p.clavicle_elevation_to > p.clavicle_elevation_from)) {
-    r.fail("clavicle.elevation_to", "must exceed elevation_from");
-  }
-  if (!(p.clavicle_protraction_to > p.clavicle_protraction_from)) {
-    r.fail("clavicle.protraction_to", "must exceed protraction_from");
-  }
-  const auto& search = r.object(root, "search");
-  p.search_samples = static_cast<int>(r.number(search, "samples", 8, 720));
-  p.search_bisections = static_cast<int>(r.number(search, "bisections", 1, 40));
-  return p;
+  return data::read_json(text, source, [](const data::JsonObject& root) {
+    auto f = [](double x) { return static_cast<float>(x); };
+    auto vec3 = [](const data::JsonValue& v) {
+      const auto x = v.numbers<3>(-1e3, 1e3);
+      return Vec3(static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2]));
+    };
+    root.comment("description");
+    ArmParameters p;
+    const auto s = root.object("swivel");
+    s.comment("description");
+    p.a = f(s.number("a", 0.0, 10.0));
+    p.b = f(s.number("b", 0.0, 10.0));
+    p.d_min = f(s.number("d_min", -1.0, 2.0));
+    const auto d_max = s.at("d_max");
+    p.d_max = f(d_max.number(-1.0, 2.0));
+    const auto direction_value = s.at("reference_direction");
+    const Vec3 direction = vec3(direction_value);
+    const auto elbow_value = s.at("reference_elbow");
+    p.reference_elbow = vec3(elbow_value);
+    s.finish();
+    if (!(p.d_max > p.d_min)) d_max.fail("must exceed d_min");
+    if (!(direction.norm() > 1e-3f)) direction_value.fail("must not be the zero vector");
+    p.reference_direction = direction.normalized();
+    if (!(p.reference_elbow.cross(p.reference_direction).norm() > 1e-3f * p.reference_elbow.norm()) ||
+        !(p.reference_elbow.norm() > 1e-3f)) {
+      elbow_value.fail("must be a direction not parallel to reference_direction");
+    }
+
+    const auto sf = root.object("soechting_flanders");
+    sf.comment("description");
+    const auto th = sf.object("theta");
+    const auto et = sf.object("eta");
+    p.theta_c = f(th.number("constant", -360.0, 360.0));
+    p.theta_R = f(th.number("R", -10.0, 10.0));
+    p.theta_psi = f(th.number("psi", -10.0, 10.0));
+    p.eta_c = f(et.number("constant", -360.0, 360.0));
+    p.eta_chi = f(et.number("chi", -10.0, 10.0));
+    p.eta_psi = f(et.number("psi", -10.0, 10.0));
+
+    const auto c = root.object("clavicle");
+    c.comment("description");
+    p.clavicle_elevation_max = f(c.number("elevation_max", 0.0, 90.0)) * kDegToRad;
+    p.clavicle_elevation_from = f(c.number("elevation_from", -2.0, 2.0));
+    const auto elevation_to = c.at("elevation_to");
+    p.clavicle_elevation_to = f(elevation_to.number(-2.0, 2.0));
+    p.clavicle_protraction_max = f(c.number("protraction_max", 0.0, 90.0)) * kDegToRad;
+    p.clavicle_protraction_from = f(c.number("protraction_from", -2.0, 2.0));
+    const auto protraction_to = c.at("protraction_to");
+    p.clavicle_protraction_to = f(protraction_to.number(-2.0, 2.0));
+    c.finish();
+    if (!(p.clavicle_elevation_to > p.clavicle_elevation_from))
+      elevation_to.fail("must exceed elevation_from");
+    if (!(p.clavicle_protraction_to > p.clavicle_protraction_from)) {
+      protraction_to.fail("must exceed protraction_from");
+    }
+
+    const auto search = root.object("search");
+    search.comment("description");
+    p.search_samples = search.integer("samples", 8, 720);
+    p.search_bisections = search.integer("bisections", 1, 40);
+    return p;
+  });
 }
 
 const ArmParameters& ArmParameters::standard() {

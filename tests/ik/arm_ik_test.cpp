@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "../support/json_mutations.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 #include "ik/arm_sampling.h"
@@ -340,6 +341,28 @@ TEST(ArmIk, StandardParametersAreReadFromData) {
   bad = doc;
   bad["swivel"]["reference_direction"] = {0, 0, 0};
   EXPECT_THROW(ArmParameters::from_json(bad.dump()), Error);
+}
+
+}  // namespace
+}  // namespace coverbal::ik
+
+namespace coverbal::ik {
+namespace {
+
+// Unknown keys are errors at every level of data/ik/arm.json; wrong types and numbers out of range are
+// refused with their path.
+TEST(ArmIk, EveryMistakeInTheParametersIsNamed) {
+  coverbal::testing::expect_every_mistake_refused(
+      data::file("ik/arm.json"), "ik/arm.json", {},
+      [](const std::string& text) { ArmParameters::from_json(text, "ik/arm.json"); });
+  try {
+    std::string text(data::file("ik/arm.json"));
+    text.replace(text.find("\"bisections\""), 12, "\"bisection\"");
+    ArmParameters::from_json(text, "arm.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "arm.json: search.bisections: missing");
+  }
 }
 
 }  // namespace
