@@ -9,19 +9,30 @@
 namespace coverbal::motor {
 
 MotorParams MotorParams::from_json(std::string_view text, std::string_view source) {
-  const JsonReader r(text, source);
-  MotorParams p;
-  p.rest_wrist = r.vec3(r.object(r.root(), "rest"), "wrist");
-  p.interim_rest_wrist = r.vec3(r.object(r.root(), "interim_rest"), "wrist");
-  const auto& ret = r.object(r.root(), "retraction");
-  p.retraction_c = r.number(ret, "c", 0.0, 100.0);
-  p.retraction_min = r.number(ret, "min_duration", 0.01, 10.0);
-  p.max_swivel_rate =
-      r.number(r.object(r.root(), "swivel"), "max_rate", 1.0, 10000.0) * (3.14159265358979323846 / 180.0);
-  const auto& head = r.object(r.root(), "head");
-  p.head_share = r.number(head, "head_share", 0.0, 1.0);
-  p.neck_share = r.number(head, "neck_share", 0.0, 1.0);
-  return p;
+  return data::read_json(text, source, [](const data::JsonObject& root) {
+    // A wrist position in the body frame, metres.
+    auto wrist_of = [](const data::JsonObject& o) {
+      o.comment("description");
+      const auto x = o.numbers<3>("wrist", -10.0, 10.0);
+      return Vec3d(x[0], x[1], x[2]);
+    };
+    root.comment("description");
+    MotorParams p;
+    p.rest_wrist = wrist_of(root.object("rest"));
+    p.interim_rest_wrist = wrist_of(root.object("interim_rest"));
+    const auto ret = root.object("retraction");
+    ret.comment("description");
+    p.retraction_c = ret.number("c", 0.0, 100.0);
+    p.retraction_min = ret.number("min_duration", 0.01, 10.0);
+    const auto swivel = root.object("swivel");
+    swivel.comment("description");
+    p.max_swivel_rate = swivel.number("max_rate", 1.0, 10000.0) * (3.14159265358979323846 / 180.0);
+    const auto head = root.object("head");
+    head.comment("description");
+    p.head_share = head.number("head_share", 0.0, 1.0);
+    p.neck_share = head.number("neck_share", 0.0, 1.0);
+    return p;
+  });
 }
 
 const MotorParams& MotorParams::standard() {

@@ -6,57 +6,65 @@
 namespace coverbal::motor {
 
 std::vector<StrokeSequence> parse_stroke_sequences(std::string_view text, std::string_view source) {
-  const JsonReader r(text, source);
-  r.only(r.root(), {"description", "sequences"}, "");
-  std::vector<StrokeSequence> out;
-  for (const auto& q : r.array(r.root(), "sequences")) {
-    if (!q.is_object()) r.fail("sequences", "each sequence must be an object");
-    StrokeSequence seq;
-    seq.name = r.string(q, "name");
-    const std::string where = "sequence '" + seq.name + "'";
-    r.only(q, {"name", "title", "start", "strokes"}, where);
-    if (r.has(q, "title")) seq.title = r.string(q, "title");
-    const auto& start = r.object(q, "start");
-    r.only(start, {"time", "position", "velocity"}, where + ".start");
-    seq.start.time = r.number(start, "time", -1e6, 1e6);
-    seq.start.position = r.vec3(start, "position");
-    if (r.has(start, "velocity")) seq.start.velocity = r.vec3(start, "velocity");
-    for (const auto& s : r.array(q, "strokes")) {
-      if (!s.is_object()) r.fail(where + ".strokes", "each stroke must be an object");
-      const std::string type = r.string(s, "type");
-      GuidingStroke g;
-      if (type == "linear") {
-        r.only(s, {"type", "end", "time", "gain", "velocity", "label"}, where + ".strokes");
-      } else if (type == "curve") {
-        r.only(s,
-               {"type", "end", "time", "gain", "velocity", "normal", "shape", "curvature", "roundness",
-                "skewness", "label"},
-               where + ".strokes");
-        g.kind = StrokeKind::kCurvilinear;
-        g.normal = r.vec3(s, "normal");
-        const std::string shape = r.string(s, "shape");
-        if (!parse_curve_form(shape, &g.form)) {
-          r.fail(where + ".strokes.shape", "'" + shape + "' is none of LeftC, RightC, LeftS, RightS");
+  return data::read_json(text, source, [](const data::JsonObject& root) {
+    // Positions and velocities in the body frame (metres, m/s), times in seconds: far beyond any gesture.
+    constexpr double kMaxCoordinate = 1e6;
+    auto vec3 = [](const data::JsonValue& v) {
+      const auto x = v.numbers<3>(-kMaxCoordinate, kMaxCoordinate);
+      return Vec3d(x[0], x[1], x[2]);
+    };
+    root.comment("description");
+    const data::JsonArray sequences = root.array("sequences");
+    root.finish();
+    std::vector<StrokeSequence> out;
+    for (const data::JsonValue q_value : sequences) {
+      const data::JsonObject q = q_value.object();
+      StrokeSequence seq;
+      seq.name = q.string("name");
+      seq.title = q.string_or("title", "");
+      const data::JsonObject start = q.object("start");
+      seq.start.time = start.number("time", -kMaxCoordinate, kMaxCoordinate);
+      seq.start.position = vec3(start.at("position"));
+      if (const auto v = start.find("velocity")) seq.start.velocity = vec3(*v);
+      start.finish();
+      const data::JsonArray strokes = q.array("strokes");
+      q.finish();
+      for (const data::JsonValue s_value : strokes) {
+        const data::JsonObject s = s_value.object();
+        const data::JsonValue type_value = s.at("type");
+        const std::string type = type_value.string();
+        GuidingStroke g;
+        if (type == "curve") {
+          g.kind = StrokeKind::kCurvilinear;
+          g.normal = vec3(s.at("normal"));
+          const data::JsonValue shape_value = s.at("shape");
+          const std::string shape = shape_value.string();
+          if (!parse_curve_form(shape, &g.form)) {
+            shape_value.fail("'" + shape + "' is none of LeftC, RightC, LeftS, RightS");
+          }
+          g.curvature = s.number_or("curvature", -1e9, 1e9, kNaN);
+          g.roundness = s.number_or("roundness", -1e9, 1e9, 0.0);
+          g.skewness = s.number_or("skewness", -1e9, 1e9, 0.0);
+        } else if (type != "linear") {
+          type_value.fail("'" + type + "' is neither linear nor curve");
         }
-        g.curvature = r.number_or(s, "curvature", -1e9, 1e9, kNaN);
-        g.roundness = r.number_or(s, "roundness", -1e9, 1e9, 0.0);
-        g.skewness = r.number_or(s, "skewness", -1e9, 1e9, 0.0);
-      } else {
-        r.fail(where + ".strokes.type", "'" + type + "' is neither linear nor curve");
+        g.end_position = vec3(s.at("end"));
+        g.end_time = s.number("time", -kMaxCoordinate, kMaxCoordinate);
+        g.gain = s.number_or("gain", -1e9, 1e9, kNaN);
+        if (const auto v = s.find("velocity")) g.end_velocity = vec3(*v);
+        const std::string label = s.string_or("label", "");
+        s.finish();
+        seq.strokes.push_back(g);
+        seq.labels.push_back(label);
       }
-      g.end_position = r.vec3(s, "end");
-      g.end_time = r.number(s, "time", -1e6, 1e6);
-      g.gain = r.number_or(s, "gain", -1e9, 1e9, kNaN);
-      if (r.has(s, "velocity")) g.end_velocity = r.vec3(s, "velocity");
-      seq.strokes.push_back(g);
-      seq.labels.push_back(r.has(s, "label") ? r.string(s, "label") : std::string());
+      const std::string where = "sequence '" + seq.name + "'";
+      if (seq.strokes.empty()) strokes.fail(where + ": no stroke");
+      const std::string problem = validate_strokes(seq.start, seq.strokes);
+      if (!problem.empty()) q.fail(where + ": " + problem);
+      out.push_back(std::move(seq));
     }
-    if (seq.strokes.empty()) r.fail(where + ".strokes", "no stroke");
-    const std::string problem = validate_strokes(seq.start, seq.strokes);
-    if (!problem.empty()) r.fail(where, problem);
-    out.push_back(std::move(seq));
-  }
-  return out;
+    return out;
+  });
 }
 
 }  // namespace coverbal::motor

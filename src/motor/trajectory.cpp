@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "common/embedded_data.h"
@@ -27,50 +26,66 @@ std::array<double, 2> inner_times(double ts, double te) {
 
 TrajectoryParams TrajectoryParams::from_json(std::string_view text, const body::Skeleton& skeleton,
                                              std::string_view source) {
-  const JsonReader r(text, source);
-  TrajectoryParams p;
-  const auto& law = r.object(r.root(), "log_law");
-  p.log_law_c = r.number(law, "c", 0.0, 100.0);
-  p.min_preparation = r.number(law, "min_duration", 0.0, 10.0);
-  // Shorter preparations would fall below the shortest stroke trajectory formation accepts (the gesture
-  // would fail to form, or be dropped as already at its start).
-  if (p.min_preparation < kMinPreparation) {
-    static_assert(kMinPreparation == 0.01, "the message below names it");
-    r.fail("log_law.min_duration", "must be at least 0.01 s (10 times the shortest stroke duration)");
-  }
-  p.velocity_gain = r.number(r.root(), "velocity_gain", 1e-3, 100.0);
-  p.curvature = r.number(r.root(), "curvature", 1e-3, 1.0);
-  p.clearance = r.number(r.root(), "clearance", 0.0, 1.0);
-  const std::string tangent = r.string(r.root(), "tangent");
-  if (tangent == "bisector") {
-    p.tangent = Tangent::kBisector;
-  } else if (tangent == "chord") {
-    p.tangent = Tangent::kChord;
-  } else {
-    r.fail("tangent", "must be \"bisector\" or \"chord\", not \"" + tangent + "\"");
-  }
+  return data::read_json(text, source, [&](const data::JsonObject& root) {
+    auto vec3 = [](const data::JsonValue& v) {
+      const auto x = v.numbers<3>(-10.0, 10.0);
+      return Vec3d(x[0], x[1], x[2]);
+    };
+    root.comment("description");
+    root.comment("tangent_description");
+    TrajectoryParams p;
+    const auto law = root.object("log_law");
+    law.comment("description");
+    p.log_law_c = law.number("c", 0.0, 100.0);
+    const auto min_duration = law.at("min_duration");
+    p.min_preparation = min_duration.number(0.0, 10.0);
+    law.finish();
+    // Shorter preparations would fall below the shortest stroke trajectory formation accepts (the gesture
+    // would fail to form, or be dropped as already at its start).
+    if (p.min_preparation < kMinPreparation) {
+      static_assert(kMinPreparation == 0.01, "the message below names it");
+      min_duration.fail("must be at least 0.01 s (10 times the shortest stroke duration)");
+    }
+    p.velocity_gain = root.number("velocity_gain", 1e-3, 100.0);
+    p.curvature = root.number("curvature", 1e-3, 1.0);
+    p.clearance = root.number("clearance", 0.0, 1.0);
+    const auto tangent_value = root.at("tangent");
+    const std::string tangent = tangent_value.string();
+    if (tangent == "bisector") {
+      p.tangent = Tangent::kBisector;
+    } else if (tangent == "chord") {
+      p.tangent = Tangent::kChord;
+    } else {
+      tangent_value.fail("must be \"bisector\" or \"chord\", not \"" + tangent + "\"");
+    }
 
-  const auto& torso = r.object(r.root(), "torso");
-  const auto& joints = r.array(torso, "joints");
-  if (joints.empty()) r.fail("torso.joints", "must name at least one joint");
-  Vec3d lo = Vec3d::Constant(1e30), hi = Vec3d::Constant(-1e30);
-  for (const auto& name : joints) {
-    if (!name.is_string()) r.fail("torso.joints", "must be joint names");
-    const int j = skeleton.find(name.get<std::string>());
-    if (j < 0) r.fail("torso.joints", "no joint '" + name.get<std::string>() + "' in the skeleton");
-    const Vec3d q = skeleton.rest_positions()[j].cast<double>();
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
-  p.torso.min = lo + r.vec3(torso, "pad_min");
-  p.torso.max = hi + r.vec3(torso, "pad_max");
-  if (!(p.torso.min.array() < p.torso.max.array()).all()) r.fail("torso", "the padded box is empty");
+    const auto torso = root.object("torso");
+    torso.comment("description");
+    const auto joints = torso.array("joints");
+    const Vec3d pad_min = vec3(torso.at("pad_min"));
+    const Vec3d pad_max = vec3(torso.at("pad_max"));
+    torso.finish();
+    if (joints.empty()) joints.fail("must name at least one joint");
+    Vec3d lo = Vec3d::Constant(1e30), hi = Vec3d::Constant(-1e30);
+    for (const data::JsonValue name_value : joints) {
+      const std::string name = name_value.string();
+      const int j = skeleton.find(name);
+      if (j < 0) name_value.fail("no joint '" + name + "' in the skeleton");
+      const Vec3d q = skeleton.rest_positions()[j].cast<double>();
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    p.torso.min = lo + pad_min;
+    p.torso.max = hi + pad_max;
+    if (!(p.torso.min.array() < p.torso.max.array()).all()) torso.fail("the padded box is empty");
 
-  const auto& avoid = r.object(r.root(), "avoidance");
-  p.resolution = r.number(avoid, "resolution", 1e-5, 0.1);
-  p.max_avoidance_passes = static_cast<int>(r.number(avoid, "max_passes", 0, 100));
-  p.max_split_depth = static_cast<int>(r.number(avoid, "max_split_depth", 0, 8));
-  return p;
+    const auto avoid = root.object("avoidance");
+    avoid.comment("description");
+    p.resolution = avoid.number("resolution", 1e-5, 0.1);
+    p.max_avoidance_passes = avoid.integer("max_passes", 0, 100);
+    p.max_split_depth = avoid.integer("max_split_depth", 0, 8);
+    return p;
+  });
 }
 
 const TrajectoryParams& TrajectoryParams::standard() {

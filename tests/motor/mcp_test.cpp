@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "../support/alloc_counter.h"
+#include "../support/json_mutations.h"
+#include "common/embedded_data.h"
 #include "common/error.h"
 #include "kinematics.h"
 #include "motor/agent.h"
@@ -698,6 +700,17 @@ TEST(Agent, LogDimensionlessJerkOfEveryBallisticSegmentThroughIk) {
     EXPECT_GE(testing::log_dimensionless_jerk(r.right, from, to), -6.0) << breakpoints[i];
   }
   EXPECT_GE(segments, 5);  // preparation, three curves, retraction
+}
+
+// data/motor/mcp.json loads; unknown keys at every level of it are errors, wrong types and numbers out of
+// range are refused with their path.
+TEST(MotorParams, EveryMistakeInTheParametersIsNamed) {
+  const MotorParams p = MotorParams::from_json(data::file("motor/mcp.json"), "motor/mcp.json");
+  EXPECT_EQ(p.rest_wrist, Vec3d(-0.2, 0.89, 0.03));
+  EXPECT_EQ(p.retraction_c, 2.2);
+  coverbal::testing::expect_every_mistake_refused(
+      data::file("motor/mcp.json"), "motor/mcp.json", {},
+      [](const std::string& text) { MotorParams::from_json(text, "motor/mcp.json"); });
 }
 
 }  // namespace

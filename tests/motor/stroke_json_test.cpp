@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "../support/json_mutations.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 #include "motor/trajectory.h"
@@ -73,7 +74,8 @@ TEST(StrokeJson, NamesEveryProblem) {
   EXPECT_NE(error_of("{}").find("sequences: missing"), std::string::npos);
   EXPECT_NE(error_of(R"({"sequences": [1]})").find("must be an object"), std::string::npos);
   EXPECT_NE(error_of(R"({"sequences": [], "extra": 1})").find("extra: unknown key"), std::string::npos);
-  EXPECT_NE(error_of(replaced(R"("title": "A")", R"("titel": "A")")).find("sequence 'a'.titel: unknown key"),
+  EXPECT_NE(error_of(replaced(R"("title": "A")", R"("titel": "A")"))
+                .find("t.json: sequences[0].titel: unknown key (expected name, title, start, strokes)"),
             std::string::npos);
   EXPECT_NE(error_of(replaced(R"("type": "linear")", R"("type": "line")")).find("neither linear nor curve"),
             std::string::npos);
@@ -99,6 +101,14 @@ TEST(StrokeJson, NamesEveryProblem) {
           R"({"sequences": [{"name": "e", "start": {"time": 0, "position": [0, 1, 0]}, "strokes": []}]})")
           .find("no stroke"),
       std::string::npos);
+}
+
+// Unknown keys are errors at every level of data/motor/figures.json; wrong types and numbers out of range
+// are refused with their path.
+TEST(StrokeJson, EveryMistakeInTheBuiltInFiguresIsNamed) {
+  coverbal::testing::expect_every_mistake_refused(
+      data::file("motor/figures.json"), "motor/figures.json", {},
+      [](const std::string& text) { parse_stroke_sequences(text, "motor/figures.json"); });
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../support/alloc_counter.h"
+#include "../support/json_mutations.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 #include "kinematics.h"
@@ -527,6 +528,15 @@ TEST(TrajectoryParams, ReadsAndChecksItsFile) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("x.json: curvature"), std::string::npos) << e.what();
   }
+}
+
+// Unknown keys at every level of data/motor/trajectory.json are errors; wrong types and numbers out of range
+// are refused with their path.
+TEST(TrajectoryParams, EveryMistakeInTheParametersIsNamed) {
+  const body::Skeleton skeleton = body::Skeleton::from_json(data::file("skeleton.json"));
+  coverbal::testing::expect_every_mistake_refused(
+      data::file("motor/trajectory.json"), "motor/trajectory.json", {},
+      [&](const std::string& text) { TrajectoryParams::from_json(text, skeleton, "motor/trajectory.json"); });
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/json_mutations.h"
+#include "common/embedded_data.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
 
@@ -79,6 +81,18 @@ TEST(GesturePlanner, ALinearMovementBecomesGuidingStrokesInTime) {
   EXPECT_NEAR(plan.stroke_duration, a.strokes[1].end_time, 1e-9);
   EXPECT_EQ(plan.breakpoints.size(), 2u);
   EXPECT_FALSE(a.repeatable);
+}
+
+// data/production/production.json loads; unknown keys at every level of it are errors, wrong types and
+// numbers out of range are refused with their path.
+TEST(ProductionParams, EveryMistakeInTheParametersIsNamed) {
+  const ProductionParams p =
+      ProductionParams::from_json(data::file("production/production.json"), "production/production.json");
+  EXPECT_EQ(p.stroke_offset, 0.3);
+  EXPECT_EQ(p.max_repetitions, 8);
+  coverbal::testing::expect_every_mistake_refused(
+      data::file("production/production.json"), "production/production.json", {},
+      [](const std::string& text) { ProductionParams::from_json(text, "production/production.json"); });
 }
 
 }  // namespace
