@@ -2,108 +2,144 @@
 
 #include <algorithm>
 
-#include "murml/table_json.h"
+#include "common/json_reader.h"
 #include "murml/text.h"
 
 namespace coverbal::murml {
 namespace {
 
-constexpr std::string_view kTable = "handshapes.json";
+using data::JsonObject;
+using data::JsonValue;
+
+constexpr double kMaxDegrees = 360.0;
 
 bool set_error(HandShapeError* error, std::size_t offset, std::string message) {
   if (error != nullptr) *error = {offset, std::move(message)};
   return false;
 }
 
+template <std::size_t N>
+std::array<float, N> floats(const JsonValue& v, double lo, double hi) {
+  const auto x = v.numbers<N>(lo, hi);
+  std::array<float, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = static_cast<float>(x[i]);
+  return out;
+}
+
+// Exactly three names.
+std::array<std::string, 3> three_names(const JsonValue& v) {
+  const auto names = v.strings();
+  if (names.size() != 3) v.fail("must name 3 joints");
+  return {names[0], names[1], names[2]};
+}
+
+// The objects of the array `key`, each finished after `read` took what it needs.
+template <class Read>
+void each(const JsonObject& root, const char* key, Read read) {
+  for (const JsonValue e : root.array(key)) {
+    const JsonObject o = e.object();
+    read(o);
+    o.finish();
+  }
+}
+
 }  // namespace
 
 HandShapeTable HandShapeTable::from_json(std::string_view text) {
-  using namespace table;
-  const json j = table::parse(text, kTable);
-  HandShapeTable t;
-  t.description_ = optional_string(j, "description");
-  t.axes_description_ = optional_string(j, "axes_description");
-  t.thumb_description_ = optional_string(j, "thumb_description");
-  t.all_ = string_of(j, kTable, "file", "all_fingers");
-  t.flex_axis_ = floats_of<3>(member(j, kTable, "file", "flex_axis"), kTable, "flex_axis");
-  const auto thumb_joints = strings_of(member(j, kTable, "file", "thumb_joints"), kTable, "thumb_joints");
-  if (thumb_joints.size() != 3) fail(kTable, "thumb_joints", "expected 3 joint names");
-  std::copy(thumb_joints.begin(), thumb_joints.end(), t.thumb_joints_.begin());
+  return data::read_json(text, "murml/handshapes.json", [](const JsonObject& j) {
+    HandShapeTable t;
+    t.description_ = j.string_or("description", "");
+    t.axes_description_ = j.string_or("axes_description", "");
+    t.thumb_description_ = j.string_or("thumb_description", "");
+    t.all_ = j.string("all_fingers");
+    t.flex_axis_ = floats<3>(j.at("flex_axis"), -1.0, 1.0);
+    t.thumb_joints_ = three_names(j.at("thumb_joints"));
 
-  for (const auto& f : array_of(j, kTable, "file", "fingers")) {
-    FingerDef d;
-    d.name = string_of(f, kTable, "fingers", "name");
-    d.selector = string_of(f, kTable, d.name, "selector");
-    d.number = static_cast<int>(number_of(f, kTable, d.name, "number"));
-    const auto joints = strings_of(member(f, kTable, d.name, "joints"), kTable, d.name);
-    if (joints.size() != 3) fail(kTable, d.name, "expected 3 joints");
-    std::copy(joints.begin(), joints.end(), d.joints.begin());
-    d.spread_axis = floats_of<3>(member(f, kTable, d.name, "spread_axis"), kTable, d.name);
-    d.abduction = number_of(f, kTable, d.name, "abduction");
-    t.fingers_.push_back(std::move(d));
-  }
-  if (t.fingers_.size() != kFingerCount) fail(kTable, "fingers", "expected 4 fingers");
+    const data::JsonArray fingers = j.array("fingers");
+    each(j, "fingers", [&](const JsonObject& f) {
+      FingerDef d;
+      d.name = f.string("name");
+      d.selector = f.string("selector");
+      d.number = f.integer("number", 0, 9);
+      d.joints = three_names(f.at("joints"));
+      d.spread_axis = floats<3>(f.at("spread_axis"), -1.0, 1.0);
+      d.abduction = static_cast<float>(f.number("abduction", -kMaxDegrees, kMaxDegrees));
+      t.fingers_.push_back(std::move(d));
+    });
+    if (t.fingers_.size() != kFingerCount) fingers.fail("expected 4 fingers");
 
-  for (const auto& o : array_of(j, kTable, "file", "openings")) {
-    Opening d{string_of(o, kTable, "openings", "name"), 0.0f, optional_string(o, "description")};
-    d.value = number_of(o, kTable, d.name, "value");
-    if (d.value < 0.0f || d.value > 1.0f) fail(kTable, d.name, "an opening is a fraction in [0, 1]");
-    t.openings_.push_back(std::move(d));
-  }
-  for (const auto& f : array_of(j, kTable, "file", "finger_forms")) {
-    FingerForm d;
-    d.name = string_of(f, kTable, "finger_forms", "name");
-    d.flex = floats_of<3>(member(f, kTable, d.name, "flex"), kTable, d.name);
-    d.opening = optional_string(f, "opening");
-    d.description = optional_string(f, "description");
-    if (f.contains("spellings")) d.spellings = strings_of(f.at("spellings"), kTable, d.name);
-    if (!d.opening.empty() && t.find_opening(d.opening) == nullptr) fail(kTable, d.name, "unknown opening");
-    t.forms_.push_back(std::move(d));
-  }
-  for (const auto& s : array_of(j, kTable, "file", "spread_modifiers")) {
-    SpreadModifier d{string_of(s, kTable, "spread_modifiers", "name"), false,
-                     optional_string(s, "description")};
-    d.abduct = member(s, kTable, d.name, "abduct").get<bool>();
-    t.spreads_.push_back(std::move(d));
-  }
-  for (const auto& th : array_of(j, kTable, "file", "thumb_forms")) {
-    ThumbForm d;
-    d.name = string_of(th, kTable, "thumb_forms", "name");
-    d.modifier = member(th, kTable, d.name, "modifier").get<bool>();
-    d.closed = floats_of<4>(member(th, kTable, d.name, "closed"), kTable, d.name);
-    if (th.contains("open")) d.open = floats_of<4>(th.at("open"), kTable, d.name);
-    d.opening = optional_string(th, "opening");
-    d.description = optional_string(th, "description");
-    if (!d.opening.empty() && t.find_opening(d.opening) == nullptr) fail(kTable, d.name, "unknown opening");
-    t.thumbs_.push_back(std::move(d));
-  }
-  if (t.find_form("str") < 0) fail(kTable, "finger_forms", "the straight form 'str' is required");
-  if (t.find_thumb("ThNorm", true) < 0) fail(kTable, "thumb_forms", "the relaxed thumb 'ThNorm' is required");
+    each(j, "openings", [&](const JsonObject& o) {
+      Opening d{o.string("name"), 0.0f, o.string_or("description", "")};
+      d.value = static_cast<float>(o.number("value", 0.0, 1.0));
+      t.openings_.push_back(std::move(d));
+    });
+    each(j, "finger_forms", [&](const JsonObject& f) {
+      FingerForm d;
+      d.name = f.string("name");
+      d.flex = floats<3>(f.at("flex"), -kMaxDegrees, kMaxDegrees);
+      d.opening = f.string_or("opening", "");
+      d.description = f.string_or("description", "");
+      if (const auto spellings = f.find("spellings")) d.spellings = spellings->strings();
+      f.finish();
+      if (!d.opening.empty() && t.find_opening(d.opening) == nullptr) {
+        f.at("opening").fail("unknown opening '" + d.opening + "'");
+      }
+      t.forms_.push_back(std::move(d));
+    });
+    each(j, "spread_modifiers", [&](const JsonObject& s) {
+      SpreadModifier d{s.string("name"), s.boolean("abduct"), s.string_or("description", "")};
+      t.spreads_.push_back(std::move(d));
+    });
+    each(j, "thumb_forms", [&](const JsonObject& th) {
+      ThumbForm d;
+      d.name = th.string("name");
+      d.modifier = th.boolean("modifier");
+      d.closed = floats<4>(th.at("closed"), -kMaxDegrees, kMaxDegrees);
+      if (const auto open = th.find("open")) d.open = floats<4>(*open, -kMaxDegrees, kMaxDegrees);
+      d.opening = th.string_or("opening", "");
+      d.description = th.string_or("description", "");
+      th.finish();
+      if (!d.opening.empty() && t.find_opening(d.opening) == nullptr) {
+        th.at("opening").fail("unknown opening '" + d.opening + "'");
+      }
+      t.thumbs_.push_back(std::move(d));
+    });
+    if (t.find_form("str") < 0) j.at("finger_forms").fail("the straight form 'str' is required");
+    if (t.find_thumb("ThNorm", true) < 0) j.at("thumb_forms").fail("the relaxed thumb 'ThNorm' is required");
 
-  for (const auto& s : array_of(j, kTable, "file", "shapes")) {
-    ShapeDef d;
-    d.name = string_of(s, kTable, "shapes", "name");
-    d.klass = string_of(s, kTable, d.name, "class");
-    d.modifiers = strings_of(member(s, kTable, d.name, "modifiers"), kTable, d.name);
-    d.thumb = string_of(s, kTable, d.name, "thumb");
-    d.thumb_opening = optional_string(s, "thumb_opening");
-    d.description = optional_string(s, "description");
-    if (t.find_shape(d.name) != nullptr) fail(kTable, d.name, "defined twice");
-    // A shape starts from straight, closed fingers and a relaxed thumb, then takes its own modifiers.
-    for (auto& f : d.config.fingers) f = {t.find_form("str"), 1.0f, false};
-    for (const auto& m : d.modifiers) {
-      HandShapeError e;
-      if (!t.apply_modifier(m, 0, d.config, &e)) fail(kTable, d.name, "modifier '" + m + "': " + e.message);
-    }
-    const int thumb = t.find_thumb(d.thumb, false);
-    if (thumb < 0) fail(kTable, d.name, "unknown thumb form '" + d.thumb + "'");
-    const std::string opening = d.thumb_opening.empty() ? t.thumbs_[thumb].opening : d.thumb_opening;
-    const Opening* o = opening.empty() ? nullptr : t.find_opening(opening);
-    if (!opening.empty() && o == nullptr) fail(kTable, d.name, "unknown thumb opening '" + opening + "'");
-    d.config.thumb = {thumb, o != nullptr ? o->value : 1.0f};
-    t.shapes_.push_back(std::move(d));
-  }
-  return t;
+    each(j, "shapes", [&](const JsonObject& s) {
+      ShapeDef d;
+      d.name = s.string("name");
+      d.klass = s.string("class");
+      const JsonValue modifiers = s.at("modifiers");
+      d.modifiers = modifiers.strings();
+      const JsonValue thumb_value = s.at("thumb");
+      d.thumb = thumb_value.string();
+      d.thumb_opening = s.string_or("thumb_opening", "");
+      d.description = s.string_or("description", "");
+      s.finish();
+      if (t.find_shape(d.name) != nullptr) s.at("name").fail("shape '" + d.name + "' is defined twice");
+      // A shape starts from straight, closed fingers and a relaxed thumb, then takes its own modifiers.
+      for (auto& f : d.config.fingers) f = {t.find_form("str"), 1.0f, false};
+      for (std::size_t m = 0; m < d.modifiers.size(); ++m) {
+        HandShapeError e;
+        if (!t.apply_modifier(d.modifiers[m], 0, d.config, &e)) {
+          modifiers.array()[m].fail("modifier '" + d.modifiers[m] + "': " + e.message);
+        }
+      }
+      const int thumb = t.find_thumb(d.thumb, false);
+      if (thumb < 0) thumb_value.fail("unknown thumb form '" + d.thumb + "'");
+      const std::string opening = d.thumb_opening.empty() ? t.thumbs_[thumb].opening : d.thumb_opening;
+      const Opening* o = opening.empty() ? nullptr : t.find_opening(opening);
+      if (!opening.empty() && o == nullptr) {
+        (d.thumb_opening.empty() ? thumb_value : s.at("thumb_opening"))
+            .fail("unknown thumb opening '" + opening + "'");
+      }
+      d.config.thumb = {thumb, o != nullptr ? o->value : 1.0f};
+      t.shapes_.push_back(std::move(d));
+    });
+    return t;
+  });
 }
 
 const ShapeDef* HandShapeTable::find_shape(std::string_view name) const {

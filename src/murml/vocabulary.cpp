@@ -3,22 +3,39 @@
 #include <cmath>
 
 #include "common/embedded_data.h"
-#include "murml/table_json.h"
+#include "common/error.h"
+#include "common/json_reader.h"
 
 namespace coverbal::murml {
 namespace {
 
-constexpr std::string_view kTable = "vocabulary.json";
+using data::JsonArray;
+using data::JsonObject;
+using data::JsonValue;
 
-std::vector<ScalarSymbol> scalars(const table::json& j, const char* key, const char* value_key) {
-  std::vector<ScalarSymbol> out;
-  for (const auto& e : table::array_of(j, kTable, "file", key)) {
-    ScalarSymbol s;
-    s.name = table::string_of(e, kTable, key, "name");
-    s.value = table::number_of(e, kTable, s.name, value_key);
-    s.description = table::optional_string(e, "description");
-    out.push_back(std::move(s));
+// Positions in body units (half shoulder widths, arm lengths), curve parameters, direction components:
+// anything beyond this is a mistake.
+constexpr double kMaxValue = 10.0;
+
+// The objects of the array `key`, each finished after `read` took what it needs.
+template <class Read>
+void each(const JsonObject& root, const char* key, Read read) {
+  for (const JsonValue e : root.array(key)) {
+    const JsonObject o = e.object();
+    read(o);
+    o.finish();
   }
+}
+
+std::vector<ScalarSymbol> scalars(const JsonObject& root, const char* key, const char* value_key) {
+  std::vector<ScalarSymbol> out;
+  each(root, key, [&](const JsonObject& e) {
+    ScalarSymbol s;
+    s.name = e.string("name");
+    s.value = static_cast<float>(e.number(value_key, -kMaxValue, kMaxValue));
+    s.description = e.string_or("description", "");
+    out.push_back(std::move(s));
+  });
   return out;
 }
 
@@ -29,168 +46,188 @@ bool valid_axis(const std::string& a) {
 }  // namespace
 
 Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_view handshapes_json) {
-  using namespace table;
-  const json j = table::parse(vocabulary_json, kTable);
-  Vocabulary v;
-  for (const char* key :
-       {"description", "laterals_unit", "distances_unit", "movement_distances_unit",
-        "posture_frames_description", "posture_joints_description", "face_controls_description"}) {
-    v.texts_.emplace_back(key, optional_string(j, key));
-  }
-
-  for (const auto& e : array_of(j, kTable, "file", "landmarks")) {
-    Landmark l;
-    l.name = string_of(e, kTable, "landmarks", "name");
-    l.joints = strings_of(member(e, kTable, l.name, "joints"), kTable, l.name);
-    l.end_site = e.value("end_site", false);
-    l.head_top = e.value("head_top", false);
-    l.description = optional_string(e, "description");
-    if (l.joints.empty()) fail(kTable, l.name, "a landmark needs joints");
-    if ((l.end_site || l.head_top) && l.joints.size() != 1)
-      fail(kTable, l.name, "end_site/head_top take one joint");
-    v.landmarks_.push_back(std::move(l));
-  }
-  const auto has_landmark = [&](const std::string& name) {
-    for (const auto& l : v.landmarks_) {
-      if (l.name == name) return true;
+  Vocabulary v = data::read_json(vocabulary_json, "murml/vocabulary.json", [](const JsonObject& j) {
+    Vocabulary v;
+    for (const char* key :
+         {"description", "laterals_unit", "distances_unit", "movement_distances_unit",
+          "posture_frames_description", "posture_joints_description", "face_controls_description"}) {
+      v.texts_.emplace_back(key, j.string_or(key, ""));
     }
-    return false;
-  };
-  for (const auto& e : array_of(j, kTable, "file", "arms")) {
-    ArmJoints a;
-    a.name = string_of(e, kTable, "arms", "name");
-    a.shoulder = string_of(e, kTable, a.name, "shoulder");
-    a.elbow = string_of(e, kTable, a.name, "elbow");
-    a.wrist = string_of(e, kTable, a.name, "wrist");
-    a.side = static_cast<int>(number_of(e, kTable, a.name, "side"));
-    v.arms_.push_back(std::move(a));
-  }
-  if (v.arms_.size() != 2 || v.arms_[0].name != "right_arm" || v.arms_[1].name != "left_arm") {
-    fail(kTable, "arms", "expected right_arm then left_arm");
-  }
-  for (const auto& e : array_of(j, kTable, "file", "heights")) {
-    HeightSymbol h;
-    h.name = string_of(e, kTable, "heights", "name");
-    h.from = string_of(e, kTable, h.name, "from");
-    h.to = string_of(e, kTable, h.name, "to");
-    h.at = number_of(e, kTable, h.name, "at");
-    if (!has_landmark(h.from) || !has_landmark(h.to)) fail(kTable, h.name, "unknown landmark");
-    v.heights_.push_back(std::move(h));
-  }
-  v.laterals_ = scalars(j, "laterals", "at");
-  v.distances_ = scalars(j, "distances", "at");
-  v.movement_distances_ = scalars(j, "movement_distances", "at");
-  v.direction_prefix_ = string_of(j, kTable, "file", "direction_prefix");
-  for (const auto& e : array_of(j, kTable, "file", "direction_letters")) {
-    const std::string letter = string_of(e, kTable, "direction_letters", "letter");
-    if (letter.size() != 1) fail(kTable, letter, "a direction letter is one character");
-    DirectionLetter d{letter[0], floats_of<3>(member(e, kTable, letter, "vector"), kTable, letter),
-                      optional_string(e, "description")};
-    v.direction_letters_.push_back(d);
-  }
-  const auto letters_valid = [&](const std::string& s) {
-    for (char c : s) {
-      bool found = false;
-      for (const auto& d : v.direction_letters_) found = found || d.letter == c;
-      if (!found) return false;
+
+    each(j, "landmarks", [&](const JsonObject& e) {
+      Landmark l;
+      l.name = e.string("name");
+      const JsonValue joints = e.at("joints");
+      l.joints = joints.strings();
+      l.end_site = e.boolean_or("end_site", false);
+      l.head_top = e.boolean_or("head_top", false);
+      l.description = e.string_or("description", "");
+      e.finish();
+      if (l.joints.empty()) joints.fail("a landmark needs joints");
+      if ((l.end_site || l.head_top) && l.joints.size() != 1) joints.fail("end_site/head_top take one joint");
+      v.landmarks_.push_back(std::move(l));
+    });
+    const auto has_landmark = [&](const std::string& name) {
+      for (const auto& l : v.landmarks_) {
+        if (l.name == name) return true;
+      }
+      return false;
+    };
+    const JsonArray arms = j.array("arms");
+    each(j, "arms", [&](const JsonObject& e) {
+      ArmJoints a;
+      a.name = e.string("name");
+      a.shoulder = e.string("shoulder");
+      a.elbow = e.string("elbow");
+      a.wrist = e.string("wrist");
+      const JsonValue side = e.at("side");
+      a.side = side.integer(-1, 1);
+      if (a.side == 0) side.fail("must be -1 (right) or 1 (left)");
+      v.arms_.push_back(std::move(a));
+    });
+    if (v.arms_.size() != 2 || v.arms_[0].name != "right_arm" || v.arms_[1].name != "left_arm") {
+      arms.fail("expected right_arm then left_arm");
     }
-    return !s.empty();
-  };
-  for (const auto& e : array_of(j, kTable, "file", "palm_orientations")) {
-    PalmSymbol p{string_of(e, kTable, "palm_orientations", "name"), ""};
-    p.letters = string_of(e, kTable, p.name, "direction");
-    if (!letters_valid(p.letters)) fail(kTable, p.name, "unknown direction letters");
-    v.palms_.push_back(std::move(p));
-  }
-  for (const auto& e : array_of(j, kTable, "file", "curve_shapes")) {
-    CurveShapeSymbol c;
-    c.name = string_of(e, kTable, "curve_shapes", "name");
-    c.side = static_cast<int>(number_of(e, kTable, c.name, "side"));
-    c.halves = static_cast<int>(number_of(e, kTable, c.name, "halves"));
-    c.description = optional_string(e, "description");
-    if ((c.side != 1 && c.side != -1) || (c.halves != 1 && c.halves != 2))
-      fail(kTable, c.name, "bad side/halves");
-    v.curve_shapes_.push_back(std::move(c));
-  }
-  v.curve_extents_ = scalars(j, "curve_extents", "value");
-  v.curve_roundness_ = scalars(j, "curve_roundness", "value");
-  v.curve_skewedness_ = scalars(j, "curve_skewedness", "value");
-  const json& defaults = member(j, kTable, "file", "curve_defaults");
-  const json& ranges = member(j, kTable, "file", "curve_ranges");
-  const char* curve_keys[3] = {"extent", "roundness", "skewedness"};
-  for (int k = 0; k < 3; ++k) {
-    v.curve_defaults_[k] = number_of(defaults, kTable, "curve_defaults", curve_keys[k]);
-    v.curve_ranges_[k] =
-        floats_of<2>(member(ranges, kTable, "curve_ranges", curve_keys[k]), kTable, curve_keys[k]);
-  }
-  v.relative_distance_ = number_of(j, kTable, "file", "relative_distance");
-  v.reach_ = number_of(j, kTable, "file", "reach");
-  if (!(v.reach_ > 0.5f && v.reach_ <= 1.0f))
-    fail(kTable, "reach", "expected a fraction of the arm in (0.5, 1]");
-  const json& limits = member(j, kTable, "file", "limits");
-  v.limits_.distance_cm = number_of(limits, kTable, "limits", "distance_cm");
-  v.limits_.vector_cm = number_of(limits, kTable, "limits", "vector_cm");
-  v.limits_.seconds = number_of(limits, kTable, "limits", "seconds");
-  v.limits_.degrees = number_of(limits, kTable, "limits", "degrees");
-  v.limits_.face_value = number_of(limits, kTable, "limits", "face_value");
-
-  for (const auto& e : array_of(j, kTable, "file", "aliases")) {
-    Alias a;
-    a.kind = string_of(e, kTable, "aliases", "kind");
-    a.alias = string_of(e, kTable, "aliases", "alias");
-    a.canonical = string_of(e, kTable, a.alias, "canonical");
-    a.reason = string_of(e, kTable, a.alias, "reason");
-    v.aliases_.push_back(std::move(a));
-  }
-
-  for (const auto& e : array_of(j, kTable, "file", "posture_frames")) {
-    PostureFrame f;
-    f.name = string_of(e, kTable, "posture_frames", "name");
-    const auto axes = strings_of(member(e, kTable, f.name, "axes"), kTable, f.name);
-    if (axes.size() != 3) fail(kTable, f.name, "a frame has three axes");
+    each(j, "heights", [&](const JsonObject& e) {
+      HeightSymbol h;
+      h.name = e.string("name");
+      const JsonValue from = e.at("from"), to = e.at("to");
+      h.from = from.string();
+      h.to = to.string();
+      h.at = static_cast<float>(e.number("at", -kMaxValue, kMaxValue));
+      e.finish();
+      if (!has_landmark(h.from)) from.fail("unknown landmark '" + h.from + "'");
+      if (!has_landmark(h.to)) to.fail("unknown landmark '" + h.to + "'");
+      v.heights_.push_back(std::move(h));
+    });
+    v.laterals_ = scalars(j, "laterals", "at");
+    v.distances_ = scalars(j, "distances", "at");
+    v.movement_distances_ = scalars(j, "movement_distances", "at");
+    v.direction_prefix_ = j.string("direction_prefix");
+    each(j, "direction_letters", [&](const JsonObject& e) {
+      const JsonValue letter_value = e.at("letter");
+      const std::string letter = letter_value.string();
+      const auto vector = e.numbers<3>("vector", -kMaxValue, kMaxValue);
+      if (letter.size() != 1) letter_value.fail("a direction letter is one character");
+      DirectionLetter d{
+          letter[0],
+          {static_cast<float>(vector[0]), static_cast<float>(vector[1]), static_cast<float>(vector[2])},
+          e.string_or("description", "")};
+      v.direction_letters_.push_back(d);
+    });
+    const auto letters_valid = [&](const std::string& s) {
+      for (char c : s) {
+        bool found = false;
+        for (const auto& d : v.direction_letters_) found = found || d.letter == c;
+        if (!found) return false;
+      }
+      return !s.empty();
+    };
+    each(j, "palm_orientations", [&](const JsonObject& e) {
+      PalmSymbol p{e.string("name"), ""};
+      const JsonValue direction = e.at("direction");
+      p.letters = direction.string();
+      if (!letters_valid(p.letters)) direction.fail("unknown direction letters '" + p.letters + "'");
+      v.palms_.push_back(std::move(p));
+    });
+    each(j, "curve_shapes", [&](const JsonObject& e) {
+      CurveShapeSymbol c;
+      c.name = e.string("name");
+      const JsonValue side = e.at("side"), halves = e.at("halves");
+      c.side = side.integer(-1, 1);
+      c.halves = halves.integer(1, 2);
+      c.description = e.string_or("description", "");
+      if (c.side == 0) side.fail("must be 1 (left) or -1 (right)");
+      v.curve_shapes_.push_back(std::move(c));
+    });
+    v.curve_extents_ = scalars(j, "curve_extents", "value");
+    v.curve_roundness_ = scalars(j, "curve_roundness", "value");
+    v.curve_skewedness_ = scalars(j, "curve_skewedness", "value");
+    const JsonObject defaults = j.object("curve_defaults");
+    const JsonObject ranges = j.object("curve_ranges");
+    const char* curve_keys[3] = {"extent", "roundness", "skewedness"};
     for (int k = 0; k < 3; ++k) {
-      if (!valid_axis(axes[k])) fail(kTable, f.name, "axes are x, y, z, -x, -y or -z");
-      f.axes[k] = axes[k];
+      v.curve_defaults_[k] = static_cast<float>(defaults.number(curve_keys[k], -kMaxValue, kMaxValue));
+      const auto range = ranges.numbers<2>(curve_keys[k], -kMaxValue, kMaxValue);
+      v.curve_ranges_[k] = {static_cast<float>(range[0]), static_cast<float>(range[1])};
     }
-    v.posture_frames_.push_back(std::move(f));
-  }
-  for (const auto& e : array_of(j, kTable, "file", "posture_frame_of")) {
-    PostureFrameRule r{string_of(e, kTable, "posture_frame_of", "frame"), {}};
-    r.joints = strings_of(member(e, kTable, r.frame, "joints"), kTable, r.frame);
-    bool known = false;
-    for (const auto& f : v.posture_frames_) known = known || f.name == r.frame;
-    if (!known) fail(kTable, r.frame, "unknown posture frame");
-    v.posture_frame_rules_.push_back(std::move(r));
-  }
-  if (v.posture_frame_rules_.empty() ||
-      v.posture_frame_rules_.back().joints != std::vector<std::string>{"*"}) {
-    fail(kTable, "posture_frame_of", "the last rule must be the catch-all [\"*\"]");
-  }
-  for (const auto& e : array_of(j, kTable, "file", "posture_joints")) {
-    PostureJoint p{string_of(e, kTable, "posture_joints", "name"), ""};
-    p.joint = string_of(e, kTable, p.name, "joint");
-    v.posture_joints_.push_back(std::move(p));
-  }
-  v.face_channels_ = strings_of(member(j, kTable, "file", "face_channels"), kTable, "face_channels");
-  const auto channel_valid = [&](const std::string& c) {
-    if (c.empty()) return true;
-    for (const auto& k : v.face_channels_) {
-      if (k == c) return true;
+    defaults.finish();
+    ranges.finish();
+    v.relative_distance_ = static_cast<float>(j.number("relative_distance", 0.0, kMaxValue));
+    const JsonValue reach = j.at("reach");
+    v.reach_ = static_cast<float>(reach.number(0.0, 1.0));
+    if (!(v.reach_ > 0.5f && v.reach_ <= 1.0f)) reach.fail("expected a fraction of the arm in (0.5, 1]");
+    // The largest values MURML may write (the resolver's limits); read as floats, as they always were.
+    const JsonObject limits = j.object("limits");
+    auto limit = [&](const char* key) { return static_cast<float>(limits.number(key, 1e-3, 1e9)); };
+    v.limits_.distance_cm = limit("distance_cm");
+    v.limits_.vector_cm = limit("vector_cm");
+    v.limits_.seconds = limit("seconds");
+    v.limits_.degrees = limit("degrees");
+    v.limits_.face_value = limit("face_value");
+    limits.finish();
+
+    each(j, "aliases", [&](const JsonObject& e) {
+      Alias a;
+      a.kind = e.string("kind");
+      a.alias = e.string("alias");
+      a.canonical = e.string("canonical");
+      a.reason = e.string("reason");
+      v.aliases_.push_back(std::move(a));
+    });
+
+    each(j, "posture_frames", [&](const JsonObject& e) {
+      PostureFrame f;
+      f.name = e.string("name");
+      const JsonValue axes_value = e.at("axes");
+      const auto axes = axes_value.strings();
+      if (axes.size() != 3) axes_value.fail("a frame has three axes");
+      for (int k = 0; k < 3; ++k) {
+        if (!valid_axis(axes[k])) axes_value.fail("axes are x, y, z, -x, -y or -z");
+        f.axes[k] = axes[k];
+      }
+      v.posture_frames_.push_back(std::move(f));
+    });
+    const JsonArray rules = j.array("posture_frame_of");
+    each(j, "posture_frame_of", [&](const JsonObject& e) {
+      const JsonValue frame = e.at("frame");
+      PostureFrameRule r{frame.string(), e.at("joints").strings()};
+      bool known = false;
+      for (const auto& f : v.posture_frames_) known = known || f.name == r.frame;
+      if (!known) frame.fail("unknown posture frame '" + r.frame + "'");
+      v.posture_frame_rules_.push_back(std::move(r));
+    });
+    if (v.posture_frame_rules_.empty() ||
+        v.posture_frame_rules_.back().joints != std::vector<std::string>{"*"}) {
+      rules.fail("the last rule must be the catch-all [\"*\"]");
     }
-    return false;
-  };
-  for (const auto& e : array_of(j, kTable, "file", "face_controls")) {
-    FaceControl c;
-    c.name = string_of(e, kTable, "face_controls", "name");
-    c.positive = optional_string(e, "positive");
-    c.negative = optional_string(e, "negative");
-    c.scale = e.contains("scale") ? number_of(e, kTable, c.name, "scale") : 1.0f;
-    c.joint = optional_string(e, "joint");
-    c.degrees = e.contains("degrees") ? number_of(e, kTable, c.name, "degrees") : 0.0f;
-    if (!channel_valid(c.positive) || !channel_valid(c.negative))
-      fail(kTable, c.name, "unknown face channel");
-    v.face_controls_.push_back(std::move(c));
-  }
+    each(j, "posture_joints", [&](const JsonObject& e) {
+      PostureJoint p{e.string("name"), e.string("joint")};
+      v.posture_joints_.push_back(std::move(p));
+    });
+    v.face_channels_ = j.at("face_channels").strings();
+    const auto channel_valid = [&](const std::string& c) {
+      if (c.empty()) return true;
+      for (const auto& k : v.face_channels_) {
+        if (k == c) return true;
+      }
+      return false;
+    };
+    each(j, "face_controls", [&](const JsonObject& e) {
+      FaceControl c;
+      c.name = e.string("name");
+      c.positive = e.string_or("positive", "");
+      c.negative = e.string_or("negative", "");
+      c.scale = static_cast<float>(e.number_or("scale", -1e3, 1e3, 1.0));
+      c.joint = e.string_or("joint", "");
+      c.degrees = static_cast<float>(e.number_or("degrees", -360.0, 360.0, 0.0));
+      e.finish();
+      if (!channel_valid(c.positive)) e.at("positive").fail("unknown face channel '" + c.positive + "'");
+      if (!channel_valid(c.negative)) e.at("negative").fail("unknown face channel '" + c.negative + "'");
+      v.face_controls_.push_back(std::move(c));
+    });
+    return v;
+  });
   v.hand_shapes_ = HandShapeTable::from_json(handshapes_json);
   return v;
 }

@@ -1,8 +1,12 @@
 // Hand shapes: every shape of the table on both hands within the finger limits, with the geometry its name
 // promises (checked by forward kinematics), modifiers, openings and errors.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../support/json_mutations.h"
 #include "body/pose.h"
+#include "common/embedded_data.h"
+#include "common/error.h"
 #include "murml/body_vocabulary.h"
 #include "test_util.h"
 
@@ -189,6 +193,28 @@ TEST(HandShapes, ErrorsPointIntoTheExpression) {
   EXPECT_NE(p.message.find("names its finger already"), std::string::npos) << p.message;
   p = problem("BSflat (over)");  // a thumb form of the table's shapes, not a MURML modifier
   EXPECT_NE(p.message.find("unknown hand shape modifier 'over'"), std::string::npos) << p.message;
+}
+
+// data/murml/handshapes.json loads; unknown keys at every level of it are errors, wrong types and numbers
+// out of range are refused with their path.
+TEST(HandShapes, EveryMistakeInTheTableIsNamed) {
+  EXPECT_EQ(HandShapeTable::from_json(data::file("murml/handshapes.json")).shapes().size(), 25u);
+  coverbal::testing::expect_every_mistake_refused(
+      data::file("murml/handshapes.json"), "murml/handshapes.json", {},
+      [](const std::string& text) { HandShapeTable::from_json(text); });
+}
+
+TEST(HandShapes, ABadModifierOfAShapeIsNamedByItsPath) {
+  std::string text(data::file("murml/handshapes.json"));
+  const std::string from = R"("FBroll r l", "FAbd p m")";
+  text.replace(text.find(from), from.size(), R"("FBroll r l", "FAbd p x")");
+  try {
+    HandShapeTable::from_json(text);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::StartsWith(
+                              "murml/handshapes.json: shapes[4].modifiers[1]: modifier 'FAbd p x': "));
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/json_mutations.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 #include "murml/body_vocabulary.h"
@@ -239,6 +240,15 @@ TEST(Vocabulary, HandOrientationFromPalmAndFingers) {
     EXPECT_NEAR(q->norm(), 1.0f, 1e-6f);
   }
   EXPECT_FALSE(b.hand_orientation(spec::Arm::kRight, body::Vec3::UnitZ(), body::Vec3::UnitZ()).has_value());
+}
+
+// Unknown keys at every level of data/murml/vocabulary.json are errors; wrong types and numbers out of
+// range are refused with their path.
+TEST(Vocabulary, EveryMistakeInTheTableIsNamed) {
+  const std::string handshapes(data::file("murml/handshapes.json"));
+  coverbal::testing::expect_every_mistake_refused(
+      data::file("murml/vocabulary.json"), "murml/vocabulary.json", {},
+      [&](const std::string& text) { Vocabulary::from_json(text, handshapes); });
 }
 
 }  // namespace
