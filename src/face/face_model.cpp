@@ -2,15 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 
 #include "common/embedded_data.h"
 #include "common/error.h"
+#include "common/json_reader.h"
 
 namespace coverbal::face {
 namespace {
 
-using json = nlohmann::json;
+using data::JsonObject;
+using data::JsonValue;
 
 constexpr std::array<std::string_view, kVisemeCount> kVisemeNames = {
     "sil", "PP", "FF", "TH", "DD", "kk", "CH", "SS", "nn", "RR", "aa", "E", "ih", "oh", "ou"};
@@ -23,17 +24,18 @@ std::optional<Viseme> parse_viseme(std::string_view s) {
   return std::nullopt;
 }
 
-float positive(const json& j, const char* key, const std::string& where) {
-  const float v = j.at(key).get<float>();
-  if (!(v > 0.0f) || !std::isfinite(v)) throw Error(where + ": " + key + " must be positive");
-  return v;
+// A number in (0, hi].
+float positive(const JsonValue& v, double hi) {
+  const auto x = static_cast<float>(v.number(0.0, hi));
+  if (!(x > 0.0f)) v.fail("must be positive");
+  return x;
 }
 
-float unit(const json& j, const char* key, const std::string& where) {
-  const float v = j.at(key).get<float>();
-  if (!(v >= 0.0f && v <= 1.0f)) throw Error(where + ": " + key + " must lie in [0, 1]");
-  return v;
-}
+float unit(const JsonValue& v) { return static_cast<float>(v.number(0.0, 1.0)); }
+
+// Seconds of a blink or a brow movement, rates of co-articulation (1/s): far beyond any face.
+constexpr double kMaxSeconds = 60.0;
+constexpr double kMaxRate = 1000.0;
 
 }  // namespace
 
@@ -42,82 +44,96 @@ std::string_view viseme_name(Viseme v) { return kVisemeNames[static_cast<int>(v)
 FaceModel FaceModel::from_json(std::string_view channels_json, std::string_view visemes_json,
                                std::string_view face_json) {
   FaceModel m;
-  try {
-    const json channels = json::parse(channels_json).at("channels");
-    for (const auto& c : channels) {
-      const auto name = c.get<std::string>();
-      if (m.find_channel(name) >= 0) throw Error("face/channels.json: channel '" + name + "' appears twice");
+  data::read_json(channels_json, "face/channels.json", [&](const JsonObject& root) {
+    root.comment("about");
+    const data::JsonArray channels = root.array("channels");
+    root.finish();
+    for (const JsonValue c : channels) {
+      const std::string name = c.string();
+      if (m.find_channel(name) >= 0) c.fail("channel '" + name + "' appears twice");
       m.channels_.push_back(name);
     }
     auto require = [&](const std::string& name) {
       const int c = m.find_channel(name);
-      if (c < 0) throw Error("face/channels.json: the channel '" + name + "' is missing");
+      if (c < 0) channels.fail("the channel '" + name + "' is missing");
       return c;
     };
     for (int v = 0; v < kVisemeCount; ++v)
       m.viseme_channel_[v] = require("viseme_" + std::string(kVisemeNames[v]));
     m.brow_up_channel_ = require("brow_up");
     m.blink_channel_ = require("blink");
+  });
 
-    const json vis = json::parse(visemes_json);
+  data::read_json(visemes_json, "face/visemes.json", [&](const JsonObject& root) {
+    root.comment("about");
+    const JsonObject visemes = root.object("visemes");
     for (int v = 0; v < kVisemeCount; ++v) {
-      const std::string where = "face/visemes.json: viseme " + std::string(kVisemeNames[v]);
-      const json& p = vis.at("visemes").at(std::string(kVisemeNames[v]));
-      m.visemes_[v] = VisemeParams{unit(p, "alpha", where), positive(p, "theta_before", where),
-                                   positive(p, "theta_after", where), unit(p, "jaw", where)};
+      const JsonObject p = visemes.object(kVisemeNames[v]);
+      m.visemes_[v] = VisemeParams{unit(p.at("alpha")), positive(p.at("theta_before"), kMaxRate),
+                                   positive(p.at("theta_after"), kMaxRate), unit(p.at("jaw"))};
+      p.finish();
     }
-    const json& weak = vis.at("weak_phonemes");
-    auto table = [&](const json& t, const std::string& where) {
+    visemes.finish();
+    // Phonemes the neighbours show through (h, ?): their alpha replaces their viseme's.
+    std::unordered_map<std::string, float> weak;
+    for (const auto& [phoneme, alpha] : root.object("weak_phonemes").entries())
+      weak.emplace(phoneme, unit(alpha));
+    auto table = [&](const JsonObject& t) {
       std::unordered_map<std::string, VisemeTarget> out;
-      for (const auto& [phoneme, name] : t.items()) {
-        const auto v = parse_viseme(name.get<std::string>());
-        if (!v)
-          throw Error(where + ": phoneme '" + phoneme + "' maps to unknown viseme '" +
-                      name.get<std::string>() + "'");
+      for (const auto& [phoneme, name_value] : t.entries()) {
+        const std::string name = name_value.string();
+        const auto v = parse_viseme(name);
+        if (!v) name_value.fail("phoneme '" + phoneme + "' maps to unknown viseme '" + name + "'");
         VisemeTarget target{*v, m.visemes_[static_cast<int>(*v)].alpha};
-        if (weak.contains(phoneme))
-          target.alpha = unit(weak, phoneme.c_str(), "face/visemes.json: weak_phonemes");
+        if (const auto w = weak.find(phoneme); w != weak.end()) target.alpha = w->second;
         out.emplace(phoneme, target);
       }
       return out;
     };
-    const json& phonemes = vis.at("phonemes");
-    m.common_ = table(phonemes.at("common"), "face/visemes.json: phonemes.common");
-    for (const auto& [voice, t] : phonemes.items()) {
-      if (voice != "common") m.by_voice_.emplace(voice, table(t, "face/visemes.json: phonemes." + voice));
+    const JsonObject phonemes = root.object("phonemes");
+    root.finish();
+    phonemes.at("common");  // required; the voices' own tables are optional
+    for (const auto& [voice, t] : phonemes.entries()) {
+      if (voice == "common") {
+        m.common_ = table(t.object());
+      } else {
+        m.by_voice_.emplace(voice, table(t.object()));
+      }
     }
+  });
 
-    const json face = json::parse(face_json);
-    m.jaw_speech_max_ = positive(face.at("jaw"), "speech_max_deg", "face/face.json: jaw") * kDegToRad;
-    const json& brow = face.at("brow");
-    m.brow_ = BrowParams{
-        positive(brow, "attack_s", "face/face.json: brow"), positive(brow, "decay_s", "face/face.json: brow"),
-        unit(brow, "accent", "face/face.json: brow"), unit(brow, "nucleus", "face/face.json: brow")};
-    const json& blink = face.at("blink");
-    const std::string bw = "face/face.json: blink";
-    m.blink_ = BlinkParams{positive(blink, "min_interval_s", bw), positive(blink, "mean_interval_s", bw),
-                           positive(blink, "max_interval_s", bw), positive(blink, "close_s", bw),
-                           positive(blink, "closed_s", bw),       positive(blink, "open_s", bw)};
+  data::read_json(face_json, "face/face.json", [&](const JsonObject& root) {
+    root.comment("about");
+    const JsonObject jaw = root.object("jaw");
+    m.jaw_speech_max_ = positive(jaw.at("speech_max_deg"), 90.0) * kDegToRad;
+    jaw.finish();
+    const JsonObject brow = root.object("brow");
+    m.brow_ =
+        BrowParams{positive(brow.at("attack_s"), kMaxSeconds), positive(brow.at("decay_s"), kMaxSeconds),
+                   unit(brow.at("accent")), unit(brow.at("nucleus"))};
+    brow.finish();
+    const JsonObject blink = root.object("blink");
+    auto seconds = [&](const char* key) { return positive(blink.at(key), kMaxSeconds); };
+    m.blink_ = BlinkParams{seconds("min_interval_s"), seconds("mean_interval_s"), seconds("max_interval_s"),
+                           seconds("close_s"),        seconds("closed_s"),        seconds("open_s")};
+    blink.finish();
     if (!(m.blink_.min_interval <= m.blink_.mean_interval &&
           m.blink_.mean_interval <= m.blink_.max_interval)) {
-      throw Error(bw + ": intervals must satisfy min <= mean <= max");
+      blink.fail("intervals must satisfy min <= mean <= max");
     }
     if (m.blink_.close + m.blink_.closed + m.blink_.open >= m.blink_.min_interval) {
-      throw Error(bw + ": a blink must be shorter than the shortest interval");
+      blink.fail("a blink must be shorter than the shortest interval");
     }
-    for (const auto& [name, drives] : face.at("expressions").items()) {
+    for (const auto& [name, drives] : root.object("expressions").entries()) {
       std::vector<std::pair<int, float>> w;
-      for (const auto& [channel, weight] : drives.items()) {
+      for (const auto& [channel, weight] : drives.object().entries()) {
         const int c = m.find_channel(channel);
-        if (c < 0)
-          throw Error("face/face.json: expression '" + name + "' drives unknown channel '" + channel + "'");
-        w.emplace_back(c, unit(drives, channel.c_str(), "face/face.json: expression " + name));
+        if (c < 0) weight.fail("expression '" + name + "' drives unknown channel '" + channel + "'");
+        w.emplace_back(c, unit(weight));
       }
       m.expressions_.emplace_back(name, std::move(w));
     }
-  } catch (const json::exception& e) {
-    throw Error(std::string("face data: ") + e.what());
-  }
+  });
   return m;
 }
 

@@ -6,6 +6,8 @@
 
 #include <set>
 
+#include "../support/json_mutations.h"
+#include "common/embedded_data.h"
 #include "common/error.h"
 #include "speech/inventory.h"
 #include "speech/synthesizer.h"
@@ -131,6 +133,27 @@ TEST(FaceModel, MalformedDataIsRefused) {
   EXPECT_THAT([&] { FaceModel::from_json(R"({"channels": ["a", "a"]})", "{}", "{}"); },
               ::testing::ThrowsMessage<Error>(HasSubstr("appears twice")));
   EXPECT_THROW(FaceModel::from_json("not json", "{}", "{}"), Error);
+}
+
+// Unknown keys at every level of data/face/{channels,visemes,face}.json are errors (the phoneme tables, the
+// weak phonemes and the expressions are tables whose keys are data); wrong types and numbers out of range
+// are refused with their path.
+TEST(FaceModel, EveryMistakeInTheFilesIsNamed) {
+  const std::string channels(data::file("face/channels.json")), visemes(data::file("face/visemes.json")),
+      face(data::file("face/face.json"));
+  const FaceModel m = FaceModel::from_json(channels, visemes, face);
+  EXPECT_EQ(m.channel_count(), 22);
+  EXPECT_EQ(m.expression_names(),
+            (std::vector<std::string>{"angry", "happy", "neutral", "sad", "surprised"}));
+  coverbal::testing::expect_every_mistake_refused(
+      channels, "face/channels.json", {},
+      [&](const std::string& text) { FaceModel::from_json(text, visemes, face); });
+  coverbal::testing::expect_every_mistake_refused(
+      visemes, "face/visemes.json", {"weak_phonemes", "phonemes", "phonemes.*"},
+      [&](const std::string& text) { FaceModel::from_json(channels, text, face); });
+  coverbal::testing::expect_every_mistake_refused(
+      face, "face/face.json", {"expressions", "expressions.*"},
+      [&](const std::string& text) { FaceModel::from_json(channels, visemes, text); });
 }
 
 }  // namespace

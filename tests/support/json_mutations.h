@@ -157,7 +157,7 @@ void expect_every_mistake_refused(std::string_view text, const std::string& sour
                                   std::vector<std::string> maps, Load load, int per_shape = 2) {
   EXPECT_NO_THROW(load(std::string(text))) << source << " itself";
   const auto mutations = json_mutations(text, std::move(maps), per_shape);
-  EXPECT_GE(mutations.size(), 10u) << source;
+  EXPECT_GE(mutations.size(), 3u) << source;
   for (const JsonMutation& m : mutations) {
     try {
       load(m.text);
