@@ -1,59 +1,61 @@
 #include "speech/inventory.h"
 
-#include <nlohmann/json.hpp>
-
 #include "common/embedded_data.h"
 #include "common/error.h"
+#include "common/json_reader.h"
 
 namespace coverbal::speech {
 namespace {
 
-struct Inventory {
-  std::vector<Language> languages;
-  std::string package;
-  int max_phrase_words = 0;
-};
-
-PhonemeClass parse_class(const std::string& s, const std::string& symbol) {
+PhonemeClass parse_class(const data::JsonValue& v) {
+  const std::string s = v.string();
   if (s == "pause") return PhonemeClass::kPause;
   if (s == "vowel") return PhonemeClass::kVowel;
   if (s == "liquid") return PhonemeClass::kLiquid;
   if (s == "stop") return PhonemeClass::kStop;
   if (s == "fricative") return PhonemeClass::kFricative;
   if (s == "nasal") return PhonemeClass::kNasal;
-  throw Error("speech/phonemes.json: phoneme '" + symbol + "' has unknown class '" + s + "'");
-}
-
-Inventory load() {
-  Inventory inv;
-  try {
-    const auto voices = nlohmann::json::parse(data::file("speech/voices.json"));
-    const auto phonemes = nlohmann::json::parse(data::file("speech/phonemes.json")).at("languages");
-    inv.package = voices.at("package").get<std::string>();
-    inv.max_phrase_words = voices.at("max_phrase_words").get<int>();
-    for (const auto& v : voices.at("voices")) {
-      Language l;
-      l.code = v.at("code").get<std::string>();
-      l.espeak_voice = v.at("espeak").get<std::string>();
-      l.name = v.at("name").get<std::string>();
-      for (const auto& [symbol, cls] : phonemes.at(l.code).items()) {
-        l.phonemes.emplace(symbol, parse_class(cls.get<std::string>(), symbol));
-      }
-      inv.languages.push_back(std::move(l));
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(std::string("speech/voices.json or speech/phonemes.json: ") + e.what());
-  }
-  if (inv.max_phrase_words < 1) throw Error("speech/voices.json: max_phrase_words must be at least 1");
-  return inv;
+  v.fail("unknown phoneme class '" + s + "' (expected pause, vowel, liquid, stop, fricative or nasal)");
 }
 
 const Inventory& inventory() {
-  static const Inventory inv = load();
+  static const Inventory inv =
+      Inventory::from_json(data::file("speech/voices.json"), data::file("speech/phonemes.json"));
   return inv;
 }
 
 }  // namespace
+
+Inventory Inventory::from_json(std::string_view voices_json, std::string_view phonemes_json) {
+  Inventory inv = data::read_json(voices_json, "speech/voices.json", [](const data::JsonObject& root) {
+    Inventory inv;
+    root.comment("about");
+    inv.package = root.string("package");
+    inv.max_phrase_words = root.integer("max_phrase_words", 1, 100000);
+    for (const data::JsonValue v : root.array("voices")) {
+      const data::JsonObject voice = v.object();
+      Language l;
+      l.code = voice.string("code");
+      l.espeak_voice = voice.string("espeak");
+      l.name = voice.string("name");
+      voice.finish();
+      inv.languages.push_back(std::move(l));
+    }
+    return inv;
+  });
+  data::read_json(phonemes_json, "speech/phonemes.json", [&](const data::JsonObject& root) {
+    root.comment("about");
+    const data::JsonObject languages = root.object("languages");
+    root.finish();
+    // The table of each voice's language; a table no voice asks for is an unknown key.
+    for (Language& l : inv.languages) {
+      for (const auto& [symbol, cls] : languages.object(l.code).entries()) {
+        l.phonemes.emplace(symbol, parse_class(cls));
+      }
+    }
+  });
+  return inv;
+}
 
 PhonemeClass Language::classify(std::string_view symbol) const {
   const auto it = phonemes.find(std::string(symbol));

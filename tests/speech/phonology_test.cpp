@@ -4,6 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../support/json_mutations.h"
+#include "common/embedded_data.h"
+#include "speech/inventory.h"
+
 namespace coverbal::speech {
 namespace {
 
@@ -102,6 +106,23 @@ TEST(FindAccents, BroadFocusTakesTheLastAccentNarrowTheFocusWord) {
   find_accents(none, std::nullopt);
   EXPECT_EQ(none.nucleus, -1);
   EXPECT_TRUE(none.accents.empty());
+}
+
+// data/speech/voices.json and phonemes.json load; unknown keys at every level of them are errors (a
+// language's phoneme table is a map), wrong types and numbers out of range are refused with their path.
+TEST(Inventory, EveryMistakeInTheFilesIsNamed) {
+  const std::string voices(data::file("speech/voices.json")), phonemes(data::file("speech/phonemes.json"));
+  const Inventory inv = Inventory::from_json(voices, phonemes);
+  ASSERT_EQ(inv.languages.size(), 2u);
+  EXPECT_EQ(inv.languages[1].code, "de");
+  EXPECT_EQ(inv.languages[0].classify("@"), PhonemeClass::kVowel);
+  EXPECT_EQ(inv.max_phrase_words, 400);
+  coverbal::testing::expect_every_mistake_refused(
+      voices, "speech/voices.json", {},
+      [&](const std::string& text) { Inventory::from_json(text, phonemes); });
+  coverbal::testing::expect_every_mistake_refused(
+      phonemes, "speech/phonemes.json", {"languages.*"},
+      [&](const std::string& text) { Inventory::from_json(voices, text); });
 }
 
 }  // namespace
