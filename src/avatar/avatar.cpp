@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
+#include <map>
 #include <string>
 
 #include "avatar/head.h"
@@ -16,17 +16,20 @@ namespace coverbal::avatar {
 
 namespace detail {
 void build_face(const body::Skeleton& skeleton, const HeadShape& head, int head_joint,
-                const nlohmann::json& face, std::string_view source, Avatar* avatar);
+                const data::JsonObject& face, Avatar* avatar);
 }  // namespace detail
 
 namespace {
 
 using body::Vec3;
+using data::JsonArray;
+using data::JsonObject;
+using data::JsonValue;
+using detail::kMaxLength;
 using detail::MeshBuilder;
 using detail::Ring;
 using detail::Skin;
 using detail::vec3;
-using json = nlohmann::json;
 
 float smoothstep(float t) {
   t = std::clamp(t, 0.0f, 1.0f);
@@ -49,92 +52,105 @@ struct Side {
   }
 };
 
-std::vector<Side> sides_of(const json& entry) {
-  if (entry.dump().find("{s}") != std::string::npos || entry.value("mirror", false)) {
-    return {{"l", 1.0f}, {"r", -1.0f}};
-  }
+// Entries that name {s} in a joint name, or say "mirror": true, stand for both sides.
+std::vector<Side> sides_of(const JsonObject& entry, const std::vector<std::string>& names) {
+  bool mirror = entry.boolean_or("mirror", false);
+  for (const std::string& n : names) mirror = mirror || n.find("{s}") != std::string::npos;
+  if (mirror) return {{"l", 1.0f}, {"r", -1.0f}};
   return {{"", 1.0f}};
 }
 
 class BodyBuilder {
  public:
-  BodyBuilder(const body::Skeleton& skeleton, const json& doc, std::string_view source, SkinnedMesh* mesh)
-      : s_(skeleton), doc_(doc), source_(source), out_(mesh) {}
+  BodyBuilder(const body::Skeleton& skeleton, const JsonObject& doc, SkinnedMesh* mesh)
+      : s_(skeleton), doc_(doc), out_(mesh) {}
 
   void build() {
+    doc_.comment("description");
+    for (const auto& [name, value] : doc_.object("colors").entries())
+      colors_.emplace(name, detail::color(value));
     torso();
-    for (std::size_t i = 0; i < list("capsules").size(); ++i) capsule(list("capsules")[i], i);
-    for (std::size_t i = 0; i < list("ellipsoids").size(); ++i) ellipsoid(list("ellipsoids")[i], i);
+    const JsonArray capsules = doc_.array("capsules");
+    for (std::size_t i = 0; i < capsules.size(); ++i) capsule(capsules[i].object());
+    const JsonArray ellipsoids = doc_.array("ellipsoids");
+    for (std::size_t i = 0; i < ellipsoids.size(); ++i) ellipsoid(ellipsoids[i].object());
     head();
+    doc_.finish();
   }
 
   detail::HeadShape head_shape;
   int head_joint = -1;
 
  private:
-  [[noreturn]] void fail(const std::string& what) const { throw Error(std::string(source_) + ": " + what); }
-
-  const json& list(const char* key) const {
-    if (!doc_.contains(key) || !doc_[key].is_array()) fail(std::string(key) + " must be a list");
-    return doc_[key];
-  }
-
-  int joint(const std::string& name, const std::string& where) const {
+  int joint(const JsonValue& name_value, const std::string& name) const {
     const int j = s_.find(name);
-    if (j < 0) fail(where + ": the skeleton has no joint '" + name + "'");
+    if (j < 0) name_value.fail("the skeleton has no joint '" + name + "'");
     return j;
   }
 
-  Vec3 color(const json& entry, const std::string& where) const {
-    const std::string name = entry.value("color", "");
-    if (!doc_.contains("colors") || !doc_["colors"].contains(name))
-      fail(where + ": unknown color '" + name + "'");
-    return detail::linear_from_srgb(vec3(doc_["colors"][name], source_, "colors." + name));
+  Vec3 color(const JsonValue& name_value) const {
+    const std::string name = name_value.string();
+    const auto it = colors_.find(name);
+    if (it == colors_.end()) name_value.fail("unknown color '" + name + "' (not in colors)");
+    return it->second;
   }
 
-  Vec3 offset(const json& entry, const char* key, const std::string& where) const {
-    return entry.contains(key) ? vec3(entry[key], source_, where + "." + key) : Vec3::Zero();
+  Vec3 color_named(const char* name) const {
+    const auto it = colors_.find(name);
+    if (it == colors_.end()) doc_.at("colors").fail(std::string("has no color '") + name + "'");
+    return it->second;
   }
 
-  std::array<float, 2> pair(const json& entry, const char* key, std::array<float, 2> fallback,
-                            const std::string& where) const {
-    if (!entry.contains(key)) return fallback;
-    const json& p = entry[key];
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
-      fail(where + "." + key + " must be [first, second]");
-    }
-    return {p[0].get<float>(), p[1].get<float>()};
+  static Vec3 offset(const JsonObject& entry, const char* key) {
+    const auto v = entry.find(key);
+    return v ? vec3(*v) : Vec3::Zero();
   }
 
-  Skin weights(const json& entry, const Side& side, int fallback, const std::string& where) const {
-    if (!entry.contains("weights")) return Skin::of(fallback);
+  static std::array<float, 2> pair(const JsonObject& entry, const char* key, std::array<float, 2> fallback,
+                                   double lo = -kMaxLength, double hi = kMaxLength) {
+    const auto v = entry.find(key);
+    if (!v) return fallback;
+    const auto x = v->numbers<2>(lo, hi);
+    return {static_cast<float>(x[0]), static_cast<float>(x[1])};
+  }
+
+  static std::array<float, 2> positive_pair(const JsonObject& entry, const char* key) {
+    const auto x = pair(entry, key, {0, 0});
+    if (x[0] <= 0.0f || x[1] <= 0.0f) entry.at(key).fail("must be positive");
+    return x;
+  }
+
+  Skin weights(const JsonObject& entry, const Side& side, int fallback) const {
+    const auto w = entry.find("weights");
+    if (!w) return Skin::of(fallback);
     Skin skin;
-    for (const auto& [name, w] : entry["weights"].items()) {
-      if (!w.is_number() || w.get<float>() < 0.0f)
-        fail(where + ".weights: '" + name + "' needs a weight >= 0");
-      skin.add(joint(side.name(name), where), w.get<float>());
+    for (const auto& [name, value] : w->object().entries()) {
+      skin.add(joint(value, side.name(name)), static_cast<float>(value.number(0.0, 1e3)));
     }
     return skin;
   }
 
   void torso() {
-    if (!doc_.contains("torso")) fail("torso is missing");
-    const json& t = doc_["torso"];
-    const std::string where = "torso";
-    if (!t.contains("rings") || !t["rings"].is_array() || t["rings"].size() < 2)
-      fail("torso needs two rings or more");
+    const JsonObject t = doc_.object("torso");
+    const JsonArray ring_list = t.array("rings");
+    const auto torso_color = t.find("color");  // of the rings that name none
+    const int segments = t.integer_or("segments", 3, 256, 24);
+    const auto exponent = static_cast<float>(t.number_or("exponent", 0.1, 20.0, 2.0));
+    t.finish();
+    if (ring_list.size() < 2) ring_list.fail("needs two rings or more");
     std::vector<Ring> rings;
     std::vector<Vec3> colors;
-    for (std::size_t i = 0; i < t["rings"].size(); ++i) {
-      const json& r = t["rings"][i];
-      const std::string w = where + ".rings[" + std::to_string(i) + "]";
-      const int j = joint(r.value("joint", ""), w);
-      const auto radii = pair(r, "radii", {0, 0}, w);
-      if (radii[0] <= 0.0f || radii[1] <= 0.0f) fail(w + ".radii must be positive");
+    for (const JsonValue ring_value : ring_list) {
+      const JsonObject r = ring_value.object();
+      const int j = joint(r.at("joint"), r.string("joint"));
+      const auto radii = positive_pair(r, "radii");
       // u x v = +y: the rings run upwards.
-      rings.push_back({s_.rest_positions()[j] + offset(r, "offset", w), Vec3::UnitX(), -Vec3::UnitZ(),
-                       radii[0], radii[1], weights(r, Side{}, j, w)});
-      colors.push_back(color(r.contains("color") ? r : t, w));
+      rings.push_back({s_.rest_positions()[j] + offset(r, "offset"), Vec3::UnitX(), -Vec3::UnitZ(), radii[0],
+                       radii[1], weights(r, Side{}, j)});
+      const auto ring_color = r.find("color");
+      if (!ring_color && !torso_color) r.fail("names no color, and the torso none either");
+      colors.push_back(color(ring_color ? *ring_color : *torso_color));
+      r.finish();
     }
     Ring bottom = rings.front(), top = rings.back();
     bottom.center.y() -= 0.5f * bottom.rv;
@@ -143,8 +159,7 @@ class BodyBuilder {
     rings.insert(rings.begin(), bottom);
     rings.push_back(top);
     b_.begin_part("torso");
-    const int segments = t.value("segments", 24);
-    std::uint32_t v = b_.loft(rings, segments, colors.front(), t.value("exponent", 2.0f));
+    std::uint32_t v = b_.loft(rings, segments, colors.front(), exponent);
     // Each ring in its own colour (trousers below the waist); the closing poles take their ring's.
     auto& m = *out_;
     m.colors[v++] = colors.front();
@@ -154,28 +169,33 @@ class BodyBuilder {
     m.colors[v] = colors.back();
   }
 
-  void capsule(const json& c, std::size_t index) {
-    for (const Side& side : sides_of(c)) {
-      const std::string where = "capsules[" + std::to_string(index) + "]";
-      const int from = joint(side.name(c.value("from", "")), where);
-      const std::string to_name = side.name(c.value("to", ""));
+  void capsule(const JsonObject& c) {
+    const JsonValue from_value = c.at("from"), to_value = c.at("to");
+    const std::string from_template = from_value.string(), to_template = to_value.string();
+    const Vec3 from_offset = offset(c, "from_offset"), to_offset = offset(c, "to_offset");
+    const auto radius = positive_pair(c, "radius");
+    const auto flatten = pair(c, "flatten", {1, 1}, 0.0, 10.0);
+    const auto blend = pair(c, "blend", {0.5f, 0.5f}, 0.0, 1.0);
+    const Vec3 width_axis_left = offset(c, "width_axis");
+    const Vec3 color_value = color(c.at("color"));
+    const auto sides = sides_of(c, {from_template, to_template});
+    c.finish();
+    for (const Side& side : sides) {
+      const int from = joint(from_value, side.name(from_template));
+      const std::string to_name = side.name(to_template);
       const bool to_end = to_name == "end";
       int to = -1;
       Vec3 b;
       if (to_end) {
         const auto end = s_.end_site(from);
-        if (!end) fail(where + ": joint '" + s_.name(from) + "' has no end site");
+        if (!end) to_value.fail("joint '" + s_.name(from) + "' has no end site");
         b = s_.rest_positions()[from] + *end;
       } else {
-        to = joint(to_name, where);
+        to = joint(to_value, to_name);
         b = s_.rest_positions()[to];
       }
-      const Vec3 a = s_.rest_positions()[from] + side.vec(offset(c, "from_offset", where));
-      b += side.vec(offset(c, "to_offset", where));
-      const auto radius = pair(c, "radius", {0, 0}, where);
-      if (radius[0] <= 0.0f || radius[1] <= 0.0f) fail(where + ".radius must be positive");
-      const auto flatten = pair(c, "flatten", {1, 1}, where);
-      const auto blend = pair(c, "blend", {0.5f, 0.5f}, where);
+      const Vec3 a = s_.rest_positions()[from] + side.vec(from_offset);
+      b += side.vec(to_offset);
       const int parent = s_.parent(from);
       // The bone's joint, blended towards its parent near the start and its child near the end, so the
       // surfaces of neighbouring bones move together at the joint between them.
@@ -186,43 +206,61 @@ class BodyBuilder {
         skin.add(from, 1.0f - wp - wc).add(parent, wp).add(to, wc);
         return skin;
       };
-      const Vec3 width_axis = side.vec(offset(c, "width_axis", where));
+      const Vec3 width_axis = side.vec(width_axis_left);
       b_.begin_part(s_.name(from) + ">" + (to_end ? std::string("end") : s_.name(to)));
-      b_.capsule(a, b, radius[0], radius[1], flatten, width_axis, color(c, where), skin_at);
+      b_.capsule(a, b, radius[0], radius[1], flatten, width_axis, color_value, skin_at);
     }
   }
 
-  void ellipsoid(const json& e, std::size_t index) {
-    for (const Side& side : sides_of(e)) {
-      const std::string where = "ellipsoids[" + std::to_string(index) + "]";
-      const int j = joint(side.name(e.value("joint", "")), where);
-      const Vec3 radii = offset(e, "radii", where);
-      if (radii.minCoeff() <= 0.0f) fail(where + ".radii must be positive");
+  void ellipsoid(const JsonObject& e) {
+    const JsonValue joint_value = e.at("joint");
+    const std::string joint_template = joint_value.string();
+    const JsonValue radii_value = e.at("radii");
+    const Vec3 radii = vec3(radii_value);
+    if (radii.minCoeff() <= 0.0f) radii_value.fail("must be positive");
+    const Vec3 offset_left = offset(e, "offset");
+    const Vec3 color_value = color(e.at("color"));
+    std::vector<std::string> names{joint_template};
+    if (const auto w = e.find("weights")) {
+      for (const auto& [name, value] : w->object().entries()) names.push_back(name);
+    }
+    const std::vector<Side> sides = sides_of(e, names);
+    std::vector<Skin> skins;
+    for (const Side& side : sides)
+      skins.push_back(weights(e, side, joint(joint_value, side.name(joint_template))));
+    e.finish();
+    for (std::size_t k = 0; k < sides.size(); ++k) {
+      const Side& side = sides[k];
+      const int j = joint(joint_value, side.name(joint_template));
       b_.begin_part("ellipsoid:" + s_.name(j) + (side.prefix.empty() ? "" : ":" + side.prefix));
-      b_.ellipsoid(s_.rest_positions()[j] + side.vec(offset(e, "offset", where)), radii, color(e, where),
-                   weights(e, side, j, where), detail::segments_for_radius(radii.maxCoeff()), 8);
+      b_.ellipsoid(s_.rest_positions()[j] + side.vec(offset_left), radii, color_value, skins[k],
+                   detail::segments_for_radius(radii.maxCoeff()), 8);
     }
   }
 
   void head() {
-    if (!doc_.contains("head")) fail("head is missing");
-    const json& h = doc_["head"];
-    head_joint = joint(h.value("joint", ""), "head");
-    const int jaw = joint(h.value("jaw", ""), "head");
-    head_shape = detail::HeadShape::from_json(h, source_);
+    const JsonObject h = doc_.object("head");
+    head_joint = joint(h.at("joint"), h.string("joint"));
+    const int jaw = joint(h.at("jaw"), h.string("jaw"));
+    head_shape = detail::HeadShape::from_json(h);
     const Vec3 origin = s_.rest_positions()[head_joint];
-    const auto segments = pair(h, "segments", {32, 24}, "head");
+    const auto segments = pair(h, "segments", {32, 24}, 3.0, 256.0);
     const int around = static_cast<int>(segments[0]), rings = static_cast<int>(segments[1]);
-    const Vec3 skin_color = color(json{{"color", "skin"}}, "head");
-    const Vec3 hair_color = color(json{{"color", "hair"}}, "head");
+    // Hair above a line that runs from the forehead down to the back of the head.
+    const auto hairline = pair(h, "hairline", {0.15f, 0.5f});
+    // The chin and the skin below the mouth follow the jaw.
+    const auto line = pair(h, "jaw_line", {-0.005f, -0.013f});
+    const auto front = pair(h, "jaw_front", {0.0f, 0.03f});
+    const auto nose_value = h.find("nose");
+    h.finish();
+    const Vec3 skin_color = color_named("skin");
+    const Vec3 hair_color = color_named("hair");
     auto& m = *out_;
 
     b_.begin_part("cranium");
     const auto& cr = head_shape.cranium;
     const std::uint32_t c0 = static_cast<std::uint32_t>(m.positions.size());
     b_.ellipsoid(origin + cr.center, cr.radii, skin_color, Skin::of(head_joint), around, rings);
-    // Hair above a line that runs from the forehead down to the back of the head.
-    const auto hairline = pair(h, "hairline", {0.15f, 0.5f}, "head");
     for (std::size_t i = c0; i < m.positions.size(); ++i) {
       const Vec3 n = (m.positions[i] - origin - cr.center).cwiseQuotient(cr.radii);
       const float t = smoothstep((n.y() - (hairline[0] + hairline[1] * n.z())) / 0.2f + 0.5f);
@@ -233,9 +271,6 @@ class BodyBuilder {
     const auto& lf = head_shape.lower_face;
     const std::uint32_t f0 = static_cast<std::uint32_t>(m.positions.size());
     b_.ellipsoid(origin + lf.center, lf.radii, skin_color, Skin::of(head_joint), around, rings);
-    // The chin and the skin below the mouth follow the jaw.
-    const auto line = pair(h, "jaw_line", {-0.005f, -0.013f}, "head");
-    const auto front = pair(h, "jaw_front", {0.0f, 0.03f}, "head");
     for (std::size_t i = f0; i < m.positions.size(); ++i) {
       const Vec3 p = m.positions[i] - origin;
       const float w = smoothstep((line[0] - p.y()) / (line[0] - line[1])) *
@@ -248,12 +283,14 @@ class BodyBuilder {
       }
     }
 
-    if (h.contains("nose")) {
-      const json& n = h["nose"];
-      const auto r = pair(n, "radius", {0.008f, 0.011f}, "head.nose");
+    if (nose_value) {
+      const JsonObject n = nose_value->object();
+      const auto r = pair(n, "radius", {0.008f, 0.011f});
+      const Vec3 nose_from = offset(n, "from"), nose_to = offset(n, "to");
+      n.finish();
       b_.begin_part("nose");
-      b_.capsule(origin + offset(n, "from", "head.nose"), origin + offset(n, "to", "head.nose"), r[0], r[1],
-                 {1, 1}, Vec3::UnitX(), skin_color, [&](float) { return Skin::of(head_joint); });
+      b_.capsule(origin + nose_from, origin + nose_to, r[0], r[1], {1, 1}, Vec3::UnitX(), skin_color,
+                 [&](float) { return Skin::of(head_joint); });
     }
   }
 
@@ -262,19 +299,11 @@ class BodyBuilder {
 
  private:
   const body::Skeleton& s_;
-  const json& doc_;
-  std::string_view source_;
+  JsonObject doc_;
+  std::map<std::string, Vec3> colors_;
   SkinnedMesh* out_;
   MeshBuilder b_{out_};
 };
-
-json parse(std::string_view text, std::string_view source) {
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {
-    throw Error(std::string(source) + ": " + e.what());
-  }
-}
 
 }  // namespace
 
@@ -295,13 +324,19 @@ int Avatar::target_index(std::string_view name) const {
 Avatar build_avatar(const body::Skeleton& skeleton, std::string_view body_json, std::string_view face_json) {
   if (skeleton.size() == 0 || skeleton.size() > 256)
     throw Error("avatar: the skeleton needs 1 to 256 joints");
-  const json body_doc = parse(body_json, "avatar/body.json");
-  const json face_doc = parse(face_json, "avatar/face.json");
   Avatar avatar;
-  BodyBuilder body(skeleton, body_doc, "avatar/body.json", &avatar.body);
-  body.build();
-  body.finish();
-  detail::build_face(skeleton, body.head_shape, body.head_joint, face_doc, "avatar/face.json", &avatar);
+  detail::HeadShape head;
+  int head_joint = -1;
+  data::read_json(body_json, "avatar/body.json", [&](const JsonObject& doc) {
+    BodyBuilder body(skeleton, doc, &avatar.body);
+    body.build();
+    body.finish();
+    head = body.head_shape;
+    head_joint = body.head_joint;
+  });
+  data::read_json(face_json, "avatar/face.json", [&](const JsonObject& doc) {
+    detail::build_face(skeleton, head, head_joint, doc, &avatar);
+  });
   return avatar;
 }
 

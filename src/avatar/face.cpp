@@ -3,7 +3,6 @@
 // target's shape parameters minus the neutral face, so the targets share one topology by construction.
 #include <algorithm>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
@@ -18,7 +17,8 @@ namespace {
 
 using body::kDegToRad;
 using body::Vec3;
-using json = nlohmann::json;
+using data::JsonObject;
+using data::JsonValue;
 
 struct MouthShape {
   float open = 0, width = 0, protrude = 0, upper_raise = 0, lower_drop = 0, corner_up = 0, press = 0;
@@ -32,30 +32,18 @@ struct FaceShape {
   float lid_close = 0;
 };
 
-// Reads the named numbers of one group of a target; any other key is an error.
-void read_group(const json& target, const char* group,
-                std::initializer_list<std::pair<const char*, float*>> fields, const std::string& where) {
-  if (!target.contains(group)) return;
-  const json& g = target[group];
-  if (!g.is_object()) throw Error(where + "." + group + " must be an object");
-  for (const auto& [key, value] : g.items()) {
-    bool known = false;
-    for (const auto& [name, out] : fields) {
-      if (key != name) continue;
-      if (!value.is_number()) throw Error(where + "." + group + "." + key + " must be a number");
-      *out = value.get<float>();
-      known = true;
-    }
-    if (!known) throw Error(where + "." + group + ": unknown parameter '" + key + "'");
-  }
+// The named numbers of one group of a target (metres, or fractions for press and close); a parameter left
+// out stays 0.
+void read_group(const JsonObject& target, const char* group,
+                std::initializer_list<std::pair<const char*, float*>> fields) {
+  const auto g = target.find(group);
+  if (!g) return;
+  const JsonObject o = g->object();
+  for (const auto& [name, out] : fields) *out = static_cast<float>(o.number_or(name, -1.0, 1.0, 0.0));
+  o.finish();
 }
 
-FaceShape read_shape(const json& t, const std::string& where) {
-  for (const auto& [key, value] : t.items()) {
-    if (key != "name" && key != "mouth" && key != "brows" && key != "lids") {
-      throw Error(where + ": unknown key '" + key + "'");
-    }
-  }
+FaceShape read_shape(const JsonObject& t) {
   FaceShape s;
   auto& m = s.mouth;
   read_group(t, "mouth",
@@ -65,93 +53,78 @@ FaceShape read_shape(const json& t, const std::string& where) {
               {"upper_raise", &m.upper_raise},
               {"lower_drop", &m.lower_drop},
               {"corner_up", &m.corner_up},
-              {"press", &m.press}},
-             where);
+              {"press", &m.press}});
   read_group(
       t, "brows",
-      {{"raise", &s.brows.raise}, {"inner_raise", &s.brows.inner_raise}, {"inner_in", &s.brows.inner_in}},
-      where);
-  read_group(t, "lids", {{"close", &s.lid_close}}, where);
+      {{"raise", &s.brows.raise}, {"inner_raise", &s.brows.inner_raise}, {"inner_in", &s.brows.inner_in}});
+  read_group(t, "lids", {{"close", &s.lid_close}});
   return s;
 }
 
-float number(const json& j, const char* key, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_number()) throw Error(where + "." + key + " must be a number");
-  return j[key].get<float>();
+// A length of the face, in metres.
+float length(const JsonObject& o, const char* key) {
+  return static_cast<float>(o.number(key, -kMaxLength, kMaxLength));
 }
 
-std::vector<float> numbers(const json& j, const char* key, std::size_t n, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_array() || j[key].size() != n) {
-    throw Error(where + "." + key + " must be a list of " + std::to_string(n) + " numbers");
-  }
-  std::vector<float> out;
-  for (const auto& v : j[key]) {
-    if (!v.is_number()) throw Error(where + "." + key + " must hold numbers");
-    out.push_back(v.get<float>());
-  }
+// An angle on the eye, in degrees from its up axis.
+float polar(const JsonObject& o, const char* key) { return static_cast<float>(o.number(key, 0.0, 180.0)); }
+
+template <std::size_t N>
+std::array<float, N> floats(const JsonObject& o, const char* key, double lo, double hi) {
+  const auto x = o.numbers<N>(key, lo, hi);
+  std::array<float, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = static_cast<float>(x[i]);
   return out;
 }
 
 class FaceGeometry {
  public:
-  FaceGeometry(const body::Skeleton& skeleton, const HeadShape& head, int head_joint, const json& face,
-               std::string_view source)
-      : head_(head), head_joint_(head_joint), source_(source) {
-    const std::string src(source);
+  FaceGeometry(const body::Skeleton& skeleton, const HeadShape& head, int head_joint, const JsonObject& face)
+      : head_(head), head_joint_(head_joint) {
     origin_ = skeleton.rest_positions()[head_joint];
     jaw_ = skeleton.find("temporomandibular");
     if (jaw_ < 0) jaw_ = head_joint;
-    auto color = [&](const char* name) {
-      if (!face.contains("colors") || !face["colors"].contains(name))
-        throw Error(src + ": colors." + name + " is missing");
-      return linear_from_srgb(vec3(face["colors"][name], source, std::string("colors.") + name));
-    };
+    const JsonObject colors = face.object("colors");
+    auto color = [&](const char* name) { return detail::color(colors.at(name)); };
     lips_ = color("lips"), mouth_ = color("mouth"), brow_ = color("brow"), lid_ = color("lid");
     eye_white_ = color("eye_white"), iris_ = color("iris"), pupil_ = color("pupil");
+    colors.finish();
 
-    if (!face.contains("mouth")) throw Error(src + ": mouth is missing");
-    const json& m = face["mouth"];
-    const auto center = numbers(m, "center", 2, src + ": mouth");
+    const JsonObject m = face.object("mouth");
+    const auto center = floats<2>(m, "center", -kMaxLength, kMaxLength);
     mouth_center_ = {center[0], center[1]};
-    half_width_ = number(m, "half_width", src + ": mouth");
-    const auto lh = numbers(m, "lip_height", 2, src + ": mouth");
-    lip_height_ = {lh[0], lh[1]};
-    const auto lift = numbers(m, "lift", 3, src + ": mouth");
-    lip_lift_ = {lift[0], lift[1], lift[2]};
-    mouth_segments_ = std::clamp(m.value("segments", 28), 8, 64);
+    half_width_ = length(m, "half_width");
+    lip_height_ = floats<2>(m, "lip_height", -kMaxLength, kMaxLength);
+    lip_lift_ = floats<3>(m, "lift", -kMaxLength, kMaxLength);
+    mouth_segments_ = m.integer_or("segments", 8, 64, 28);
+    m.finish();
 
-    if (!face.contains("brows")) throw Error(src + ": brows is missing");
-    const json& b = face["brows"];
-    const auto inner = numbers(b, "inner", 2, src + ": brows"),
-               outer = numbers(b, "outer", 2, src + ": brows");
-    brow_inner_ = {inner[0], inner[1]};
-    brow_outer_ = {outer[0], outer[1]};
-    brow_arch_ = number(b, "arch", src + ": brows");
-    const auto th = numbers(b, "thickness", 2, src + ": brows");
-    brow_thickness_ = {th[0], th[1]};
-    brow_lift_ = number(b, "lift", src + ": brows");
-    brow_points_ = std::clamp(b.value("points", 6), 3, 32);
+    const JsonObject b = face.object("brows");
+    brow_inner_ = floats<2>(b, "inner", -kMaxLength, kMaxLength);
+    brow_outer_ = floats<2>(b, "outer", -kMaxLength, kMaxLength);
+    brow_arch_ = length(b, "arch");
+    brow_thickness_ = floats<2>(b, "thickness", -kMaxLength, kMaxLength);
+    brow_lift_ = length(b, "lift");
+    brow_points_ = b.integer_or("points", 3, 32, 6);
+    b.finish();
 
-    if (!face.contains("eyes")) throw Error(src + ": eyes is missing");
-    const json& e = face["eyes"];
-    if (!e.contains("joints") || !e["joints"].is_array()) throw Error(src + ": eyes.joints must be a list");
-    for (const auto& name : e["joints"]) {
-      const int j = name.is_string() ? skeleton.find(name.get<std::string>()) : -1;
-      if (j < 0) throw Error(src + ": eyes.joints: the skeleton has no joint " + name.dump());
+    const JsonObject e = face.object("eyes");
+    for (const JsonValue name_value : e.array("joints")) {
+      const std::string name = name_value.string();
+      const int j = skeleton.find(name);
+      if (j < 0) name_value.fail("the skeleton has no joint '" + name + "'");
       eye_joints_.push_back(j);
       eye_centers_.push_back(skeleton.rest_positions()[j]);
     }
-    eye_radius_ = number(e, "radius", src + ": eyes");
-    iris_deg_ = number(e, "iris", src + ": eyes");
-    pupil_deg_ = number(e, "pupil", src + ": eyes");
-    lid_radius_ = number(e, "lid_radius", src + ": eyes");
-    const auto ul = numbers(e, "upper_lid", 3, src + ": eyes"),
-               ll = numbers(e, "lower_lid", 3, src + ": eyes");
-    upper_lid_ = {ul[0], ul[1], ul[2]};
-    lower_lid_ = {ll[0], ll[1], ll[2]};
-    lid_width_ = number(e, "lid_width", src + ": eyes");
-    if (eye_radius_ <= 0.0f || lid_radius_ <= eye_radius_)
-      throw Error(src + ": eyes: lid_radius must exceed radius");
+    eye_radius_ = length(e, "radius");
+    iris_deg_ = polar(e, "iris");
+    pupil_deg_ = polar(e, "pupil");
+    lid_radius_ = length(e, "lid_radius");
+    upper_lid_ = floats<3>(e, "upper_lid", 0.0, 180.0);
+    lower_lid_ = floats<3>(e, "lower_lid", 0.0, 180.0);
+    lid_width_ = polar(e, "lid_width");
+    e.finish();
+    if (eye_radius_ <= 0.0f || lid_radius_ <= eye_radius_) e.fail("lid_radius must exceed radius");
   }
 
   // The whole face with the given shape; the same sequence of vertices and triangles for every shape.
@@ -319,7 +292,6 @@ class FaceGeometry {
   const HeadShape& head_;
   int head_joint_;
   int jaw_ = -1;
-  std::string_view source_;
   Vec3 origin_;
   Vec3 lips_, mouth_, brow_, lid_, eye_white_, iris_, pupil_;
   std::array<float, 2> mouth_center_{}, lip_height_{};
@@ -337,23 +309,26 @@ class FaceGeometry {
 
 }  // namespace
 
-void build_face(const body::Skeleton& skeleton, const HeadShape& head, int head_joint, const json& face,
-                std::string_view source, Avatar* avatar) {
-  const std::string src(source);
-  const FaceGeometry geometry(skeleton, head, head_joint, face, source);
-  avatar->face = geometry.build(FaceShape{});
-  if (!face.contains("targets") || !face["targets"].is_array()) throw Error(src + ": targets must be a list");
+void build_face(const body::Skeleton& skeleton, const HeadShape& head, int head_joint, const JsonObject& face,
+                Avatar* avatar) {
+  face.comment("description");
+  const FaceGeometry geometry(skeleton, head, head_joint, face);
+  // Every target read before any is built: a mistake in the last one costs no geometry.
+  std::vector<std::pair<std::string, FaceShape>> shapes;
   std::set<std::string> seen;
-  for (std::size_t i = 0; i < face["targets"].size(); ++i) {
-    const json& t = face["targets"][i];
-    const std::string where = src + ": targets[" + std::to_string(i) + "]";
-    if (!t.is_object() || !t.contains("name") || !t["name"].is_string() ||
-        t["name"].get<std::string>().empty()) {
-      throw Error(where + " needs a name");
-    }
-    const std::string name = t["name"].get<std::string>();
-    if (!seen.insert(name).second) throw Error(where + ": target '" + name + "' appears twice");
-    const SkinnedMesh shaped = geometry.build(read_shape(t, where));
+  for (const JsonValue target_value : face.array("targets")) {
+    const JsonObject t = target_value.object();
+    const JsonValue name_value = t.at("name");
+    const std::string name = name_value.string();
+    shapes.emplace_back(name, read_shape(t));
+    t.finish();
+    if (name.empty()) name_value.fail("a target needs a name");
+    if (!seen.insert(name).second) name_value.fail("target '" + name + "' appears twice");
+  }
+  face.finish();
+  avatar->face = geometry.build(FaceShape{});
+  for (const auto& [name, shape] : shapes) {
+    const SkinnedMesh shaped = geometry.build(shape);
     MorphTarget target{name, {}};
     target.deltas.reserve(shaped.positions.size());
     for (std::size_t v = 0; v < shaped.positions.size(); ++v) {

@@ -4,30 +4,30 @@
 #include <cmath>
 #include <string>
 
+#include "avatar/mesh_builder.h"
 #include "common/error.h"
 
 namespace coverbal::avatar::detail {
 
 using body::Vec3;
 
-Vec3 vec3(const nlohmann::json& j, std::string_view source, std::string_view what) {
-  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number()) {
-    throw Error(std::string(source) + ": " + std::string(what) + " must be [x, y, z]");
-  }
-  return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
+Vec3 vec3(const data::JsonValue& v, double lo, double hi) {
+  const auto x = v.numbers<3>(lo, hi);
+  return {static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2])};
 }
 
-HeadShape HeadShape::from_json(const nlohmann::json& head, std::string_view source) {
-  HeadShape h;
+Vec3 color(const data::JsonValue& v) { return linear_from_srgb(vec3(v, 0.0, 1.0)); }
+
+HeadShape HeadShape::from_json(const data::JsonObject& head) {
   auto ellipsoid = [&](const char* key) {
-    if (!head.contains(key)) throw Error(std::string(source) + ": head." + key + " is missing");
-    Ellipsoid e{
-        vec3(head[key].value("center", nlohmann::json()), source, std::string("head.") + key + ".center"),
-        vec3(head[key].value("radii", nlohmann::json()), source, std::string("head.") + key + ".radii")};
-    if (e.radii.minCoeff() <= 0.0f)
-      throw Error(std::string(source) + ": head." + key + ".radii must be positive");
+    const data::JsonObject o = head.object(key);
+    const data::JsonValue radii = o.at("radii");
+    const Ellipsoid e{vec3(o.at("center")), vec3(radii)};
+    o.finish();
+    if (e.radii.minCoeff() <= 0.0f) radii.fail("must be positive");
     return e;
   };
+  HeadShape h;
   h.cranium = ellipsoid("cranium");
   h.lower_face = ellipsoid("lower_face");
   return h;

@@ -2,10 +2,8 @@
 // that sit on its surface (lips, brows). Coordinates relative to the head joint in the rest pose.
 #pragma once
 
-#include <nlohmann/json.hpp>
-#include <string_view>
-
 #include "body/math.h"
+#include "common/json_reader.h"
 
 namespace coverbal::avatar::detail {
 
@@ -18,13 +16,19 @@ struct Ellipsoid {
 struct HeadShape {
   Ellipsoid cranium, lower_face;
 
-  static HeadShape from_json(const nlohmann::json& head, std::string_view source);
+  // The cranium and lower_face members of body.json's head; asks for no other key.
+  static HeadShape from_json(const data::JsonObject& head);
   // z of the front surface at (x, y): the larger of the two ellipsoids' fronts (a point outside both gets
   // the nearest rim).
   float front_z(float x, float y) const;
 };
 
-// Reads [x, y, z] from j; throws coverbal::Error naming `what` in `source` when it is not three numbers.
-body::Vec3 vec3(const nlohmann::json& j, std::string_view source, std::string_view what);
+// Lengths of the avatar's shapes in metres, and its colours' sRGB components.
+inline constexpr double kMaxLength = 10.0;
+
+// [x, y, z], each in [lo, hi].
+body::Vec3 vec3(const data::JsonValue& v, double lo = -kMaxLength, double hi = kMaxLength);
+// An sRGB colour [r, g, b] in [0, 1], made linear.
+body::Vec3 color(const data::JsonValue& v);
 
 }  // namespace coverbal::avatar::detail

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/json_mutations.h"
 #include "body/pose.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
@@ -271,6 +272,19 @@ TEST(Face, LowerLipFollowsTheJaw) {
   const int n = static_cast<int>(lips->vertex_count / 3) - 1;  // per row, the seam doubled
   EXPECT_EQ(dominant_joint(a.face, static_cast<int>(lips->first_vertex) + n / 4), head);
   EXPECT_EQ(dominant_joint(a.face, static_cast<int>(lips->first_vertex) + 3 * n / 4), jaw);
+}
+
+// Unknown keys at every level of data/avatar/body.json and face.json are errors (colours and skin weights
+// of body.json are tables whose keys are data); wrong types and numbers out of range are refused with their
+// path.
+TEST(Avatar, EveryMistakeInItsFilesIsNamed) {
+  const Skeleton skeleton = Skeleton::from_json(data::file("skeleton.json"));
+  const std::string body(data::file("avatar/body.json")), face(data::file("avatar/face.json"));
+  coverbal::testing::expect_every_mistake_refused(
+      body, "avatar/body.json", {"colors", "torso.rings[].weights", "ellipsoids[].weights"},
+      [&](const std::string& text) { build_avatar(skeleton, text, face); });
+  coverbal::testing::expect_every_mistake_refused(
+      face, "avatar/face.json", {}, [&](const std::string& text) { build_avatar(skeleton, body, text); });
 }
 
 }  // namespace
