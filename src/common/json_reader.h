@@ -205,8 +205,3 @@ auto read_json(std::string_view text, std::string_view source, Load&& load) {
 }
 
 }  // namespace coverbal::data
-
-// The former reader, until its last loader moves to read_json().
-#if __has_include(<Eigen/Core>)
-#include "common/json_reader_legacy.h"
-#endif
