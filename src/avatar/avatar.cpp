@@ -175,6 +175,7 @@ class BodyBuilder {
     const Vec3 from_offset = offset(c, "from_offset"), to_offset = offset(c, "to_offset");
     const auto radius = positive_pair(c, "radius");
     const auto flatten = pair(c, "flatten", {1, 1}, 0.0, 10.0);
+    if (!(flatten[0] > 0.0f && flatten[1] > 0.0f)) c.at("flatten").fail("must be positive");
     const auto blend = pair(c, "blend", {0.5f, 0.5f}, 0.0, 1.0);
     const Vec3 width_axis_left = offset(c, "width_axis");
     const Vec3 color_value = color(c.at("color"));
@@ -251,6 +252,9 @@ class BodyBuilder {
     // The chin and the skin below the mouth follow the jaw.
     const auto line = pair(h, "jaw_line", {-0.005f, -0.013f});
     const auto front = pair(h, "jaw_front", {0.0f, 0.03f});
+    // The blend divides by both spans.
+    if (!(line[0] > line[1])) h.at("jaw_line").fail("the first height must lie above the second");
+    if (!(front[1] > front[0])) h.at("jaw_front").fail("the second depth must lie in front of the first");
     const auto nose_value = h.find("nose");
     h.finish();
     const Vec3 skin_color = color_named("skin");

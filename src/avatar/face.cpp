@@ -98,6 +98,8 @@ class FaceGeometry {
     lip_lift_ = floats<3>(m, "lift", -kMaxLength, kMaxLength);
     mouth_segments_ = m.integer_or("segments", 8, 64, 28);
     m.finish();
+    if (!(half_width_ > 0.0f)) m.at("half_width").fail("must be positive");
+    if (!(lip_height_[0] > 0.0f && lip_height_[1] > 0.0f)) m.at("lip_height").fail("must be positive");
 
     const JsonObject b = face.object("brows");
     brow_inner_ = floats<2>(b, "inner", -kMaxLength, kMaxLength);
@@ -107,6 +109,7 @@ class FaceGeometry {
     brow_lift_ = length(b, "lift");
     brow_points_ = b.integer_or("points", 3, 32, 6);
     b.finish();
+    if (!(brow_thickness_[0] > 0.0f && brow_thickness_[1] > 0.0f)) b.at("thickness").fail("must be positive");
 
     const JsonObject e = face.object("eyes");
     for (const JsonValue name_value : e.array("joints")) {
@@ -124,7 +127,9 @@ class FaceGeometry {
     lower_lid_ = floats<3>(e, "lower_lid", 0.0, 180.0);
     lid_width_ = polar(e, "lid_width");
     e.finish();
-    if (eye_radius_ <= 0.0f || lid_radius_ <= eye_radius_) e.fail("lid_radius must exceed radius");
+    if (eye_radius_ <= 0.0f) e.at("radius").fail("must be positive");
+    if (lid_radius_ <= eye_radius_) e.at("lid_radius").fail("must exceed radius");
+    if (!(lid_width_ > 0.0f)) e.at("lid_width").fail("must be positive");
   }
 
   // The whole face with the given shape; the same sequence of vertices and triangles for every shape.

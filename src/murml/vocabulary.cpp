@@ -150,6 +150,9 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
       v.curve_defaults_[k] = static_cast<float>(defaults.number(curve_keys[k], -kMaxValue, kMaxValue));
       const auto range = ranges.numbers<2>(curve_keys[k], -kMaxValue, kMaxValue);
       v.curve_ranges_[k] = {static_cast<float>(range[0]), static_cast<float>(range[1])};
+      if (!(v.curve_ranges_[k][0] <= v.curve_defaults_[k] && v.curve_defaults_[k] <= v.curve_ranges_[k][1])) {
+        defaults.at(curve_keys[k]).fail("must lie within curve_ranges." + std::string(curve_keys[k]));
+      }
     }
     defaults.finish();
     ranges.finish();

@@ -287,5 +287,40 @@ TEST(Avatar, EveryMistakeInItsFilesIsNamed) {
       face, "avatar/face.json", {}, [&](const std::string& text) { build_avatar(skeleton, body, text); });
 }
 
+// Shapes the mesh would divide by, or build without area, are refused where they are written.
+TEST(Avatar, RefusesDegenerateShapes) {
+  const Skeleton skeleton = Skeleton::from_json(data::file("skeleton.json"));
+  const std::string body(data::file("avatar/body.json")), face(data::file("avatar/face.json"));
+  auto error_of = [&](const std::string& body_text, const std::string& face_text) {
+    try {
+      build_avatar(skeleton, body_text, face_text);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  auto edit = [](std::string text, const std::string& key, const nlohmann::json& value) {
+    nlohmann::json j = nlohmann::json::parse(text);
+    j[nlohmann::json::json_pointer(key)] = value;
+    return j.dump();
+  };
+  EXPECT_EQ(error_of(edit(body, "/head/jaw_line", {-0.01, -0.01}), face),
+            "avatar/body.json: head.jaw_line: the first height must lie above the second");
+  EXPECT_EQ(error_of(edit(body, "/head/jaw_front", {0.03, 0.0}), face),
+            "avatar/body.json: head.jaw_front: the second depth must lie in front of the first");
+  EXPECT_EQ(error_of(edit(body, "/capsules/2/flatten", {0.9, 0}), face),
+            "avatar/body.json: capsules[2].flatten: must be positive");
+  EXPECT_EQ(error_of(body, edit(face, "/mouth/half_width", 0)),
+            "avatar/face.json: mouth.half_width: must be positive");
+  EXPECT_EQ(error_of(body, edit(face, "/brows/thickness", {0.003, -0.001})),
+            "avatar/face.json: brows.thickness: must be positive");
+  EXPECT_EQ(error_of(body, edit(face, "/eyes/lid_radius", 0.012)),
+            "avatar/face.json: eyes.lid_radius: must exceed radius");
+  EXPECT_EQ(error_of(edit(body, "/torso/rings/0/radii", {0.1, 0}), face),
+            "avatar/body.json: torso.rings[0].radii: must be positive");
+  EXPECT_EQ(error_of(edit(body, "/capsules/0/color", "velvet"), face),
+            "avatar/body.json: capsules[0].color: unknown color 'velvet' (not in colors)");
+}
+
 }  // namespace
 }  // namespace coverbal::avatar

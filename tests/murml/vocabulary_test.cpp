@@ -251,5 +251,17 @@ TEST(Vocabulary, EveryMistakeInTheTableIsNamed) {
       [&](const std::string& text) { Vocabulary::from_json(text, handshapes); });
 }
 
+TEST(Vocabulary, ACurveDefaultOutsideItsRangeIsRefused) {
+  nlohmann::json j = nlohmann::json::parse(data::file("murml/vocabulary.json"));
+  j["curve_defaults"]["roundness"] = 1.5;
+  try {
+    Vocabulary::from_json(j.dump(), data::file("murml/handshapes.json"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "murml/vocabulary.json: curve_defaults.roundness: must lie within curve_ranges.roundness");
+  }
+}
+
 }  // namespace
 }  // namespace coverbal::murml
