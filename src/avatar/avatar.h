@@ -53,8 +53,8 @@ struct Avatar {
   int target_index(std::string_view name) const;  // -1 if none
 };
 
-// Builds the avatar over `skeleton` from the JSON of body.json and face.json. Throws coverbal::Error on
-// malformed data or joints the skeleton lacks.
+// Builds the avatar over `skeleton` from the JSON of body.json and face.json. Throws coverbal::Error naming
+// the file and the path on malformed data, unknown keys or joints the skeleton lacks.
 Avatar build_avatar(const body::Skeleton& skeleton, std::string_view body_json, std::string_view face_json);
 // The avatar of data/avatar/ over `skeleton`.
 Avatar build_avatar(const body::Skeleton& skeleton);

@@ -22,7 +22,8 @@ struct JointLimit {
 class Skeleton {
  public:
   // Builds a skeleton from the JSON of data/skeleton.json; `source` names it in errors. Throws
-  // coverbal::Error on malformed data (unknown parent, parent after child, bad limits, ...).
+  // coverbal::Error naming the path of the value on malformed data (unknown parent, parent after child, bad
+  // limits, ...); a key the format does not have is an error too (common/json_reader.h).
   static Skeleton from_json(std::string_view json, std::string_view source = "skeleton.json");
   // The built-in body (data/skeleton.json), built on first use.
   static const Skeleton& standard();

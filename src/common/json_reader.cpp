@@ -108,6 +108,23 @@ const char* kind_name(const JsonNode& n) {
   return "a value";
 }
 
+// Levenshtein distance, capped: keys are short.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  if (a.size() > 64 || b.size() > 64) return a == b ? 0 : 64;
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
 void record_asked(JsonNode& object, std::string_view key) {
   if (std::find(object.asked.begin(), object.asked.end(), key) == object.asked.end()) {
     object.asked.emplace_back(key);
@@ -376,7 +393,15 @@ std::optional<JsonValue> JsonObject::find(std::string_view key) const {
 
 JsonValue JsonObject::at(std::string_view key) const {
   auto v = find(key);
-  if (!v) fail_at(source_, member_path(key), "missing");
+  if (!v) {
+    // A key not asked for yet that differs from this one by a letter or two is likely its misspelling.
+    std::string hint;
+    for (const JsonMember& m : node_->members) {
+      if (!m.asked && key.size() > 2 && edit_distance(m.key, key) <= 2) hint = m.key;
+    }
+    fail_at(source_, member_path(key),
+            hint.empty() ? "missing" : "missing (is '" + hint + "' a misspelling?)");
+  }
   return *v;
 }
 

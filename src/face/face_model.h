@@ -72,8 +72,9 @@ struct BlinkParams {
 // sad, angry, surprised (data/face/channels.json; the GLB avatar's morph targets carry the same names).
 class FaceModel {
  public:
-  // Builds a model from the three files' JSON; throws coverbal::Error on anything malformed or missing (a
-  // viseme without parameters, a channel the engine needs, an expression driving an unknown channel).
+  // Builds a model from the three files' JSON; throws coverbal::Error naming the file and the path on
+  // anything malformed or missing (a viseme without parameters, a channel the engine needs, an expression
+  // driving an unknown channel) and on unknown keys (the phoneme tables and expressions take any name).
   static FaceModel from_json(std::string_view channels_json, std::string_view visemes_json,
                              std::string_view face_json);
   // The built-in face (data/face/), built on first use.

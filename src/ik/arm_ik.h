@@ -46,6 +46,8 @@ struct ArmParameters {
   int search_samples = 36;
   int search_bisections = 16;
 
+  // Reads the JSON of data/ik/arm.json; `source` names it in errors. Throws coverbal::Error naming the path of
+  // a missing, mistyped or out-of-range value, of one that would give NaN, and of any unknown key.
   static ArmParameters from_json(std::string_view json, std::string_view source = "ik/arm.json");
   static const ArmParameters& standard();  // data/ik/arm.json
 };

@@ -23,6 +23,8 @@ struct MotorParams {
   double head_share = 0.7;
   double neck_share = 0.4;
 
+  // Reads the JSON of data/motor/mcp.json; throws coverbal::Error naming the path of a missing, mistyped or
+  // out-of-range value and of any unknown key.
   static MotorParams from_json(std::string_view json, std::string_view source = "motor/mcp.json");
   static const MotorParams& standard();  // data/motor/mcp.json
 

@@ -30,7 +30,8 @@ struct StrokeSequence {
   std::vector<std::string> labels;  // per stroke, "" when none (e.g. "preparation", "stroke 1")
 };
 
-// Parses and validates (validate_strokes) every sequence.
+// Parses and validates (validate_strokes) every sequence. Unknown keys are errors; every error names `source`
+// and the path of the value (sequences[2].strokes[0].shape).
 std::vector<StrokeSequence> parse_stroke_sequences(std::string_view json, std::string_view source);
 
 }  // namespace coverbal::motor

@@ -56,7 +56,8 @@ struct TrajectoryParams {
   int max_split_depth = 3;       // circumventing strokes per original stroke: up to 2^depth pieces
 
   // Reads the JSON of data/motor/trajectory.json; the torso box is given there relative to joints of
-  // `skeleton` (the box around their rest positions, padded). Throws coverbal::Error on bad values.
+  // `skeleton` (the box around their rest positions, padded). Throws coverbal::Error naming the path of a bad
+  // value and of any unknown key.
   static TrajectoryParams from_json(std::string_view json, const body::Skeleton& skeleton,
                                     std::string_view source = "motor/trajectory.json");
   // data/motor/trajectory.json for the standard skeleton, loaded on first use.

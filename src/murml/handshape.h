@@ -91,7 +91,8 @@ struct HandShapeError {
 class HandShapeTable {
  public:
   HandShapeTable() = default;
-  // Throws coverbal::Error when the table is malformed (including shapes whose modifiers do not parse).
+  // Throws coverbal::Error naming the path in murml/handshapes.json when the table is malformed (including
+  // shapes whose modifiers do not parse, and unknown keys).
   static HandShapeTable from_json(std::string_view json);
 
   const std::vector<FingerDef>& fingers() const { return fingers_; }

@@ -103,7 +103,8 @@ struct NumericLimits {
 
 class Vocabulary {
  public:
-  // Builds the vocabulary from the two tables; throws coverbal::Error naming the problem when malformed.
+  // Builds the vocabulary from the two tables; throws coverbal::Error naming the table (murml/vocabulary.json,
+  // murml/handshapes.json), the path of the value and the problem when malformed. Unknown keys are errors.
   static Vocabulary from_json(std::string_view vocabulary_json, std::string_view handshapes_json);
   // The built-in tables.
   static const Vocabulary& standard();

@@ -20,6 +20,8 @@ struct ProductionParams {
   int max_repetitions = 8;
   double direct_threshold = 0.6;  // s
 
+  // Reads the JSON of data/production/production.json; throws coverbal::Error naming the path of a missing,
+  // mistyped or out-of-range value and of any unknown key.
   static ProductionParams from_json(std::string_view json,
                                     std::string_view source = "production/production.json");
   static const ProductionParams& standard();

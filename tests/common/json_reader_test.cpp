@@ -156,6 +156,9 @@ TEST(JsonReader, MissingValuesAndWrongTypesNameTheirPath) {
     return error_of(t, load);
   };
   EXPECT_EQ(with(R"("a": 1, )", ""), "t.json: swivel.a: missing");
+  EXPECT_EQ(with(R"("samples")", R"("sampels")"),
+            "t.json: swivel.samples: missing (is 'sampels' a misspelling?)");
+  EXPECT_EQ(with(R"("samples")", R"("count")"), "t.json: swivel.samples: missing");
   EXPECT_EQ(with(R"("a": 1)", R"("a": "1")"), "t.json: swivel.a: must be a number, not a string");
   EXPECT_EQ(with(R"("a": 1)", R"("a": 11)"), "t.json: swivel.a: must lie in [0, 10], not 11");
   EXPECT_EQ(with(R"("a": 1)", R"("a": -0.001)"), "t.json: swivel.a: must lie in [0, 10], not -0.001");
