@@ -46,6 +46,9 @@ using detail::JsonNode;
 using detail::JsonSource;
 
 constexpr int kMaxDepth = 64;
+// The largest data file is 60 KB; these bound the memory a caller's file can take (about 130 bytes a value).
+constexpr std::size_t kMaxBytes = 4u << 20;
+constexpr std::size_t kMaxValues = 1u << 18;
 
 [[noreturn]] void fail_at(const JsonSource* source, const std::string& path, std::string_view message) {
   throw Error(source->name + ": " + (path.empty() ? "" : path + ": ") + std::string(message));
@@ -273,11 +276,13 @@ class TreeBuilder {
   }
 
   bool scalar(JsonNode n) {
+    count();
     *slot().first = std::move(n);
     return true;
   }
 
   bool open(JsonNode n) {
+    count();
     auto [node, segment] = slot();
     if (static_cast<int>(open_.size()) >= kMaxDepth) {
       fail_at(source_, path() + segment, "nested deeper than " + std::to_string(kMaxDepth) + " levels");
@@ -285,6 +290,13 @@ class TreeBuilder {
     *node = std::move(n);
     open_.push_back({node, std::move(segment)});
     return true;
+  }
+
+  void count() {
+    if (++values_ > kMaxValues) {
+      throw Error(source_->name + ": more than " + std::to_string(kMaxValues) +
+                  " values (no data file holds so many)");
+    }
   }
 
   std::string path() const {
@@ -298,6 +310,7 @@ class TreeBuilder {
   const JsonSource* source_;
   JsonNode* root_;
   std::vector<Open> open_;
+  std::size_t values_ = 0;
 };
 
 }  // namespace
@@ -451,6 +464,10 @@ int JsonObject::integer_or(std::string_view key, int lo, int hi, int fallback) c
 JsonDocument::JsonDocument(std::string_view text, std::string_view source)
     : source_(std::make_unique<JsonSource>(JsonSource{std::string(source)})),
       root_(std::make_unique<JsonNode>()) {
+  if (text.size() > kMaxBytes) {
+    throw Error(source_->name + ": " + std::to_string(text.size()) +
+                " bytes, more than a data file may hold (" + std::to_string(kMaxBytes) + ")");
+  }
   TreeBuilder builder(text, source_.get(), root_.get());
   try {
     nlohmann::json::sax_parse(text.data(), text.data() + text.size(), &builder);

@@ -169,7 +169,8 @@ class JsonObject {
 class JsonDocument {
  public:
   // Parses `text`; `source` names it in errors. Throws coverbal::Error with the line and column of a syntax
-  // error, on a duplicate key, on nesting deeper than 64 levels and when the top level is not an object.
+  // error, on a duplicate key, on nesting deeper than 64 levels, on more than 4 MiB or 262,144 values, and
+  // when the top level is not an object.
   JsonDocument(std::string_view text, std::string_view source);
   ~JsonDocument();
   JsonDocument(const JsonDocument&) = delete;

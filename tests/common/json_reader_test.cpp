@@ -209,6 +209,18 @@ TEST(JsonReader, RefusesDuplicateKeysDeepNestingAndOtherTopLevels) {
   EXPECT_EQ(error_of(fine, [](JsonObject root) { root.at("a"); }), "");
 }
 
+TEST(JsonReader, RefusesFilesLargerThanAnyDataFile) {
+  EXPECT_THAT(error_of("{\"a\": \"" + std::string(5 << 20, 'x') + "\"}"),
+              HasSubstr("more than a data file may hold"));
+  std::string many = "{\"a\": [0";
+  for (int i = 0; i < 300'000; ++i) many += ",0";
+  EXPECT_THAT(error_of(many + "]}"), HasSubstr("t.json: more than 262144 values"));
+  std::string enough = "{\"a\": [0";
+  for (int i = 0; i < 200'000; ++i) enough += ",0";
+  EXPECT_EQ(error_of(enough + "]}", [](JsonObject root) { EXPECT_EQ(root.array("a").size(), 200'001u); }),
+            "");
+}
+
 TEST(JsonReader, ValuesOfTheLoaderAreExactlyTheWrittenNumbers) {
   read_json(R"({"a": 0.1, "b": 1e-7, "c": -12345678901, "d": 0.30000000000000004, "e": 2})", "t.json",
             [](JsonObject root) {
