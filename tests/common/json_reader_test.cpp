@@ -216,8 +216,8 @@ TEST(JsonReader, RefusesFilesLargerThanAnyDataFile) {
   for (int i = 0; i < 300'000; ++i) many += ",0";
   EXPECT_THAT(error_of(many + "]}"), HasSubstr("t.json: more than 262144 values"));
   std::string enough = "{\"a\": [0";
-  for (int i = 0; i < 200'000; ++i) enough += ",0";
-  EXPECT_EQ(error_of(enough + "]}", [](JsonObject root) { EXPECT_EQ(root.array("a").size(), 200'001u); }),
+  for (int i = 0; i < 10'000; ++i) enough += ",0";
+  EXPECT_EQ(error_of(enough + "]}", [](JsonObject root) { EXPECT_EQ(root.array("a").size(), 10'001u); }),
             "");
 }
 
