@@ -227,6 +227,7 @@ class BodyBuilder {
     }
     const std::vector<Side> sides = sides_of(e, names);
     std::vector<Skin> skins;
+    skins.reserve(sides.size());
     for (const Side& side : sides)
       skins.push_back(weights(e, side, joint(joint_value, side.name(joint_template))));
     e.finish();

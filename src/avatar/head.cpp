@@ -22,7 +22,7 @@ HeadShape HeadShape::from_json(const data::JsonObject& head) {
   auto ellipsoid = [&](const char* key) {
     const data::JsonObject o = head.object(key);
     const data::JsonValue radii = o.at("radii");
-    const Ellipsoid e{vec3(o.at("center")), vec3(radii)};
+    Ellipsoid e{vec3(o.at("center")), vec3(radii)};
     o.finish();
     if (e.radii.minCoeff() <= 0.0f) radii.fail("must be positive");
     return e;

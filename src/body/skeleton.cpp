@@ -76,7 +76,9 @@ Skeleton Skeleton::from_json(std::string_view text, std::string_view source) {
         if (!parent_name->is_string()) parent_name->fail("must be a joint name or null");
         const std::string p = parent_name->string();
         parent = s.find(p);
-        if (parent < 0) parent_name->fail("no joint '" + p + "' is defined before joint '" + name + "'");
+        if (parent < 0)
+          parent_name->fail(
+              std::string("no joint '").append(p).append("' is defined before joint '").append(name) + "'");
       } else if (n != 0) {
         j.fail("only the first joint may be the root (parent null or absent)");
       }

@@ -83,7 +83,10 @@ FaceModel FaceModel::from_json(std::string_view channels_json, std::string_view 
       for (const auto& [phoneme, name_value] : t.entries()) {
         const std::string name = name_value.string();
         const auto v = parse_viseme(name);
-        if (!v) name_value.fail("phoneme '" + phoneme + "' maps to unknown viseme '" + name + "'");
+        if (!v)
+          name_value.fail(
+              std::string("phoneme '").append(phoneme).append("' maps to unknown viseme '").append(name) +
+              "'");
         VisemeTarget target{*v, m.visemes_[static_cast<int>(*v)].alpha};
         if (const auto w = weak.find(phoneme); w != weak.end()) target.alpha = w->second;
         out.emplace(phoneme, target);
@@ -128,7 +131,10 @@ FaceModel FaceModel::from_json(std::string_view channels_json, std::string_view 
       std::vector<std::pair<int, float>> w;
       for (const auto& [channel, weight] : drives.object().entries()) {
         const int c = m.find_channel(channel);
-        if (c < 0) weight.fail("expression '" + name + "' drives unknown channel '" + channel + "'");
+        if (c < 0)
+          weight.fail(
+              std::string("expression '").append(name).append("' drives unknown channel '").append(channel) +
+              "'");
         w.emplace_back(c, unit(weight));
       }
       m.expressions_.emplace_back(name, std::move(w));

@@ -9,7 +9,7 @@ namespace coverbal::production {
 ProductionParams ProductionParams::from_json(std::string_view text, std::string_view source) {
   return data::read_json(text, source, [](const data::JsonObject& root) {
     auto section = [&](const char* key) {
-      const data::JsonObject o = root.object(key);
+      data::JsonObject o = root.object(key);
       o.comment("description");
       return o;
     };

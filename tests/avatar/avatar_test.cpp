@@ -299,7 +299,7 @@ TEST(Avatar, RefusesDegenerateShapes) {
     }
     return std::string();
   };
-  auto edit = [](std::string text, const std::string& key, const nlohmann::json& value) {
+  auto edit = [](const std::string& text, const std::string& key, const nlohmann::json& value) {
     nlohmann::json j = nlohmann::json::parse(text);
     j[nlohmann::json::json_pointer(key)] = value;
     return j.dump();

@@ -28,13 +28,13 @@ std::string error_of(const std::string& text, Load load) {
 }
 
 std::string error_of(const std::string& text) {
-  return error_of(text, [](JsonObject) {});
+  return error_of(text, [](const JsonObject&) {});
 }
 
 TEST(JsonReader, ReadsTypedValues) {
   const std::string text = R"({"name": "arm", "n": 3, "x": -0.25, "on": true, "v": [1, 2.5, 3],
     "names": ["a", "b"], "inner": {"k": null}, "list": [{"a": 1}, {"a": 2}]})";
-  read_json(text, "t.json", [](JsonObject root) {
+  read_json(text, "t.json", [](const JsonObject& root) {
     EXPECT_EQ(root.string("name"), "arm");
     EXPECT_EQ(root.integer("n", 0, 10), 3);
     EXPECT_EQ(root.number("x", -1, 1), -0.25);
@@ -51,12 +51,13 @@ TEST(JsonReader, ReadsTypedValues) {
 }
 
 TEST(JsonReader, ReturnsWhatTheLoaderReturns) {
-  EXPECT_EQ(read_json(R"({"a": 7})", "t.json", [](JsonObject root) { return root.integer("a", 0, 9); }), 7);
+  EXPECT_EQ(
+      read_json(R"({"a": 7})", "t.json", [](const JsonObject& root) { return root.integer("a", 0, 9); }), 7);
 }
 
 TEST(JsonReader, UnknownKeysAreErrorsWithTheirPath) {
   const std::string text = R"({"joints": [{"limits": {"kind": "hinge"}}, {"limits": {"knd": "hinge"}}]})";
-  auto load = [](JsonObject root) {
+  auto load = [](const JsonObject& root) {
     for (const JsonValue j : root.array("joints")) {
       const JsonObject limits = j.object().object("limits");
       limits.string_or("kind", "free");
@@ -71,20 +72,20 @@ TEST(JsonReader, UnknownKeysAreErrorsWithTheirPath) {
 TEST(JsonReader, AForgottenFinishStillFailsOnceTheLoaderReturns) {
   // The loader never calls finish() and never looks at "b": read_json checks every object afterwards.
   EXPECT_EQ(error_of(R"({"a": {"x": 1, "y": 2}, "b": {"z": 3}})",
-                     [](JsonObject root) {
+                     [](const JsonObject& root) {
                        root.object("a").number("x", 0, 9);
                        root.object("b").number("z", 0, 9);
                      }),
             "t.json: a.y: unknown key (expected x)");
   EXPECT_EQ(error_of(R"({"a": {"x": 1}, "b": {"z": 3}})",
-                     [](JsonObject root) { root.object("a").number("x", 0, 9); }),
+                     [](const JsonObject& root) { root.object("a").number("x", 0, 9); }),
             "t.json: b: unknown key (expected a)");
   // An object the loader reached without reading any of its keys.
-  EXPECT_EQ(error_of(R"({"a": [{"x": 1}]})", [](JsonObject root) { root.array("a"); }),
+  EXPECT_EQ(error_of(R"({"a": [{"x": 1}]})", [](const JsonObject& root) { root.array("a"); }),
             "t.json: a[0].x: unknown key (this object takes no keys)");
   // finish() reports before the loader goes on: a value the loader would refuse next comes second.
   EXPECT_EQ(error_of(R"({"a": 1, "typo": 2})",
-                     [](JsonObject root) {
+                     [](const JsonObject& root) {
                        root.number("a", 0, 9);
                        root.finish();
                        root.fail("not reached");
@@ -93,7 +94,7 @@ TEST(JsonReader, AForgottenFinishStillFailsOnceTheLoaderReturns) {
 }
 
 TEST(JsonReader, OptionalKeysAndCommentsCountAsKnown) {
-  auto load = [](JsonObject root) {
+  auto load = [](const JsonObject& root) {
     root.comment("description");
     EXPECT_FALSE(root.has("offset"));
     EXPECT_EQ(root.number_or("gain", 0, 2, 1.0), 1.0);
@@ -111,7 +112,7 @@ TEST(JsonReader, OptionalKeysAndCommentsCountAsKnown) {
 TEST(JsonReader, MapsTakeAnyKeyInKeyOrderAndTheirValuesAreStillChecked) {
   const std::string text = R"({"weights": {"vl5": 0.5, "sacroiliac": 0.25, "{s}_hip": 0.25}})";
   std::vector<std::string> keys;
-  read_json(text, "t.json", [&](JsonObject root) {
+  read_json(text, "t.json", [&](const JsonObject& root) {
     for (const auto& [key, value] : root.object("weights").entries()) {
       keys.push_back(key);
       value.number(0, 1);
@@ -120,7 +121,7 @@ TEST(JsonReader, MapsTakeAnyKeyInKeyOrderAndTheirValuesAreStillChecked) {
   EXPECT_EQ(keys, (std::vector<std::string>{"sacroiliac", "vl5", "{s}_hip"}));
   // A map of objects: the objects' own keys are checked.
   EXPECT_EQ(error_of(R"({"m": {"happy": {"w": 1}, "sad": {"w": 1, "x": 2}}})",
-                     [](JsonObject root) {
+                     [](const JsonObject& root) {
                        for (const auto& [key, value] : root.object("m").entries())
                          value.object().number("w", 0, 1);
                      }),
@@ -129,17 +130,17 @@ TEST(JsonReader, MapsTakeAnyKeyInKeyOrderAndTheirValuesAreStillChecked) {
 
 TEST(JsonReader, KeysThatAreNotPlainNamesAreQuotedInPaths) {
   EXPECT_EQ(error_of(R"({"phonemes": {"3:": 1, "a\"b": {"c": 1}}})",
-                     [](JsonObject root) {
+                     [](const JsonObject& root) {
                        for (const auto& [key, value] : root.object("phonemes").entries()) value.string();
                      }),
             "t.json: phonemes[\"3:\"]: must be a string, not a number");
-  EXPECT_EQ(
-      error_of(R"({"w": {"{s}_hip": 2}})", [](JsonObject root) { root.object("w").number("{s}_hip", 0, 1); }),
-      "t.json: w[\"{s}_hip\"]: must lie in [0, 1], not 2");
+  EXPECT_EQ(error_of(R"({"w": {"{s}_hip": 2}})",
+                     [](const JsonObject& root) { root.object("w").number("{s}_hip", 0, 1); }),
+            "t.json: w[\"{s}_hip\"]: must lie in [0, 1], not 2");
 }
 
 TEST(JsonReader, MissingValuesAndWrongTypesNameTheirPath) {
-  auto load = [](JsonObject root) {
+  auto load = [](const JsonObject& root) {
     const JsonObject s = root.object("swivel");
     s.number("a", 0, 10);
     s.integer("samples", 8, 720);
@@ -176,7 +177,7 @@ TEST(JsonReader, MissingValuesAndWrongTypesNameTheirPath) {
   EXPECT_EQ(with(R"("name": "n")", R"("name": null)"), "t.json: swivel.name: must be a string, not null");
   EXPECT_EQ(with(R"("on": false)", R"("on": 0)"), "t.json: swivel.on: must be true or false, not a number");
   EXPECT_EQ(error_of(R"({"swivel": []})", load), "t.json: swivel: must be an object, not an array");
-  EXPECT_EQ(error_of(R"({"a": {"b": 1}})", [](JsonObject root) { root.array("a"); }),
+  EXPECT_EQ(error_of(R"({"a": {"b": 1}})", [](const JsonObject& root) { root.array("a"); }),
             "t.json: a: must be an array, not an object");
 }
 
@@ -206,7 +207,7 @@ TEST(JsonReader, RefusesDuplicateKeysDeepNestingAndOtherTopLevels) {
   std::string abyss = "{\"a\": " + std::string(1'000'000, '[');
   EXPECT_THAT(error_of(abyss), HasSubstr("t.json: a[0][0]"));
   std::string fine = "{\"a\": " + std::string(62, '[') + std::string(62, ']') + "}";
-  EXPECT_EQ(error_of(fine, [](JsonObject root) { root.at("a"); }), "");
+  EXPECT_EQ(error_of(fine, [](const JsonObject& root) { root.at("a"); }), "");
 }
 
 TEST(JsonReader, RefusesFilesLargerThanAnyDataFile) {
@@ -217,13 +218,14 @@ TEST(JsonReader, RefusesFilesLargerThanAnyDataFile) {
   EXPECT_THAT(error_of(many + "]}"), HasSubstr("t.json: more than 262144 values"));
   std::string enough = "{\"a\": [0";
   for (int i = 0; i < 10'000; ++i) enough += ",0";
-  EXPECT_EQ(error_of(enough + "]}", [](JsonObject root) { EXPECT_EQ(root.array("a").size(), 10'001u); }),
-            "");
+  EXPECT_EQ(
+      error_of(enough + "]}", [](const JsonObject& root) { EXPECT_EQ(root.array("a").size(), 10'001u); }),
+      "");
 }
 
 TEST(JsonReader, ValuesOfTheLoaderAreExactlyTheWrittenNumbers) {
   read_json(R"({"a": 0.1, "b": 1e-7, "c": -12345678901, "d": 0.30000000000000004, "e": 2})", "t.json",
-            [](JsonObject root) {
+            [](const JsonObject& root) {
               EXPECT_EQ(root.number("a", -1, 1), 0.1);
               EXPECT_EQ(root.number("b", -1, 1), 1e-7);
               EXPECT_EQ(root.number("c", -1e11, 0), -12345678901.0);
