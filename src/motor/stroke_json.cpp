@@ -60,7 +60,8 @@ std::vector<StrokeSequence> parse_stroke_sequences(std::string_view text, std::s
       const std::string where = "sequence '" + seq.name + "'";
       if (seq.strokes.empty()) strokes.fail(where + ": no stroke");
       const std::string problem = validate_strokes(seq.start, seq.strokes);
-      if (!problem.empty()) q.fail(std::string(where).append(": ").append(problem));
+      // Named by the sequence's name, as the figures' own messages name it.
+      if (!problem.empty()) root.fail(std::string(where).append(": ").append(problem));
       out.push_back(std::move(seq));
     }
     return out;

@@ -361,7 +361,7 @@ TEST(ArmIk, EveryMistakeInTheParametersIsNamed) {
     ArmParameters::from_json(text, "arm.json");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "arm.json: search.bisections: missing");
+    EXPECT_STREQ(e.what(), "arm.json: search.bisections: missing (is 'bisection' a misspelling?)");
   }
 }
 
