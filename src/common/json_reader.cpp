@@ -172,8 +172,9 @@ std::pair<std::size_t, std::size_t> line_and_column(std::string_view text, std::
   return {line, column};
 }
 
-// nlohmann's message without its "[json.exception...] parse error at line 1, column 2: " prefix: the line
-// and column are given in coverbal's own form.
+// nlohmann's message without its "[json.exception...] parse error at line 1, column 2: " prefix (the line
+// and column are given in coverbal's own form), and with the bytes above ASCII of the text it echoes written
+// as \xNN: the text may be invalid UTF-8, the message may not.
 std::string parse_problem(const std::string& what) {
   std::string s = what;
   if (s.rfind("[json.exception.", 0) == 0) {
@@ -184,7 +185,19 @@ std::string parse_problem(const std::string& what) {
     const auto colon = s.find(": ");
     if (colon != std::string::npos) s.erase(0, colon + 2);
   }
-  return s;
+  std::string out;
+  for (const char c : s) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x80) {
+      out += c;
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xf];
+    }
+  }
+  return out;
 }
 
 // Builds the tree of JsonNodes from nlohmann's SAX events. Only the innermost open container grows, so the

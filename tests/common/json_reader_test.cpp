@@ -190,6 +190,9 @@ TEST(JsonReader, SyntaxErrorsGiveLineAndColumn) {
   EXPECT_THAT(error_of("{"), HasSubstr("t.json:1:2: invalid JSON: "));
   EXPECT_THAT(error_of("{} {}"), HasSubstr("t.json:1:4: invalid JSON: "));
   EXPECT_THAT(error_of("{\"a\": \"\xff\"}"), HasSubstr("t.json:1:8: invalid JSON: "));
+  // The message echoes the bytes read, but never as invalid UTF-8.
+  EXPECT_THAT(error_of("{\"a\": \"\xff\"}"), HasSubstr("\\xff"));
+  EXPECT_EQ(error_of("{\"a\": \"\xff\"}").find('\xff'), std::string::npos);
   EXPECT_THAT(error_of(R"({"a": 1e400})"), HasSubstr("t.json:1:"));
   EXPECT_THAT(error_of(R"({"a": NaN})"), HasSubstr("t.json:1:7: invalid JSON: "));
   // nlohmann's own prefix is not repeated.
