@@ -9,6 +9,8 @@
 
 #include "../support/alloc_counter.h"
 #include "../support/builtin.h"
+#include "../support/json_mutations.h"
+#include "common/embedded_data.h"
 #include "common/error.h"
 #include "kinematics.h"
 #include "motor/agent.h"
@@ -726,6 +728,17 @@ TEST(MotorEvents, LimbsAreTheArmsAndTheHead) {
   EXPECT_EQ(to_string(Limb::kHead), "head");
   EXPECT_EQ(to_string(Limb::kRightArm), "right_arm");
   EXPECT_NE(limb_of(Arm::kRight), limb_of(Arm::kLeft));
+}
+
+// data/motor/mcp.json loads; unknown keys at every level of it are errors, wrong types and numbers out of
+// range are refused with their path.
+TEST(MotorParams, EveryMistakeInTheParametersIsNamed) {
+  const MotorParams p = MotorParams::from_json(data::file("motor/mcp.json"), "motor/mcp.json");
+  EXPECT_EQ(p.rest_wrist, Vec3d(-0.2, 0.89, 0.03));
+  EXPECT_EQ(p.retraction_c, 2.2);
+  coverbal::testing::expect_every_mistake_refused(
+      data::file("motor/mcp.json"), "motor/mcp.json", {},
+      [](const std::string& text) { MotorParams::from_json(text, "motor/mcp.json"); });
 }
 
 }  // namespace

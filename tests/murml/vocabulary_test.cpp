@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/builtin.h"
+#include "../support/json_mutations.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 #include "murml/body_vocabulary.h"
@@ -266,6 +267,27 @@ TEST(Vocabulary, HandOrientationFromPalmAndFingers) {
     EXPECT_NEAR(q->norm(), 1.0f, 1e-6f);
   }
   EXPECT_FALSE(b.hand_orientation(spec::Arm::kRight, body::Vec3::UnitZ(), body::Vec3::UnitZ()).has_value());
+}
+
+// Unknown keys at every level of data/murml/vocabulary.json are errors; wrong types and numbers out of
+// range are refused with their path.
+TEST(Vocabulary, EveryMistakeInTheTableIsNamed) {
+  const std::string handshapes(data::file("murml/handshapes.json"));
+  coverbal::testing::expect_every_mistake_refused(
+      data::file("murml/vocabulary.json"), "murml/vocabulary.json", {},
+      [&](const std::string& text) { Vocabulary::from_json(text, handshapes); });
+}
+
+TEST(Vocabulary, ACurveDefaultOutsideItsRangeIsRefused) {
+  nlohmann::json j = nlohmann::json::parse(data::file("murml/vocabulary.json"));
+  j["curve_defaults"]["roundness"] = 1.5;
+  try {
+    Vocabulary::from_json(j.dump(), data::file("murml/handshapes.json"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "murml/vocabulary.json: curve_defaults.roundness: must lie within curve_ranges.roundness");
+  }
 }
 
 }  // namespace
