@@ -56,7 +56,7 @@ class Model {
 
   // The parts, for coverbal's own modules (src/production/model_parts.h defines them).
   struct Parts;
-  const Parts& parts() const { return *parts_; }
+  const Parts& parts() const;
 
  private:
   explicit Model(std::unique_ptr<const Parts> parts);

@@ -29,7 +29,7 @@ using namespace production;
 
 namespace {
 
-const std::shared_ptr<const Model>& checked(const std::shared_ptr<const Model>& model) {
+std::shared_ptr<const Model> checked(std::shared_ptr<const Model> model) {
   if (!model) throw Error("Engine: no model (pass Model::builtin() or a model of your own)");
   return model;
 }
@@ -49,7 +49,7 @@ const EngineOptions& checked(const EngineOptions& o) {
 
 struct Engine::Impl {
   Impl(std::shared_ptr<const Model> m, const EngineOptions& o)
-      : model_ptr(checked(m)),
+      : model_ptr(checked(std::move(m))),
         model(model_ptr->parts()),
         options(checked(o)),
         agent(model.skeleton, model.motor, model.trajectory, model.arm),

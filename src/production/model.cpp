@@ -74,6 +74,7 @@ Model::~Model() = default;
 
 std::span<const std::string_view> Model::file_paths() { return kFiles; }
 
+const Model::Parts& Model::parts() const { return *parts_; }
 std::span<const std::string> Model::joint_names() const { return parts_->joint_names; }
 std::span<const std::string> Model::face_channels() const { return parts_->face.channels(); }
 
