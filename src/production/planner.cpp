@@ -62,6 +62,8 @@ void Planner::run() {
       job->plan = std::make_unique<ChunkPlan>(plan_(*job, model_));
     } catch (const std::exception& e) {
       job->error = e.what();
+    } catch (...) {
+      job->error = "planning the chunk failed (an exception that is not a std::exception)";
     }
     {
       // Under the mutex, so that a waiter cannot miss the notification between its check and its sleep.
