@@ -123,4 +123,14 @@ struct Block {
   const Behavior* behavior(std::string_view id) const;
 };
 
+// The warning types of BML feedback (<warningFeedback type="...">), as peers name them.
+enum class WarningType : std::uint8_t {
+  kParsingFailure,
+  kCannotCreateBehavior,
+  kNoSuchTarget,
+  kImpossibleToSchedule,
+  kBehaviorInterrupted,
+};
+std::string_view to_string(WarningType type);  // "PARSING_FAILURE", ...
+
 }  // namespace coverbal::bml

@@ -1,0 +1,69 @@
+// BML benchmarks: timing a block of 10 behaviours (issue 11: BM_ScheduleBmlBlock ≤ 50 µs).
+#include <benchmark/benchmark.h>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "bml/schedule.h"
+
+namespace coverbal::bml {
+namespace {
+
+SyncRef ref(std::string behavior, std::string sync, double offset = 0.0) {
+  return SyncRef{"", std::move(behavior), std::move(sync), offset, {}};
+}
+
+// A speech with four marks and nine behaviours tied to it and to each other, as a dialogue system sends
+// them: gestures and nods on the marks, a gaze over the whole speech, a face lexeme on a gesture's stroke.
+void BM_ScheduleBmlBlock(benchmark::State& state) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Block block;
+  block.id = "bml1";
+  Behavior speech;
+  speech.kind = BehaviorKind::kSpeech;
+  speech.id = "speech1";
+  for (const char* m : {"s1", "s2", "s3", "s4"}) speech.text.push_back({TextItem::Kind::kSync, m, {}});
+  block.behaviors.push_back(speech);
+  std::vector<Layout> layouts = {
+      Layout{{{0.4, 0.4, 0.4}, {0.8, 0.8, 0.8}, {0.7, 0.7, 0.7}, {0.9, 0.9, 0.9}, {0.6, 0.6, 0.6}}}};
+  const Layout motion{{{0.4, 0.2, 1.0},
+                       {0.0, 0.0, kInf},
+                       {0.15, 0.15, 0.15},
+                       {0.15, 0.15, 0.15},
+                       {0.0, 0.0, kInf},
+                       {0.5, 0.3, 1.0}}};
+  const Layout gaze{{{0.3, 0.2, 0.6}, {0.0, 0.0, kInf}, {0.3, 0.2, 0.6}}};
+  const Layout face{{{0.2, 0.1, 0.5}, {0.0, 0.0, kInf}, {0.3, 0.2, 0.6}}};
+  const auto add = [&](BehaviorKind kind, std::string id, std::vector<SyncAttribute> timing,
+                       const Layout& l) {
+    Behavior b;
+    b.kind = kind;
+    b.id = std::move(id);
+    b.timing = std::move(timing);
+    block.behaviors.push_back(std::move(b));
+    layouts.push_back(l);
+  };
+  add(BehaviorKind::kGesture, "g1", {{"stroke", ref("speech1", "s1")}}, motion);
+  add(BehaviorKind::kGesture, "g2", {{"stroke", ref("speech1", "s3")}, {"end", ref("speech1", "end")}},
+      motion);
+  add(BehaviorKind::kHead, "nod1", {{"stroke", ref("speech1", "s2")}}, motion);
+  add(BehaviorKind::kHead, "nod2", {{"start", ref("nod1", "end", 0.2)}}, motion);
+  add(BehaviorKind::kGaze, "gaze1", {{"start", ref("speech1", "start")}, {"end", ref("speech1", "end")}},
+      gaze);
+  add(BehaviorKind::kFaceLexeme, "smile", {{"attackPeak", ref("g1", "stroke")}}, face);
+  add(BehaviorKind::kFaceLexeme, "brows", {{"start", ref("speech1", "s4")}, {"end", ref("g2", "relax")}},
+      face);
+  add(BehaviorKind::kGesture, "g3", {{"start", ref("g1", "end")}}, motion);
+  add(BehaviorKind::kGesture, "g4", {}, motion);
+  block.constraints.push_back(Synchronize{{ref("g4", "stroke"), ref("nod2", "stroke")}, {}});
+  for (auto _ : state) {
+    Schedule s = schedule(block, layouts);
+    benchmark::DoNotOptimize(s);
+  }
+  state.counters["behaviours"] = static_cast<double>(block.behaviors.size());
+}
+BENCHMARK(BM_ScheduleBmlBlock);
+
+}  // namespace
+}  // namespace coverbal::bml
