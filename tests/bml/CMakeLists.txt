@@ -1,2 +1,3 @@
 coverbal_add_test(test_bml MODULES bml
-  SOURCES schedule_test.cpp)
+  SOURCES schedule_test.cpp feedback_test.cpp
+  LIBS pugixml::pugixml)
