@@ -6,3 +6,7 @@ target_link_libraries(coverbal_bml_judge PUBLIC pugixml::pugixml)
 
 add_executable(coverbal-bml-judge judge_main.cpp)
 target_link_libraries(coverbal-bml-judge PRIVATE coverbal_bml_judge)
+
+coverbal_add_test(test_bml_judge
+  SOURCES case_test.cpp scenario_test.cpp feedback_test.cpp judge_test.cpp
+  LIBS coverbal_bml_judge)
