@@ -191,6 +191,14 @@ int Skeleton::require(std::string_view name) const {
   return j;
 }
 
+const HingeLimit& Skeleton::require_hinge(std::string_view name) const {
+  const int j = require(name);
+  if (limits_[j].kind != LimitKind::kHinge) {
+    throw Error("skeleton: joint '" + std::string(name) + "' must be a hinge");
+  }
+  return hinge(j);
+}
+
 float Skeleton::violation(int j, const Quat& q) const {
   switch (limits_[j].kind) {
     case LimitKind::kFree:

@@ -2,6 +2,7 @@
 // limits. Built once from data (data/skeleton.json) and constant afterwards; any number of agents share it.
 #pragma once
 
+#include <cassert>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -48,9 +49,21 @@ class Skeleton {
   int require(std::string_view name) const;  // throws coverbal::Error if none
 
   const JointLimit& limit(int j) const { return limits_[j]; }
-  const HingeLimit& hinge(int j) const { return hinges_[limits_[j].index]; }
-  const EulerLimit& euler(int j) const { return eulers_[limits_[j].index]; }
-  const ReachCone& cone(int j) const { return cones_[limits_[j].index]; }
+  // The limits of joint j, which must be of that kind (limit(j).kind).
+  const HingeLimit& hinge(int j) const {
+    assert(limits_[j].kind == LimitKind::kHinge);
+    return hinges_[limits_[j].index];
+  }
+  const EulerLimit& euler(int j) const {
+    assert(limits_[j].kind == LimitKind::kEuler);
+    return eulers_[limits_[j].index];
+  }
+  const ReachCone& cone(int j) const {
+    assert(limits_[j].kind == LimitKind::kReachCone);
+    return cones_[limits_[j].index];
+  }
+  // The hinge of the joint named `name`; throws coverbal::Error if there is no such joint or it is no hinge.
+  const HingeLimit& require_hinge(std::string_view name) const;
 
   // Radians by which a local rotation of joint j lies outside its limits (0 within them).
   float violation(int j, const Quat& local) const;

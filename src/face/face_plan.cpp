@@ -48,7 +48,7 @@ FacePlan FacePlan::build(const FaceModel& model, const body::Skeleton& skeleton,
                          const FacePlanOptions& options) {
   FacePlan plan;
   plan.model_ = &model;
-  const auto& hinge = skeleton.hinge(skeleton.require("temporomandibular"));
+  const auto& hinge = skeleton.require_hinge("temporomandibular");
   plan.jaw_min_ = hinge.range.min;
   plan.jaw_max_ = hinge.range.max;
 
@@ -218,9 +218,8 @@ std::vector<float> FacePlan::bake(double fps, int frames) const {
   return out;
 }
 
-body::Quat jaw_rotation(const body::Skeleton& skeleton, float angle) {
-  const auto& hinge = skeleton.hinge(skeleton.require("temporomandibular"));
-  return hinge.rotation(hinge.range.clamp(angle));
+body::Quat jaw_rotation(const body::HingeLimit& jaw, float angle) {
+  return jaw.rotation(jaw.range.clamp(angle));
 }
 
 }  // namespace coverbal::face

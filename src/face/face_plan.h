@@ -119,7 +119,8 @@ class FacePlan {
   std::vector<ExpressionTrack> expressions_;
 };
 
-// The temporomandibular joint's local rotation for a jaw angle (clamped into its hinge range).
-body::Quat jaw_rotation(const body::Skeleton& skeleton, float angle);
+// The temporomandibular joint's local rotation for a jaw angle (clamped into its hinge range, `jaw`:
+// Skeleton::require_hinge("temporomandibular")).
+body::Quat jaw_rotation(const body::HingeLimit& jaw, float angle);
 
 }  // namespace coverbal::face

@@ -132,11 +132,14 @@ ArmModel ArmModel::build(const body::Skeleton& s, Arm side, const ArmParameters&
   a.upper_axis = s.offset(a.elbow).normalized();
   a.forearm_axis = s.offset(a.wrist).normalized();
   const int middle = joint("middle1");
+  if (!(a.upper_length > 1e-4f) || !(a.forearm_length > 1e-4f) || !(s.offset(middle).norm() > 1e-4f)) {
+    throw Error("arm IK: the upper arm, the forearm and the hand must have a length");
+  }
   a.hand_axis = s.offset(middle).normalized();
   a.hinge_axis = s.hinge(a.elbow).axis;
   a.flexion = s.hinge(a.elbow).range;
-  if (std::abs(a.upper_axis.dot(a.hinge_axis)) > 1e-3f ||
-      std::abs(a.forearm_axis.dot(a.hinge_axis)) > 1e-3f) {
+  if (!(std::abs(a.upper_axis.dot(a.hinge_axis)) <= 1e-3f) ||
+      !(std::abs(a.forearm_axis.dot(a.hinge_axis)) <= 1e-3f)) {
     throw Error("arm IK: the elbow's hinge axis must be perpendicular to upper arm and forearm");
   }
   body::Mat3 rest;

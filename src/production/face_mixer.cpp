@@ -16,6 +16,7 @@ constexpr std::uint64_t kBlinkSeed = 0x5eedu;
 FaceMixer::FaceMixer(const Model::Parts& model)
     : model_(model),
       jaw_(model.skeleton.require("temporomandibular")),
+      jaw_hinge_(model.skeleton.require_hinge("temporomandibular")),
       weights_(model.face.channel_count(), 0.0f),
       scratch_(model.face.channel_count(), 0.0f) {
   renew_blinks(0.0);
@@ -42,7 +43,7 @@ void FaceMixer::mix(double t, const face::FacePlan* speaking, double start, body
   blinks_.sample(t - blink_epoch_, scratch_);
   const int blink = model_.face.blink_channel();
   weights_[blink] = scratch_[blink];
-  pose.local[jaw_] = face::jaw_rotation(model_.skeleton, jaw_angle);
+  pose.local[jaw_] = face::jaw_rotation(jaw_hinge_, jaw_angle);
 }
 
 }  // namespace coverbal::production

@@ -31,6 +31,7 @@ class FaceMixer {
 
   const Model::Parts& model_;
   int jaw_ = -1;
+  const body::HingeLimit& jaw_hinge_;
   face::FacePlan blinks_;
   double blink_epoch_ = 0.0;  // the engine time the blink plan starts at
   std::vector<float> weights_, scratch_;

@@ -3,13 +3,16 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include "common/embedded_data.h"
 #include "common/error.h"
+#include "common/json_reader.h"
+#include "common/read_input.h"
+#include "motor/agent.h"
+#include "production/face_mixer.h"
 #include "production/model_parts.h"
+#include "production/motor_dispatch.h"
 
 namespace coverbal {
 
@@ -30,9 +33,6 @@ std::string model_files() {
   for (const std::string_view f : kFiles) out += (out.empty() ? "" : ", ") + std::string(f);
   return out;
 }
-
-// The largest model file read from a folder (the built-in ones are far smaller).
-constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{16} << 20;
 
 }  // namespace
 
@@ -104,12 +104,9 @@ std::shared_ptr<const Model> Model::load(const std::filesystem::path& folder) {
                   ")");
     }
     if (!is_model_file(path)) continue;  // the avatar's or the voices': not the model's
-    if (it->file_size(ec) > kMaxFileBytes) throw Error(it->path().string() + ": larger than 16 MiB");
-    std::ifstream in(it->path(), std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in || ec) throw Error(it->path().string() + ": cannot be read");
-    files.push_back({path, text.str()});
+    Input in = read_input(it->path(), data::kMaxDataFileBytes);
+    if (!in.ok()) throw Error(in.name + ": " + in.message);
+    files.push_back({path, std::move(in.bytes)});
   }
   if (ec) throw Error(folder.string() + ": cannot be read: " + ec.message());
   return build(files, folder);
@@ -126,6 +123,17 @@ std::shared_ptr<const Model> Model::build(const std::vector<ModelFile>& files,
     }
     return {data::file(path), std::string(path)};
   });
+  // What an engine needs of the body beyond what each file's reader checks — the arm chains and their
+  // limits, the eyes, the neck, the jaw's hinge — is checked by building an engine's body parts once, here:
+  // a model that loads can drive any number of engines.
+  try {
+    motor::Agent agent(parts->skeleton, parts->motor, parts->trajectory, parts->arm);
+    const production::MotorDispatch dispatch(*parts, agent);
+    const production::FaceMixer face(*parts);
+  } catch (const std::exception& e) {
+    const std::string source = folder.empty() ? std::string("the model files") : folder.string();
+    throw Error(source + ": this model cannot drive an engine: " + e.what());
+  }
   return std::shared_ptr<const Model>(new Model(std::move(parts)));
 }
 

@@ -129,7 +129,7 @@ TEST(FacePlan, JawOpensForVowelsWithinTheHingeLimits) {
     const float a = plan.jaw_angle(t);
     ASSERT_GE(a, hinge.range.min);
     ASSERT_LE(a, hinge.range.max);
-    ASSERT_TRUE(sk.within_limits(jaw, jaw_rotation(sk, a))) << t;
+    ASSERT_TRUE(sk.within_limits(jaw, jaw_rotation(sk.require_hinge("temporomandibular"), a))) << t;
     ASSERT_FLOAT_EQ(a, at(plan, t).jaw);
   }
   float open = 0.0f, closed = 1.0f;
@@ -140,8 +140,8 @@ TEST(FacePlan, JawOpensForVowelsWithinTheHingeLimits) {
   }
   EXPECT_GT(open, closed + 4.0f * body::kDegToRad);
   // Out of range angles are clamped when turned into a rotation.
-  EXPECT_TRUE(sk.within_limits(jaw, jaw_rotation(sk, 2.0f)));
-  EXPECT_TRUE(sk.within_limits(jaw, jaw_rotation(sk, -2.0f)));
+  EXPECT_TRUE(sk.within_limits(jaw, jaw_rotation(sk.require_hinge("temporomandibular"), 2.0f)));
+  EXPECT_TRUE(sk.within_limits(jaw, jaw_rotation(sk.require_hinge("temporomandibular"), -2.0f)));
 }
 
 TEST(FacePlan, BrowsRiseOnAccentsMostOnTheNucleus) {

@@ -83,6 +83,41 @@ TEST(Model, BadFilesAreErrorsNamingTheFile) {
             std::string::npos);
 }
 
+// data/skeleton.json with `change` applied to the joint named `name`.
+std::string changed_skeleton(const std::string& name, const std::function<void(json&)>& change) {
+  json j = json::parse(data::file("skeleton.json"));
+  for (auto& joint : j["joints"]) {
+    if (joint["name"] == name) change(joint);
+  }
+  return j.dump();
+}
+
+TEST(Model, ABodyAnEngineCannotDriveIsRefusedWhenTheModelIsMade) {
+  // Each skeleton reads well on its own; the engine needs more of it: a jaw that is a hinge, both eyes, arms
+  // with a length. The model is refused (by the vocabulary placed on the body, or by an engine's body parts
+  // built once), never an engine made of it later.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {changed_skeleton("temporomandibular",
+                        [](json& joint) {
+                          joint["limits"] = json::parse(
+                              R"({"type": "euler", "axes": [{"axis": "x", "min": 0, "max": 28}]})");
+                        }),
+       "temporomandibular"},
+      {changed_skeleton("l_eyeball_joint", [](json& joint) { joint["name"] = "l_eye"; }),
+       "no joint named 'l_eyeball_joint'"},
+      {changed_skeleton("r_wrist",
+                        [](json& joint) {
+                          joint["offset"] = json::array({0.0, 0.0, 0.0});
+                        }),
+       "must have a length"},
+  };
+  for (const auto& [skeleton, expected] : cases) {
+    const std::string message = message_of([&] { Model::from_files({{"skeleton.json", skeleton}}); });
+    ASSERT_FALSE(message.empty()) << expected;
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
+  }
+}
+
 TEST(Model, AFolderLaidOutAsDataReplacesTheFilesItHolds) {
   const fs::path dir = fs::temp_directory_path() / ("coverbal-model-test-" + std::to_string(::getpid()));
   fs::remove_all(dir);
