@@ -50,10 +50,19 @@ void check_tokens(const spec::Utterance& u, std::vector<spec::Diagnostic>& out) 
   }
 }
 
-// The utterance's speech estimated at the rate, pauses included: past the limit, an error at the first word
-// that no longer fits, before anything is synthesized.
+// The utterance's speech estimated at the rate, pauses included, and its gestures timed in seconds: past the
+// limit, an error at the first word that no longer fits (or the gesture's timing), before anything is
+// synthesized.
 void check_duration(const ValidUtterance& u, const Model::Parts& model, const ValidationOptions& options,
                     std::vector<spec::Diagnostic>& out) {
+  for (const spec::Gesture& g : u.spec.gestures) {
+    if (g.timing && g.timing->end > options.max_duration) {
+      out.push_back({spec::Severity::kError, g.timing->where,
+                     "the gesture '" + g.id + "' is timed to end at " + seconds(g.timing->end) +
+                         ", past the limit of " + seconds(options.max_duration) + " per utterance"});
+      return;
+    }
+  }
   const double per_word = 60.0 / std::max(options.rate, 1);
   double t = model.production.lead_in;
   for (std::size_t c = 0; c < u.segmentation.chunks.size(); ++c) {

@@ -73,12 +73,13 @@ Recording record(Engine& engine, const RecordOptions& options) {
     }
     if (options.cancelled && options.cancelled()) throw Cancelled();
     if (t > options.max_duration) {
-      throw Error("record: the performance runs longer than " + std::to_string(options.max_duration) + " s");
+      throw PerformanceFailed("record: the performance runs longer than " +
+                              std::to_string(options.max_duration) + " s");
     }
     ++frame;
     engine.advance(static_cast<double>(frame) * dt - engine.time());
     check_errors();
-    if (!error.empty()) throw Error(error);
+    if (!error.empty()) throw PerformanceFailed(error);
     capture();
     if (options.progress && frame % 600 == 0) options.progress(engine.time());
   }

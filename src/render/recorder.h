@@ -32,8 +32,11 @@ struct Recording {
 
 struct RecordOptions {
   double fps = 60.0;
-  double tail = 0.25;                                 // s recorded after the engine is idle, the body at rest
-  double max_duration = production::kMaxPerformance;  // s: longer performances are an error
+  double tail = 0.25;  // s recorded after the engine is idle, the body at rest
+  // s: a performance still running then is stopped (PerformanceFailed). Twice the longest performance
+  // validation accepts (production::kMaxPerformance, estimated from the words at the rate), so that what
+  // `check` accepts is recorded whole; the limit only bounds memory.
+  double max_duration = 2.0 * production::kMaxPerformance;
   // Called now and then with the simulated time (for progress on long inputs).
   std::function<void(double)> progress;
   // Asked once a frame: true stops the recording (Cancelled is thrown).
@@ -46,8 +49,14 @@ class Cancelled : public Error {
   Cancelled() : Error("cancelled") {}
 };
 
-#include "body/skeleton.h"
-#include "common/error.h"
+// What record() throws when the engine could not perform what it was given: a chunk's planning failed (the
+// synthesizer), or the performance ran past RecordOptions::max_duration. Not the input's fault (it was
+// validated): coverbal render exits 3.
+class PerformanceFailed : public Error {
+ public:
+  using Error::Error;
+};
+
 Recording record(Engine& engine, const RecordOptions& options = {});
 
 // The speed (m/s) of a joint's position over the recorded frames (central differences; one-sided at the

@@ -88,6 +88,9 @@ RenderResult perform(const fs::path& input, const RenderOptions& options) {
   } catch (const speech::VoiceUnavailable& e) {
     r.status = 3;
     r.message = e.what();
+  } catch (const PerformanceFailed& e) {
+    r.status = 3;
+    r.message = name + ": error: " + e.what();
   } catch (const Error& e) {
     r.status = 1;
     r.message = name + ": error: " + e.what();

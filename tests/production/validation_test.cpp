@@ -102,6 +102,21 @@ TEST(Validation, AnUtteranceLongerThanAnHourAtTheRateIsRefusedAtTheFirstWordPast
   EXPECT_TRUE(validate_text(utterance(words), {.rate = 450}).ok());
 }
 
+TEST(Validation, AGestureTimedPastTheLimitIsRefusedAtItsTiming) {
+  const std::string text = R"(<definition><utterance><behaviorspec><gesture id="g1">
+<timing onset="0" end="120"/><constraints><static slot="HandShape" value="ASL5"/></constraints>
+</gesture></behaviorspec></utterance></definition>)";
+  EXPECT_TRUE(validate_text(text, {.max_duration = 120.0}).ok());
+  const Validation v = validate_text(text, {.max_duration = 100.0});
+  ASSERT_FALSE(v.ok());
+  const spec::Diagnostic* d = first_error(v);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->where.line, 2);
+  EXPECT_EQ(d->where.column, 1);
+  EXPECT_NE(d->message.find("'g1' is timed to end at 120 s, past the limit of 100 s"), std::string::npos)
+      << d->message;
+}
+
 TEST(Validation, ErrorsAboutWordsAreBoundedOnHostileInput) {
   std::string words;
   for (int k = 0; k < 5000; ++k) words += "\U0001F600 ";
