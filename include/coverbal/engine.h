@@ -126,8 +126,12 @@ class Engine {
   SubmitResult submit_murml(std::string_view text, std::string_view file_name);
   SubmitResult submit(const spec::Utterance& utterance);
 
+  // The latest time an engine's clock may reach (seconds, about 31 years).
+  static constexpr double kMaxClock = 1e9;
+
   // Simulated clock: moves time forward by dt seconds and runs the frame at the new time. Refuses (returns
-  // false, changing nothing) a negative or non-finite dt, and on a wall-clock engine.
+  // false, changing nothing) a negative or non-finite dt, one that would take the clock past kMaxClock, and
+  // on a wall-clock engine.
   bool advance(double dt);
   // Wall clock: moves time to now (seconds since the engine was made) and runs the frame. Returns false,
   // changing nothing, on a simulated-clock engine.

@@ -240,7 +240,7 @@ SubmitResult Engine::submit(const spec::Utterance& utterance) { return impl_->su
 bool Engine::advance(double dt) {
   if (impl_->options.clock != Clock::kSimulated || !std::isfinite(dt) || dt < 0.0) return false;
   const double t = impl_->now + dt;
-  if (!std::isfinite(t)) return false;
+  if (!(t <= kMaxClock)) return false;
   impl_->step(t);
   return true;
 }

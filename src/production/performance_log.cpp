@@ -33,7 +33,12 @@ std::vector<Event> PerformanceLog::poll() {
   if (dropped_ > 0) {
     Event w;
     w.kind = Event::Kind::kWarning;
-    w.time = events_.empty() ? 0.0 : events_.front().time;
+    // The earliest kept event's time, so that the warning stays first after the sort below.
+    w.time = events_.empty()
+                 ? 0.0
+                 : std::min_element(events_.begin(), events_.end(), [](const Event& a, const Event& b) {
+                     return a.time < b.time;
+                   })->time;
     w.text = std::to_string(dropped_) + " events were dropped: more than " + std::to_string(max_events_) +
              " were waiting for poll_events()";
     out.push_back(std::move(w));
@@ -41,7 +46,6 @@ std::vector<Event> PerformanceLog::poll() {
   }
   for (auto& e : events_) out.push_back(std::move(e));
   events_.clear();
-  // (The dropped-events warning carries the first kept event's time, so it stays first.)
   std::stable_sort(out.begin(), out.end(), [](const Event& a, const Event& b) { return a.time < b.time; });
   return out;
 }

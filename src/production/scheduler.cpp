@@ -35,8 +35,13 @@ GestureTiming timed_synchrony(GesturePlan& plan, const spec::Timing& timing, con
 }
 
 bool Scheduler::previous_over(const UtteranceEntry& u, Blackboard& board) const {
-  const UtteranceEntry* previous = board.utterance(u.id - 1);
-  return previous == nullptr || previous->done;  // retired ones are over
+  // Every one before it (retired ones are over): an utterance that failed before it began is done at once,
+  // while the one before it may still perform.
+  for (const UtteranceEntry& earlier : board.utterances()) {
+    if (earlier.id >= u.id) break;
+    if (!earlier.done) return false;
+  }
+  return true;
 }
 
 void Scheduler::run(double t, Blackboard& board, PerformanceLog& log) {

@@ -94,6 +94,31 @@ TEST(Engine, AChunkThatCannotBePlannedDropsTheRestOfItsUtteranceOnly) {
   EXPECT_GT(second_speech_start, first_words_end + 0.2);
 }
 
+TEST(Engine, AnUtteranceThatFailsBeforeItBeginsDoesNotLetTheNextOneOverlapTheOneBefore) {
+  Engine e;
+  EngineAccess::set_plan_function(e, [](const production::PlanJob& job, const Model::Parts& model) {
+    if (job.utterance->spec.file == "fails.xml") throw Error("the synthesizer failed");
+    return production::plan_job(job, model);
+  });
+  for (const char* name : {"first.xml", "fails.xml", "third.xml"}) {
+    ASSERT_TRUE(e.submit_murml("<definition><utterance><specification>Hello there, my good friend, how are "
+                               "you today?</specification></utterance></definition>",
+                               name)
+                    .ok());
+  }
+  const auto events = run_to_idle(e);
+  double first_speech_end = -1.0, third_speech_start = -1.0;
+  int errors = 0;
+  for (const Event& ev : events) {
+    if (ev.kind == Event::Kind::kError) ++errors;
+    if (ev.kind == Event::Kind::kSpeechStart && ev.utterance == 0) first_speech_end = ev.speech->end();
+    if (ev.kind == Event::Kind::kSpeechStart && ev.utterance == 2) third_speech_start = ev.time;
+  }
+  EXPECT_EQ(errors, 1);
+  ASSERT_GT(first_speech_end, 0.0);
+  EXPECT_GE(third_speech_start, first_speech_end);
+}
+
 TEST(Engine, WhatNoVoiceCanSpeakIsRefusedAtSubmitWithItsLocation) {
   Engine e;
   const SubmitResult r = e.submit_murml(
@@ -208,7 +233,7 @@ TEST(Engine, TheClockRefusesStepsItCannotTake) {
   ASSERT_TRUE(e.advance(0.5));
   for (const double dt :
        {-1.0, -1e-9, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-        std::numeric_limits<double>::quiet_NaN()}) {
+        std::numeric_limits<double>::quiet_NaN(), Engine::kMaxClock, std::numeric_limits<double>::max()}) {
     EXPECT_FALSE(e.advance(dt)) << dt;
     EXPECT_DOUBLE_EQ(e.time(), 0.5);
   }
