@@ -14,6 +14,8 @@
 #include "cli/command.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
+#include "common/json_reader.h"
+#include "common/read_input.h"
 #include "io/svg.h"
 #include "motor/stroke_json.h"
 #include "motor/trajectory.h"
@@ -194,15 +196,13 @@ int run() {
   if (data_file.empty()) {
     text = std::string(data::file("motor/figures.json"));
   } else {
-    std::ifstream in(data_file, std::ios::binary);
-    if (!in) {
-      std::cerr << data_file << ": error: cannot read the file\n";
+    Input in = read_input(data_file, data::kMaxDataFileBytes);
+    if (!in.ok()) {
+      std::cerr << in.name << ": error: " << in.message << "\n";
       return kInvalidInput;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-    source = data_file;
+    text = std::move(in.bytes);
+    source = in.name;
   }
   std::vector<motor::StrokeSequence> seqs;
   try {

@@ -47,7 +47,7 @@ using detail::JsonSource;
 
 constexpr int kMaxDepth = 64;
 // The largest data file is 60 KB; these bound the memory a caller's file can take (about 130 bytes a value).
-constexpr std::size_t kMaxBytes = 4u << 20;
+constexpr std::size_t kMaxBytes = kMaxDataFileBytes;
 constexpr std::size_t kMaxValues = 1u << 18;
 
 [[noreturn]] void fail_at(const JsonSource* source, const std::string& path, std::string_view message) {

@@ -30,6 +30,9 @@
 
 namespace coverbal::data {
 
+// The largest data file read (the largest built-in one is 60 KB): larger ones are refused.
+inline constexpr std::size_t kMaxDataFileBytes = std::size_t{4} << 20;
+
 namespace detail {
 struct JsonNode;
 struct JsonSource;

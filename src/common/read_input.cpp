@@ -152,4 +152,10 @@ Input read_input(const std::filesystem::path& path, const InputOptions& options)
   return in;
 }
 
+Input read_input(const std::filesystem::path& path, std::size_t max_bytes) {
+  InputOptions options;
+  options.max_bytes = max_bytes;
+  return read_input(path, options);
+}
+
 }  // namespace coverbal

@@ -49,5 +49,7 @@ std::string input_name(const std::filesystem::path& path);
 
 // Reads the whole input at `path` ("-": standard input, which is left open).
 Input read_input(const std::filesystem::path& path, const InputOptions& options = {});
+// The same with a byte limit of its own (a data file's, for instance).
+Input read_input(const std::filesystem::path& path, std::size_t max_bytes);
 
 }  // namespace coverbal

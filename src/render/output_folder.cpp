@@ -123,7 +123,7 @@ bool is_staging_name(std::string_view name) {
 }
 
 std::string staging_name() {
-  static std::random_device device;
+  thread_local std::random_device device;  // one per thread: renders may run on several
   const std::uint64_t v = (std::uint64_t{device()} << 32) ^ device();
   std::array<char, kIdDigits + 1> digits{};
   std::snprintf(digits.data(), digits.size(), "%016llx", static_cast<unsigned long long>(v));

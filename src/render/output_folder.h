@@ -1,6 +1,7 @@
 // OUTDIR of `coverbal render`: the new files are written into a staging folder on OUTDIR's own filesystem
 // and put in by one step that a crash cannot split, so OUTDIR holds the old set of render files or the new
-// one, never a mix and never a partial file. Entries of OUTDIR that the render does not write are kept.
+// one, never a partial file (and never a mix, except for a moment under the roll-forward scheme below, which
+// the next render completes). Entries of OUTDIR that the render does not write are kept.
 //
 // Where the staging folder is: OUTDIR's real target is found first (a symlinked OUTDIR stays a symlink).
 // The staging folder goes beside that target, `.coverbal-` and 16 hex digits (fixed length, so OUTDIR's
@@ -38,7 +39,8 @@ class OutputFolder {
   enum class Scheme { kNone, kCreate, kExchange, kRollForward };
 
   // Resolves `outdir`, creates the folders above it, cleans stale staging folders and creates this render's
-  // staging folder, locked. Throws coverbal::Error (nothing is changed then).
+  // staging folder, locked. Throws coverbal::Error; OUTDIR's files are unchanged then (the folders above it
+  // may have been created, and stale staging folders removed).
   explicit OutputFolder(const std::filesystem::path& outdir);
   // Removes the staging folder unless commit() passed its commit point.
   ~OutputFolder();
