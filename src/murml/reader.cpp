@@ -13,18 +13,15 @@
 
 #include "murml/text.h"
 #include "murml/vocabulary.h"
+#include "murml/xml_reader.h"
 
 namespace coverbal::murml {
 namespace {
 
+using detail::element;
+using detail::in_quotes;
+using detail::local_name;
 using spec::SourceLocation;
-
-// Element and attribute names without a namespace prefix (murml:static is static).
-std::string_view local_name(const char* name) {
-  std::string_view n(name);
-  const std::size_t colon = n.rfind(':');
-  return colon == std::string_view::npos ? n : n.substr(colon + 1);
-}
 
 // Attributes taking true or false (not a spec enumeration).
 constexpr spec::Spelling<bool> kBooleans[] = {{"true", true}, {"false", false}};
@@ -38,9 +35,6 @@ std::vector<std::string_view> names_of(std::span<const spec::Spelling<T>> table)
 
 // The constraint elements, as NodeKind names them.
 std::vector<std::string_view> constraint_elements() { return names_of(spec::spellings<spec::NodeKind>()); }
-
-std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
-std::string element(std::string_view s) { return "<" + std::string(s) + ">"; }
 
 std::string format_number(double v) {
   std::ostringstream os;
@@ -63,134 +57,9 @@ bool has_element_child(const pugi::xml_node& n) {
       n.find_child([](const pugi::xml_node& c) { return c.type() == pugi::node_element; }));
 }
 
-class Reader {
- public:
-  Reader(std::string_view text, const LineIndex& lines, Diagnostics& diagnostics,
-         const Vocabulary& vocabulary, const ReadOptions& options)
-      : text_(text), lines_(lines), diag_(diagnostics), options_(options), vocabulary_(vocabulary) {}
+}  // namespace
 
-  void read(const pugi::xml_document& doc, spec::Utterance& out);
-
- private:
-  // --- locations -------------------------------------------------------------------------------------------
-  SourceLocation at(const pugi::xml_node& n) const {
-    const std::ptrdiff_t offset = n.offset_debug();
-    if (offset < 0) return {lines_.file(), 0, 0};
-    // An element's offset is its name; point at its '<'.
-    const std::size_t o = static_cast<std::size_t>(offset);
-    return lines_.at(n.type() == pugi::node_element && o > 0 ? o - 1 : o);
-  }
-  // Offset of attribute `name` of element n in the text (its name, or the first character of its value).
-  std::size_t attribute_offset(const pugi::xml_node& n, std::string_view name, bool value) const;
-  SourceLocation attr_at(const pugi::xml_node& n, std::string_view name, bool value = true) const {
-    const std::size_t o = attribute_offset(n, name, value);
-    return o == std::string_view::npos ? at(n) : lines_.at(o);
-  }
-  // The first character of an attribute's value after leading white space: where its symbols start.
-  SourceLocation value_at(const pugi::xml_node& n, std::string_view name) const {
-    const std::size_t o = attribute_offset(n, name, true);
-    if (o == std::string_view::npos) return at(n);
-    const std::string raw = source_value(n, name, attribute(n, name).value());
-    const std::size_t lead = raw.find_first_not_of(" \t\r\n");
-    return lines_.at(o + (lead == std::string_view::npos ? 0 : lead));
-  }
-  // An attribute's value as written in the file when it has no references (&...;): pugixml turns its line
-  // breaks and tabs into spaces (a CR LF into one), which would shift the lines and columns of the symbols in
-  // it. White space is white space to every consumer, so the written form reads the same. With references,
-  // pugixml's `converted` value.
-  std::string source_value(const pugi::xml_node& n, std::string_view name, std::string_view converted) const {
-    const std::size_t o = attribute_offset(n, name, true);
-    if (o == std::string_view::npos || o == 0) return std::string(converted);
-    const std::size_t close = text_.find(text_[o - 1], o);
-    if (close == std::string_view::npos) return std::string(converted);
-    const std::string_view raw = text_.substr(o, close - o);
-    if (raw.find('&') != std::string_view::npos) return std::string(converted);
-    return std::string(raw);
-  }
-
-  // --- attributes ------------------------------------------------------------------------------------------
-  pugi::xml_attribute attribute(const pugi::xml_node& n, std::string_view name) const {
-    for (pugi::xml_attribute a : n.attributes()) {
-      if (local_name(a.name()) == name && std::string_view(a.name()).substr(0, 6) != "xmlns:") return a;
-    }
-    return {};
-  }
-  std::optional<std::string> attr(const pugi::xml_node& n, std::string_view name) {
-    const pugi::xml_attribute a = attribute(n, name);
-    if (!a) return std::nullopt;
-    const std::size_t o = attribute_offset(n, name, true);
-    if (o != std::string_view::npos && o > 0) check_entities(o, text_.find(text_[o - 1], o));
-    return std::string(a.value());
-  }
-  // A required attribute's trimmed value; `expected` describes it for the error (or `describe` builds that).
-  std::optional<std::string> required(const pugi::xml_node& n, std::string_view name,
-                                      std::string_view expected,
-                                      const std::function<std::string()>& describe = {}) {
-    auto v = attr(n, name);
-    if (!v || trim(*v).empty()) {
-      const std::string what = describe ? describe() : std::string(expected);
-      if (!v) {
-        diag_.error(at(n), element(local_name(n.name())) + " needs the attribute " + std::string(name) +
-                               " (" + what + ")");
-      } else {
-        diag_.error(attr_at(n, name), "empty " + std::string(name) + " on " + element(local_name(n.name())) +
-                                          ": expected " + what);
-      }
-      return std::nullopt;
-    }
-    return std::string(trim(*v));
-  }
-  void check_attributes(const pugi::xml_node& n, std::initializer_list<std::string_view> allowed);
-  std::optional<double> number(const pugi::xml_node& n, std::string_view name, double lo, double hi,
-                               std::string_view unit, bool is_required);
-  // An attribute naming a value of `table`; an alias of `alias_kind` is read with a warning.
-  template <class T>
-  bool enumeration(const pugi::xml_node& n, std::string_view name, std::span<const spec::Spelling<T>> table,
-                   std::string_view alias_kind, T& out, bool is_required);
-  // The same for a spec enumeration, by its one table.
-  template <class T>
-  bool enumeration(const pugi::xml_node& n, std::string_view name, std::string_view alias_kind, T& out,
-                   bool is_required) {
-    return enumeration(n, name, spec::spellings<T>(), alias_kind, out, is_required);
-  }
-  // Reports entity references other than the predefined and numeric ones in the raw text [begin, end).
-  void check_entities(std::size_t begin, std::size_t end);
-  // The same for a text node (CDATA holds no references).
-  void check_entities(const pugi::xml_node& text) {
-    const std::ptrdiff_t o = text.offset_debug();
-    if (text.type() != pugi::node_pcdata || o < 0) return;
-    check_entities(static_cast<std::size_t>(o), text_.find('<', static_cast<std::size_t>(o)));
-  }
-
-  // --- structure -------------------------------------------------------------------------------------------
-  void unexpected(const pugi::xml_node& child, const pugi::xml_node& parent,
-                  std::span<const std::string_view> expected);
-  void text_ignored(const pugi::xml_node& child, const pugi::xml_node& parent);
-  void read_utterance(const pugi::xml_node& n, spec::Utterance& out);
-  void read_specification(const pugi::xml_node& n, std::vector<spec::Token>& tokens);
-  void read_behaviorspec(const pugi::xml_node& n, spec::Utterance& out);
-  std::optional<spec::Gesture> read_gesture(const pugi::xml_node& n, spec::GestureForm form);
-  std::optional<spec::Gesture> read_description(const pugi::xml_node& n, spec::GestureForm form);
-  void read_bml(const pugi::xml_node& n, spec::Utterance& out);
-  // One constraint from the children of n (several are read as one parallel).
-  std::optional<spec::Constraint> read_constraint_children(const pugi::xml_node& n, int depth);
-  void read_constraints(const pugi::xml_node& n, std::vector<spec::Constraint>& out, int depth);
-  std::optional<spec::Constraint> read_constraint(const pugi::xml_node& n, int depth);
-  bool read_static(const pugi::xml_node& n, spec::Constraint& c);
-  bool read_dynamic(const pugi::xml_node& n, spec::Constraint& c);
-  std::optional<spec::DynamicElement> read_element(const pugi::xml_node& n);
-  std::optional<spec::Keyframing> read_keyframing(const pugi::xml_node& n);
-  std::optional<spec::Frame> read_frame(const pugi::xml_node& n);
-  bool read_posture(const pugi::xml_node& n, std::vector<spec::PostureEntry>& entries);
-  void check_affiliates(spec::Utterance& out);
-
-  std::string_view text_;
-  const LineIndex& lines_;
-  Diagnostics& diag_;
-  const ReadOptions& options_;
-  const Vocabulary& vocabulary_;
-  bool have_utterance_ = false;
-};
+namespace detail {
 
 std::size_t Reader::attribute_offset(const pugi::xml_node& n, std::string_view name, bool value) const {
   const std::ptrdiff_t start = n.offset_debug();
@@ -220,7 +89,7 @@ std::size_t Reader::attribute_offset(const pugi::xml_node& n, std::string_view n
   return std::string_view::npos;
 }
 
-void Reader::check_attributes(const pugi::xml_node& n, std::initializer_list<std::string_view> allowed) {
+void Reader::check_attributes(const pugi::xml_node& n, std::span<const std::string_view> allowed) {
   // No MURML element has more than a handful of attributes; thousands are an attack on the time it takes.
   constexpr int kMaxAttributes = 64;
   int count = 0;
@@ -442,29 +311,35 @@ void Reader::read_utterance(const pugi::xml_node& n, spec::Utterance& out) {
   }
 }
 
+std::vector<spec::Token> Reader::words(const pugi::xml_node& c) {
+  const std::string_view value = c.value();
+  const std::ptrdiff_t base = c.offset_debug();
+  // Positions come from the raw text when it splits into the same words (entities may shorten words).
+  const auto split = split_words(value);
+  std::vector<Word> raw;
+  if (base >= 0) {
+    const std::size_t b = static_cast<std::size_t>(base);
+    const std::size_t end = std::min(text_.find('<', b), text_.size());
+    raw = split_words(text_.substr(b, end - b));
+  }
+  check_entities(c);
+  std::vector<spec::Token> out;
+  for (std::size_t w = 0; w < split.size(); ++w) {
+    const SourceLocation where = (base >= 0 && raw.size() == split.size())
+                                     ? lines_.at(static_cast<std::size_t>(base) + raw[w].offset)
+                                     : at(c);
+    out.push_back({spec::Token::Kind::kWord, std::string(split[w].text), false, where});
+  }
+  return out;
+}
+
 void Reader::read_specification(const pugi::xml_node& n, std::vector<spec::Token>& tokens) {
   check_attributes(n, {});
   std::map<std::string, SourceLocation, std::less<>> defined;
   for (pugi::xml_node c : n.children()) {
     if (diag_.saturated()) return;
     if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
-      const std::string_view value = c.value();
-      const std::ptrdiff_t base = c.offset_debug();
-      // Positions come from the raw text when it splits into the same words (entities may shorten words).
-      const auto words = split_words(value);
-      std::vector<Word> raw;
-      if (base >= 0) {
-        const std::size_t b = static_cast<std::size_t>(base);
-        const std::size_t end = std::min(text_.find('<', b), text_.size());
-        raw = split_words(text_.substr(b, end - b));
-      }
-      check_entities(c);
-      for (std::size_t w = 0; w < words.size(); ++w) {
-        const SourceLocation where = (base >= 0 && raw.size() == words.size())
-                                         ? lines_.at(static_cast<std::size_t>(base) + raw[w].offset)
-                                         : at(c);
-        tokens.push_back({spec::Token::Kind::kWord, std::string(words[w].text), false, where});
-      }
+      for (spec::Token& t : words(c)) tokens.push_back(std::move(t));
       continue;
     }
     if (c.type() != pugi::node_element) continue;
@@ -618,6 +493,27 @@ std::optional<spec::Gesture> Reader::read_description(const pugi::xml_node& n, s
   return g;
 }
 
+std::optional<spec::Gesture> Reader::read_bml_description(const pugi::xml_node& c) {
+  const std::string_view name = local_name(c.name());
+  std::optional<spec::Gesture> first;
+  int descriptions = 0;
+  for (pugi::xml_node d : c.children()) {
+    if (d.type() != pugi::node_element) continue;
+    if (local_name(d.name()) != "murml-description") {
+      constexpr std::string_view kExpected[] = {"murml-description"};
+      unexpected(d, c, kExpected);
+      continue;
+    }
+    if (++descriptions > 1) {
+      diag_.error(at(d), "a second <murml-description> in " + element(name) + ": expected one");
+      continue;
+    }
+    first = read_description(d, spec::GestureForm::kBml);
+  }
+  if (descriptions == 0) diag_.error(at(c), element(name) + " holds no <murml-description>");
+  return first;
+}
+
 void Reader::read_bml(const pugi::xml_node& n, spec::Utterance& out) {
   check_attributes(n, {"id", "characterId", "composition"});
   const std::size_t before = out.gestures.size();
@@ -634,26 +530,12 @@ void Reader::read_bml(const pugi::xml_node& n, spec::Utterance& out) {
     check_attributes(c, {"id", "start", "end"});
     const std::string id = attr(c, "id").value_or("");
     const std::string start = std::string(trim(attr(c, "start").value_or("")));
-    int descriptions = 0;
-    for (pugi::xml_node d : c.children()) {
-      if (d.type() != pugi::node_element) continue;
-      if (local_name(d.name()) != "murml-description") {
-        constexpr std::string_view kExpected[] = {"murml-description"};
-        unexpected(d, c, kExpected);
-        continue;
-      }
-      if (++descriptions > 1) {
-        diag_.error(at(d), "a second <murml-description> in " + element(name) + ": expected one");
-        continue;
-      }
-      if (auto g = read_description(d, spec::GestureForm::kBml)) {
-        g->behavior_id = id;
-        if (g->id.empty()) g->id = id;
-        g->bml_start = start;
-        out.gestures.push_back(std::move(*g));
-      }
+    if (auto g = read_bml_description(c)) {
+      g->behavior_id = id;
+      if (g->id.empty()) g->id = id;
+      g->bml_start = start;
+      out.gestures.push_back(std::move(*g));
     }
-    if (descriptions == 0) diag_.error(at(c), element(name) + " holds no <murml-description>");
   }
   if (out.gestures.size() == before && diag_.error_count() == 0) {
     diag_.warning(at(n),
@@ -1168,6 +1050,10 @@ void Reader::check_affiliates(spec::Utterance& out) {
   out.gestures = std::move(kept);
 }
 
+}  // namespace detail
+
+namespace {
+
 // The innermost element still open at byte `end` of `text` (its local name), or "" if none: one forward
 // pass over the tags, skipping comments, CDATA sections, processing instructions, declarations and quoted
 // attribute values.
@@ -1239,8 +1125,8 @@ std::string innermost_open(std::string_view text, std::size_t end) {
   return std::string(colon == npos ? name : name.substr(colon + 1));
 }
 
-std::string xml_error(const pugi::xml_parse_result& r, std::string_view text,
-                      const std::string& open_element) {
+std::string xml_error(const pugi::xml_parse_result& r, std::string_view text, const std::string& open_element,
+                      std::string_view document) {
   const std::size_t at = static_cast<std::size_t>(std::max<std::ptrdiff_t>(r.offset, 0));
   const auto tag_name = [&](std::size_t from) {
     std::size_t i = from;
@@ -1279,7 +1165,7 @@ std::string xml_error(const pugi::xml_parse_result& r, std::string_view text,
     case pugi::status_bad_pcdata:
       return "malformed XML: bad text";
     case pugi::status_no_document_element:
-      return "no XML element found: expected a MURML document";
+      return "no XML element found: expected " + std::string(document);
     case pugi::status_out_of_memory:
       return "out of memory while reading the XML";
     default:
@@ -1289,59 +1175,76 @@ std::string xml_error(const pugi::xml_parse_result& r, std::string_view text,
 
 }  // namespace
 
+namespace detail {
+
+bool load(std::string_view text, const std::string& file, const ReadOptions& options,
+          std::string_view document, Diagnostics& diag, Document& out) {
+  if (text.size() > options.max_bytes) {
+    diag.error({file, 1, 1}, "the input is " + std::to_string(text.size()) +
+                                 " bytes, more than the limit of " + std::to_string(options.max_bytes) +
+                                 " bytes");
+    return false;
+  }
+  Decoded decoded = decode(text, file, diag);
+  if (!decoded.ok) return false;
+  out.utf8 = std::move(decoded.utf8);
+  // No parse_eol: offsets into the text stay offsets into the file. DOCTYPEs are skipped, entities other than
+  // the predefined and numeric ones are never expanded (no entity expansion attacks).
+  const unsigned flags = pugi::parse_cdata | pugi::parse_escapes | pugi::parse_wconv_attribute;
+  const pugi::xml_parse_result r =
+      out.xml.load_buffer(out.utf8.data(), out.utf8.size(), flags, pugi::encoding_utf8);
+  if (!r) {
+    std::size_t at = static_cast<std::size_t>(std::max<std::ptrdiff_t>(r.offset, 0));
+    // A mismatched closing tag is reported at its '<' (pugixml points at its name).
+    if (r.status == pugi::status_end_element_mismatch && at >= 2 &&
+        std::string_view(out.utf8).substr(at - 2, 2) == "</") {
+      at -= 2;
+    }
+    // The element left open: the innermost one still open before the error.
+    const std::string open = innermost_open(out.utf8, at);
+    diag.error(LineIndex(out.utf8, file).at(at), xml_error(r, out.utf8, open, document));
+    return false;
+  }
+  return true;
+}
+
+Input read_source(const std::filesystem::path& path, const ReadOptions& options,
+                  std::vector<spec::Diagnostic>& diagnostics) {
+  InputOptions input_options;
+  input_options.max_bytes = options.max_bytes;
+  input_options.wait = options.input_wait;
+  input_options.cancelled = options.cancelled;
+  Input input = read_input(path, input_options);
+  if (!input.ok()) {
+    // The limit is a property of the text, reported where the text begins, as parse() reports it.
+    const int at = input.error == InputError::kTooLarge ? 1 : 0;
+    diagnostics.push_back({spec::Severity::kError, {input.name, at, at}, input.message});
+  }
+  return input;
+}
+
+}  // namespace detail
+
 ReadResult parse(std::string_view text, std::string_view file_name, const Vocabulary& vocabulary,
                  const ReadOptions& options) {
   ReadResult result;
   const std::string file(file_name);
   result.utterance.file = file;
   Diagnostics diag(result.diagnostics);
-  if (text.size() > options.max_bytes) {
-    diag.error({file, 1, 1}, "the input is " + std::to_string(text.size()) +
-                                 " bytes, more than the limit of " + std::to_string(options.max_bytes) +
-                                 " bytes");
-    return result;
-  }
-  const Decoded decoded = decode(text, file, diag);
-  if (!decoded.ok) return result;
-  const LineIndex lines(decoded.utf8, file);
-  pugi::xml_document doc;
-  // No parse_eol: offsets into the text stay offsets into the file. DOCTYPEs are skipped, entities other than
-  // the predefined and numeric ones are never expanded (no entity expansion attacks).
-  const unsigned flags = pugi::parse_cdata | pugi::parse_escapes | pugi::parse_wconv_attribute;
-  const pugi::xml_parse_result r =
-      doc.load_buffer(decoded.utf8.data(), decoded.utf8.size(), flags, pugi::encoding_utf8);
-  if (!r) {
-    std::size_t at = static_cast<std::size_t>(std::max<std::ptrdiff_t>(r.offset, 0));
-    // A mismatched closing tag is reported at its '<' (pugixml points at its name).
-    if (r.status == pugi::status_end_element_mismatch && at >= 2 &&
-        std::string_view(decoded.utf8).substr(at - 2, 2) == "</") {
-      at -= 2;
-    }
-    // The element left open: the innermost one still open before the error.
-    const std::string open = innermost_open(decoded.utf8, at);
-    diag.error(lines.at(at), xml_error(r, decoded.utf8, open));
-    return result;
-  }
-  Reader reader(decoded.utf8, lines, diag, vocabulary, options);
-  reader.read(doc, result.utterance);
+  detail::Document doc;
+  if (!detail::load(text, file, options, "a MURML document", diag, doc)) return result;
+  const LineIndex lines(doc.utf8, file);
+  detail::Reader reader(doc.utf8, lines, diag, vocabulary, options);
+  reader.read(doc.xml, result.utterance);
   return result;
 }
 
 ReadResult parse_file(const std::filesystem::path& path, const Vocabulary& vocabulary,
                       const ReadOptions& options) {
-  InputOptions input_options;
-  input_options.max_bytes = options.max_bytes;
-  input_options.wait = options.input_wait;
-  input_options.cancelled = options.cancelled;
-  const Input input = read_input(path, input_options);
-  if (!input.ok()) {
-    ReadResult result;
-    result.utterance.file = input.name;
-    // The limit is a property of the text, reported where the text begins, as parse() reports it.
-    const int at = input.error == InputError::kTooLarge ? 1 : 0;
-    result.diagnostics.push_back({spec::Severity::kError, {input.name, at, at}, input.message});
-    return result;
-  }
+  ReadResult result;
+  const Input input = detail::read_source(path, options, result.diagnostics);
+  result.utterance.file = input.name;
+  if (!input.ok()) return result;
   return parse(input.bytes, input.name, vocabulary, options);
 }
 
