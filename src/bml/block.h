@@ -16,6 +16,8 @@ namespace coverbal::bml {
 
 inline constexpr std::string_view kBmlNamespace = "http://www.bml-initiative.org/bml/bml-1.0";
 inline constexpr std::string_view kBmlaNamespace = "http://www.asap-project.org/bmla";
+// MURML inside BML: <murmlgesture>/<murmlface> are written in this namespace (or in the BML one).
+inline constexpr std::string_view kMurmlNamespace = "http://www.techfak.uni-bielefeld.de/ags/soa/murml";
 
 enum class Composition : std::uint8_t { kMerge, kAppend, kReplace };
 
@@ -104,6 +106,16 @@ struct Synchronize {
   spec::SourceLocation where;
 };
 
+// <constraint><before ref="a:b"><sync ref="c:d"/>...</before>: every c:d is at or before a:b (kAfter: at or
+// after it).
+struct Order {
+  enum class Kind : std::uint8_t { kBefore, kAfter };
+  Kind kind = Kind::kBefore;
+  SyncRef ref;
+  std::vector<SyncRef> refs;
+  spec::SourceLocation where;
+};
+
 struct Block {
   std::string id;
   std::string character;  // characterId, may be empty
@@ -117,6 +129,7 @@ struct Block {
 
   std::vector<Behavior> behaviors;
   std::vector<Synchronize> constraints;
+  std::vector<Order> orders;  // <before> and <after> constraints
   std::string file;
   spec::SourceLocation where;
 

@@ -1,0 +1,44 @@
+#include "bml/block.h"
+
+#include <algorithm>
+
+#include "bml/behaviors.h"
+
+namespace coverbal::bml {
+
+std::span<const std::string_view> default_sync_points(BehaviorKind kind) {
+  return behavior_spec(kind).sync_points;
+}
+
+std::string_view to_string(BehaviorKind kind) {
+  const std::string_view element = behavior_spec(kind).element;
+  return element.empty() ? "extension" : element;
+}
+
+std::vector<std::string> Behavior::sync_points() const {
+  const auto defaults = default_sync_points(kind);
+  std::vector<std::string> out(defaults.begin(), defaults.end());
+  if (kind == BehaviorKind::kSpeech) {
+    // The marks lie between start and end.
+    std::vector<std::string> marks;
+    for (const TextItem& t : text) {
+      if (t.kind == TextItem::Kind::kSync) marks.push_back(t.text);
+    }
+    out.insert(out.end() - 1, marks.begin(), marks.end());
+  }
+  return out;
+}
+
+const Attribute* Behavior::attribute(std::string_view name) const {
+  const auto it =
+      std::find_if(attributes.begin(), attributes.end(), [&](const Attribute& a) { return a.name == name; });
+  return it == attributes.end() ? nullptr : &*it;
+}
+
+const Behavior* Block::behavior(std::string_view behavior_id) const {
+  const auto it = std::find_if(behaviors.begin(), behaviors.end(),
+                               [&](const Behavior& b) { return b.id == behavior_id; });
+  return it == behaviors.end() ? nullptr : &*it;
+}
+
+}  // namespace coverbal::bml
