@@ -96,6 +96,22 @@ TEST(BmlCorpus, EveryRealizerTesterCaseReads) {
   EXPECT_GE(murml, 5);  // the murml/ cases
 }
 
+// Bad input never throws: every case cut short at many places reads to diagnostics, with an error for a cut
+// that leaves the XML unclosed.
+TEST(BmlCorpus, EveryCaseCutShortReadsToDiagnostics) {
+  for (const auto& f : files_under(std::filesystem::path(COVERBAL_SHARED_DIR) / "corpus" /
+                                   "bml-realizer-tester" / "testcases")) {
+    const std::string text = text_of(f);
+    const std::size_t last = text.find_last_of('>');
+    for (std::size_t cut = 0; cut < last; cut += 13) {
+      ReadResult r;
+      EXPECT_NO_THROW(r = read(std::string_view(text).substr(0, cut), "cut.xml", builtin::vocabulary()))
+          << f << " cut at " << cut;
+      EXPECT_FALSE(r.ok()) << f << " cut at " << cut;
+    }
+  }
+}
+
 TEST(BmlCorpus, TheBmlFilesOfTheAsapMurmlCorpusReadTheirMurmlGestures) {
   int bml_files = 0;
   int murml = 0;
