@@ -1,4 +1,5 @@
-// libFuzzer target: the MURML reader and resolver on arbitrary bytes. Whatever the input, parse and resolve
+// libFuzzer target: the MURML reader and resolver, and the BML reader built on the MURML reader's machinery,
+// on arbitrary bytes. Whatever the input, parse, resolve and bml::read
 // return (no crash, no hang, bounded memory: libFuzzer's -timeout and -rss_limit_mb catch the last two) and
 // every problem is a located diagnostic with a message.
 #include <cstddef>
@@ -7,6 +8,7 @@
 #include <string_view>
 
 #include "../tests/support/builtin.h"
+#include "bml/reader.h"
 #include "murml/reader.h"
 #include "murml/resolver.h"
 
@@ -28,5 +30,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto resolved = coverbal::murml::resolve(read.utterance, coverbal::builtin::body_vocabulary());
   check(resolved.diagnostics);
   if (read.ok() && resolved.ok() && resolved.gestures.size() != read.utterance.gestures.size()) std::abort();
+  check(coverbal::bml::read(text, "fuzz.xml", coverbal::builtin::vocabulary()).diagnostics);
   return 0;
 }
