@@ -1,5 +1,6 @@
-# BML 1.0: the block as read and its timing (issue 11).
+# BML 1.0 (issue 11): the reader (a <bml> block to bml::Block, with the MURML reader's machinery), the
+# scheduler (every sync point timed) and the feedback a realizer sends.
 coverbal_module(bml
-  SOURCES block.cpp schedule.cpp feedback.cpp
+  SOURCES block.cpp behaviors.cpp reader.cpp docs.cpp schedule.cpp feedback.cpp
   DEPS murml
   LIBS pugixml::pugixml)

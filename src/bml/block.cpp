@@ -1,74 +1,44 @@
 #include "bml/block.h"
 
 #include <algorithm>
-#include <array>
+
+#include "bml/behaviors.h"
 
 namespace coverbal::bml {
-namespace {
-constexpr std::array<std::string_view, 7> kMotion = {"start",     "ready", "strokeStart", "stroke",
-                                                     "strokeEnd", "relax", "end"};
-constexpr std::array<std::string_view, 4> kGaze = {"start", "ready", "relax", "end"};
-constexpr std::array<std::string_view, 4> kFace = {"start", "attackPeak", "relax", "end"};
-constexpr std::array<std::string_view, 2> kSpan = {"start", "end"};
-}  // namespace
 
 std::span<const std::string_view> default_sync_points(BehaviorKind kind) {
-  switch (kind) {
-    case BehaviorKind::kGesture:
-    case BehaviorKind::kPointing:
-    case BehaviorKind::kHead:
-    case BehaviorKind::kMurmlGesture:
-      return kMotion;
-    case BehaviorKind::kGaze:
-    case BehaviorKind::kPosture:
-      return kGaze;
-    case BehaviorKind::kFaceLexeme:
-    case BehaviorKind::kFaceFacs:
-    case BehaviorKind::kMurmlFace:
-      return kFace;
-    default:
-      return kSpan;
-  }
+  return behavior_spec(kind).sync_points;
 }
 
 std::string_view to_string(BehaviorKind kind) {
-  switch (kind) {
-    case BehaviorKind::kSpeech:
-      return "speech";
-    case BehaviorKind::kGesture:
-      return "gesture";
-    case BehaviorKind::kHead:
-      return "head";
-    case BehaviorKind::kGaze:
-      return "gaze";
-    default:
-      return "behaviour";
-  }
+  const std::string_view element = behavior_spec(kind).element;
+  return element.empty() ? "extension" : element;
 }
 
 std::vector<std::string> Behavior::sync_points() const {
-  std::vector<std::string> out;
   const auto defaults = default_sync_points(kind);
-  out.emplace_back(defaults.front());
-  for (const TextItem& t : text) {
-    if (t.kind == TextItem::Kind::kSync) out.push_back(t.text);
+  std::vector<std::string> out(defaults.begin(), defaults.end());
+  if (kind == BehaviorKind::kSpeech) {
+    // The marks lie between start and end.
+    std::vector<std::string> marks;
+    for (const TextItem& t : text) {
+      if (t.kind == TextItem::Kind::kSync) marks.push_back(t.text);
+    }
+    out.insert(out.end() - 1, marks.begin(), marks.end());
   }
-  for (std::size_t i = 1; i < defaults.size(); ++i) out.emplace_back(defaults[i]);
   return out;
 }
 
 const Attribute* Behavior::attribute(std::string_view name) const {
-  for (const Attribute& a : attributes) {
-    if (a.name == name) return &a;
-  }
-  return nullptr;
+  const auto it =
+      std::find_if(attributes.begin(), attributes.end(), [&](const Attribute& a) { return a.name == name; });
+  return it == attributes.end() ? nullptr : &*it;
 }
 
-const Behavior* Block::behavior(std::string_view id) const {
-  for (const Behavior& b : behaviors) {
-    if (b.id == id) return &b;
-  }
-  return nullptr;
+const Behavior* Block::behavior(std::string_view behavior_id) const {
+  const auto it = std::find_if(behaviors.begin(), behaviors.end(),
+                               [&](const Behavior& b) { return b.id == behavior_id; });
+  return it == behaviors.end() ? nullptr : &*it;
 }
 
 }  // namespace coverbal::bml

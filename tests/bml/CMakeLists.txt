@@ -1,3 +1,5 @@
+# BML 1.0: the reader (every rule with good and bad input, the shared corpus, docs/bml.md), the scheduler and
+# the feedback.
 coverbal_add_test(test_bml MODULES bml
-  SOURCES schedule_test.cpp feedback_test.cpp
+  SOURCES block_test.cpp reader_test.cpp corpus_test.cpp docs_test.cpp schedule_test.cpp feedback_test.cpp
   LIBS pugixml::pugixml)
