@@ -41,4 +41,20 @@ const Behavior* Block::behavior(std::string_view behavior_id) const {
   return it == behaviors.end() ? nullptr : &*it;
 }
 
+std::string_view to_string(WarningType type) {
+  switch (type) {
+    case WarningType::kParsingFailure:
+      return "PARSING_FAILURE";
+    case WarningType::kCannotCreateBehavior:
+      return "CANNOT_CREATE_BEHAVIOR";
+    case WarningType::kNoSuchTarget:
+      return "NO_SUCH_TARGET";
+    case WarningType::kImpossibleToSchedule:
+      return "IMPOSSIBLE_TO_SCHEDULE";
+    case WarningType::kBehaviorInterrupted:
+      return "BEHAVIOR_INTERRUPTED";
+  }
+  return "CUSTOM_FAILURE";
+}
+
 }  // namespace coverbal::bml

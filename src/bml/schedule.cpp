@@ -402,22 +402,6 @@ class Scheduler {
 
 }  // namespace
 
-std::string_view to_string(WarningType type) {
-  switch (type) {
-    case WarningType::kParsingFailure:
-      return "PARSING_FAILURE";
-    case WarningType::kCannotCreateBehavior:
-      return "CANNOT_CREATE_BEHAVIOR";
-    case WarningType::kNoSuchTarget:
-      return "NO_SUCH_TARGET";
-    case WarningType::kImpossibleToSchedule:
-      return "IMPOSSIBLE_TO_SCHEDULE";
-    case WarningType::kBehaviorInterrupted:
-      return "BEHAVIOR_INTERRUPTED";
-  }
-  return "CUSTOM_FAILURE";
-}
-
 std::optional<double> Schedule::time(const Block& block, std::string_view behavior,
                                      std::string_view sync) const {
   for (std::size_t b = 0; b < block.behaviors.size() && b < behaviors.size(); ++b) {
