@@ -155,6 +155,16 @@ class JsonObject {
   std::array<double, N> numbers(std::string_view key, double lo, double hi) const {
     return at(key).numbers<N>(lo, hi);
   }
+  // Every element of the array `key` as an object, handed to `read(const JsonObject&)` and then finished
+  // (a key `read` did not ask for is an error).
+  template <class Read>
+  void each_object(std::string_view key, Read&& read) const {
+    for (const JsonValue e : array(key)) {
+      const JsonObject o = e.object();
+      read(o);
+      o.finish();
+    }
+  }
 
  private:
   friend class JsonValue;

@@ -33,16 +33,6 @@ std::array<std::string, 3> three_names(const JsonValue& v) {
   return {names[0], names[1], names[2]};
 }
 
-// The objects of the array `key`, each finished after `read` took what it needs.
-template <class Read>
-void each(const JsonObject& root, const char* key, Read read) {
-  for (const JsonValue e : root.array(key)) {
-    const JsonObject o = e.object();
-    read(o);
-    o.finish();
-  }
-}
-
 }  // namespace
 
 HandShapeTable HandShapeTable::from_json(std::string_view text) {
@@ -56,7 +46,7 @@ HandShapeTable HandShapeTable::from_json(std::string_view text) {
     t.thumb_joints_ = three_names(j.at("thumb_joints"));
 
     const data::JsonArray fingers = j.array("fingers");
-    each(j, "fingers", [&](const JsonObject& f) {
+    j.each_object("fingers", [&](const JsonObject& f) {
       FingerDef d;
       d.name = f.string("name");
       d.selector = f.string("selector");
@@ -68,12 +58,12 @@ HandShapeTable HandShapeTable::from_json(std::string_view text) {
     });
     if (t.fingers_.size() != kFingerCount) fingers.fail("expected 4 fingers");
 
-    each(j, "openings", [&](const JsonObject& o) {
+    j.each_object("openings", [&](const JsonObject& o) {
       Opening d{o.string("name"), 0.0f, o.string_or("description", "")};
       d.value = static_cast<float>(o.number("value", 0.0, 1.0));
       t.openings_.push_back(std::move(d));
     });
-    each(j, "finger_forms", [&](const JsonObject& f) {
+    j.each_object("finger_forms", [&](const JsonObject& f) {
       FingerForm d;
       d.name = f.string("name");
       d.flex = floats<3>(f.at("flex"), -kMaxDegrees, kMaxDegrees);
@@ -86,11 +76,11 @@ HandShapeTable HandShapeTable::from_json(std::string_view text) {
       }
       t.forms_.push_back(std::move(d));
     });
-    each(j, "spread_modifiers", [&](const JsonObject& s) {
+    j.each_object("spread_modifiers", [&](const JsonObject& s) {
       SpreadModifier d{s.string("name"), s.boolean("abduct"), s.string_or("description", "")};
       t.spreads_.push_back(std::move(d));
     });
-    each(j, "thumb_forms", [&](const JsonObject& th) {
+    j.each_object("thumb_forms", [&](const JsonObject& th) {
       ThumbForm d;
       d.name = th.string("name");
       d.modifier = th.boolean("modifier");
@@ -107,7 +97,7 @@ HandShapeTable HandShapeTable::from_json(std::string_view text) {
     if (t.find_form("str") < 0) j.at("finger_forms").fail("the straight form 'str' is required");
     if (t.find_thumb("ThNorm", true) < 0) j.at("thumb_forms").fail("the relaxed thumb 'ThNorm' is required");
 
-    each(j, "shapes", [&](const JsonObject& s) {
+    j.each_object("shapes", [&](const JsonObject& s) {
       ShapeDef d;
       d.name = s.string("name");
       d.klass = s.string("class");

@@ -17,19 +17,9 @@ using data::JsonValue;
 // anything beyond this is a mistake.
 constexpr double kMaxValue = 10.0;
 
-// The objects of the array `key`, each finished after `read` took what it needs.
-template <class Read>
-void each(const JsonObject& root, const char* key, Read read) {
-  for (const JsonValue e : root.array(key)) {
-    const JsonObject o = e.object();
-    read(o);
-    o.finish();
-  }
-}
-
 std::vector<ScalarSymbol> scalars(const JsonObject& root, const char* key, const char* value_key) {
   std::vector<ScalarSymbol> out;
-  each(root, key, [&](const JsonObject& e) {
+  root.each_object(key, [&](const JsonObject& e) {
     ScalarSymbol s;
     s.name = e.string("name");
     s.value = static_cast<float>(e.number(value_key, -kMaxValue, kMaxValue));
@@ -54,7 +44,7 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
       v.texts_.emplace_back(key, j.string_or(key, ""));
     }
 
-    each(j, "landmarks", [&](const JsonObject& e) {
+    j.each_object("landmarks", [&](const JsonObject& e) {
       Landmark l;
       l.name = e.string("name");
       const JsonValue joints = e.at("joints");
@@ -74,7 +64,7 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
       return false;
     };
     const JsonArray arms = j.array("arms");
-    each(j, "arms", [&](const JsonObject& e) {
+    j.each_object("arms", [&](const JsonObject& e) {
       ArmJoints a;
       a.name = e.string("name");
       a.shoulder = e.string("shoulder");
@@ -88,7 +78,7 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
     if (v.arms_.size() != 2 || v.arms_[0].name != "right_arm" || v.arms_[1].name != "left_arm") {
       arms.fail("expected right_arm then left_arm");
     }
-    each(j, "heights", [&](const JsonObject& e) {
+    j.each_object("heights", [&](const JsonObject& e) {
       HeightSymbol h;
       h.name = e.string("name");
       const JsonValue from = e.at("from"), to = e.at("to");
@@ -104,7 +94,7 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
     v.distances_ = scalars(j, "distances", "at");
     v.movement_distances_ = scalars(j, "movement_distances", "at");
     v.direction_prefix_ = j.string("direction_prefix");
-    each(j, "direction_letters", [&](const JsonObject& e) {
+    j.each_object("direction_letters", [&](const JsonObject& e) {
       const JsonValue letter_value = e.at("letter");
       const std::string letter = letter_value.string();
       const auto vector = e.numbers<3>("vector", -kMaxValue, kMaxValue);
@@ -123,14 +113,14 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
       }
       return !s.empty();
     };
-    each(j, "palm_orientations", [&](const JsonObject& e) {
+    j.each_object("palm_orientations", [&](const JsonObject& e) {
       PalmSymbol p{e.string("name"), ""};
       const JsonValue direction = e.at("direction");
       p.letters = direction.string();
       if (!letters_valid(p.letters)) direction.fail("unknown direction letters '" + p.letters + "'");
       v.palms_.push_back(std::move(p));
     });
-    each(j, "curve_shapes", [&](const JsonObject& e) {
+    j.each_object("curve_shapes", [&](const JsonObject& e) {
       CurveShapeSymbol c;
       const JsonValue name = e.at("name");
       c.name = name.string();
@@ -178,7 +168,7 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
     v.limits_.face_value = limit("face_value");
     limits.finish();
 
-    each(j, "aliases", [&](const JsonObject& e) {
+    j.each_object("aliases", [&](const JsonObject& e) {
       Alias a;
       a.kind = e.string("kind");
       a.alias = e.string("alias");
@@ -187,7 +177,7 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
       v.aliases_.push_back(std::move(a));
     });
 
-    each(j, "posture_frames", [&](const JsonObject& e) {
+    j.each_object("posture_frames", [&](const JsonObject& e) {
       PostureFrame f;
       f.name = e.string("name");
       const JsonValue axes_value = e.at("axes");
@@ -200,7 +190,7 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
       v.posture_frames_.push_back(std::move(f));
     });
     const JsonArray rules = j.array("posture_frame_of");
-    each(j, "posture_frame_of", [&](const JsonObject& e) {
+    j.each_object("posture_frame_of", [&](const JsonObject& e) {
       const JsonValue frame = e.at("frame");
       PostureFrameRule r{frame.string(), e.at("joints").strings()};
       bool known = false;
@@ -212,7 +202,7 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
         v.posture_frame_rules_.back().joints != std::vector<std::string>{"*"}) {
       rules.fail("the last rule must be the catch-all [\"*\"]");
     }
-    each(j, "posture_joints", [&](const JsonObject& e) {
+    j.each_object("posture_joints", [&](const JsonObject& e) {
       PostureJoint p{e.string("name"), e.string("joint")};
       v.posture_joints_.push_back(std::move(p));
     });
@@ -224,7 +214,7 @@ Vocabulary Vocabulary::from_json(std::string_view vocabulary_json, std::string_v
       }
       return false;
     };
-    each(j, "face_controls", [&](const JsonObject& e) {
+    j.each_object("face_controls", [&](const JsonObject& e) {
       FaceControl c;
       c.name = e.string("name");
       c.positive = e.string_or("positive", "");
