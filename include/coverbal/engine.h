@@ -81,8 +81,9 @@ struct SpeechClip {
 
 struct Event {
   enum class Kind : std::uint8_t {
-    kChunkState,  // chunk changed to `state`
-    kPhaseStart,  // gesture `gesture` began `phase` on `arm`
+    kUtteranceStart,  // utterance `utterance` begins (the one before it is over)
+    kChunkState,      // chunk changed to `state`
+    kPhaseStart,      // gesture `gesture` began `phase` on `arm`
     kPhaseEnd,
     kSpeechStart,    // chunk's phrase begins: play `speech`
     kWord,           // word `text` begins
@@ -90,6 +91,10 @@ struct Event {
     kUtteranceDone,  // every chunk of utterance `utterance` is Done
     kError,          // planning failed (text says why); the rest of the utterance is dropped
     kWarning,        // something was resolved as documented, not as asked (text says what)
+    // BML feedback of a block submitted with submit_bml(): `text` is the element, ready to send
+    // (<blockProgress .../>, <syncPointProgress .../>, <warningFeedback ...>), `bml_id` its id
+    // ("bml1:start", "bml1:g1:stroke", "bml1:g1"), `time` its globalTime.
+    kBmlFeedback,
   };
   Kind kind = Kind::kChunkState;
   double time = 0.0;
@@ -100,6 +105,7 @@ struct Event {
   std::string gesture;
   std::string arm;
   std::string text;
+  std::string bml_id;                        // kBmlFeedback
   std::shared_ptr<const SpeechClip> speech;  // kSpeechStart: the phrase's audio
 };
 
@@ -125,6 +131,12 @@ class Engine {
   // their chunks, every symbol known on the model's body, and the speech no longer than an hour at the rate.
   SubmitResult submit_murml(std::string_view text, std::string_view file_name);
   SubmitResult submit(const spec::Utterance& utterance);
+  // Reads a BML 1.0 block (../shared/BML.md, docs/bml.md) and queues it like an utterance, behind those
+  // submitted before; its feedback comes as kBmlFeedback events: the block's start and end, every sync
+  // point as it is passed, and warnings (a behaviour coverbal does not perform yet, a reference to nothing,
+  // an impossible constraint). A block that cannot be read (no id, bad XML) or performed gives the errors
+  // and one warningFeedback, and queues nothing.
+  SubmitResult submit_bml(std::string_view text, std::string_view file_name);
 
   // The latest time an engine's clock may reach (seconds, about 31 years).
   static constexpr double kMaxClock = 1e9;

@@ -1,6 +1,7 @@
 # BML 1.0 (issue 11): the reader (a <bml> block to bml::Block, with the MURML reader's machinery), the
 # scheduler (every sync point timed) and the feedback a realizer sends.
 coverbal_module(bml
-  SOURCES block.cpp behaviors.cpp reader.cpp docs.cpp schedule.cpp feedback.cpp
+  SOURCES block.cpp behaviors.cpp reader.cpp docs.cpp schedule.cpp feedback.cpp layout.cpp translate.cpp
+    block_feedback.cpp
   DEPS murml
   LIBS pugixml::pugixml)

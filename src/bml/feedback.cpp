@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <pugixml.hpp>
 
 namespace coverbal::bml {
@@ -70,10 +71,19 @@ std::string to_xml(const Feedback& feedback) {
 }
 
 std::string feedback_document(std::span<const Feedback> feedback) {
+  std::vector<std::string> elements;
+  elements.reserve(feedback.size());
+  for (const Feedback& f : feedback) elements.push_back(to_xml(f));
+  return feedback_document(std::span<const std::string>(elements));
+}
+
+std::string feedback_document(std::span<const std::string> elements) {
   pugi::xml_document doc;
   auto root = doc.append_child("feedback");
   root.append_attribute("xmlns") = std::string(kBmlNamespace).c_str();
-  for (const Feedback& f : feedback) append(root, f);
+  for (const std::string& e : elements) {
+    if (!root.append_buffer(e.data(), e.size())) throw std::invalid_argument("feedback_document: not XML: " + e);
+  }
   StringWriter w;
   doc.save(w, "  ", pugi::format_indent, pugi::encoding_utf8);
   return std::move(w.out);

@@ -31,6 +31,8 @@ struct Feedback {
 std::string to_xml(const Feedback& feedback);
 // feedback.xml: <feedback xmlns="http://www.bml-initiative.org/bml/bml-1.0"> holding every element in order.
 std::string feedback_document(std::span<const Feedback> feedback);
+// The same of elements already written (to_xml, an engine's kBmlFeedback events).
+std::string feedback_document(std::span<const std::string> elements);
 
 // The progress feedback a scheduled block gives when it starts at `block_start` on the realizer's clock, in
 // the order it is sent: its start, every sync point of every behaviour by time (at equal times in the

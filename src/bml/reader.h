@@ -25,6 +25,10 @@ struct ReadResult {
   bool ok() const { return !spec::has_errors(diagnostics); }
 };
 
+// Whether `text` is a BML document: its root element is <bml> (in any namespace, with any prefix). Cheap
+// enough to decide between the BML and the MURML reader; says nothing of the block's validity.
+bool is_bml(std::string_view text);
+
 // Reads one block from memory; `file_name` names the input in diagnostics. The vocabulary is the MURML
 // reader's (for the MURML inside <murmlgesture> and <murmlface>).
 ReadResult read(std::string_view text, std::string_view file_name, const murml::Vocabulary& vocabulary,

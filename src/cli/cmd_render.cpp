@@ -1,5 +1,9 @@
-// coverbal render INPUT -o OUTDIR [--fps N] [--voice en|de] [--rate WPM] [--quiet]: performs a MURML
-// utterance and writes speech.wav, animation.bvh, animation.glb, timeline.json, timeline.svg and the viewer.
+// coverbal render INPUT [INPUT ...] -o OUTDIR [--fps N] [--voice en|de] [--rate WPM] [--quiet]: performs
+// MURML utterances and BML blocks, submitted in order at time 0, and writes speech.wav, animation.bvh,
+// animation.glb, timeline.json, timeline.svg and the viewer (and feedback.xml when an input is BML).
+#include <filesystem>
+#include <vector>
+
 #include <csignal>
 #include <iostream>
 
@@ -9,7 +13,8 @@
 namespace coverbal::cli {
 namespace {
 
-std::string input, out_dir, voice = "en", model_folder;
+std::vector<std::string> inputs;
+std::string out_dir, voice = "en", model_folder;
 double fps = 60.0;
 int rate = 160;
 bool quiet = false;
@@ -53,7 +58,8 @@ int run() {
       std::cerr << "coverbal: rendered " << static_cast<int>(t) << " s\r" << std::flush;
     };
   }
-  const render::RenderResult r = render::render(input, out_dir, o);
+  const std::vector<std::filesystem::path> paths(inputs.begin(), inputs.end());
+  const render::RenderResult r = render::render(paths, out_dir, o);
   for (const auto& d : r.diagnostics) std::cerr << spec::to_string(d) << "\n";
   if (!r.message.empty()) std::cerr << r.message << "\n";
   if (stop_signal != 0) die_of(stop_signal);
@@ -73,8 +79,10 @@ const Register reg{{
     .setup =
         [](CLI::App& app) {
           auto* sub = app.add_subcommand(
-              "render", "Perform a MURML utterance and write audio, BVH, GLB, timeline and viewer");
-          sub->add_option("input", input, "MURML file (-: standard input)")->required()->check(input_file());
+              "render", "Perform MURML utterances or BML blocks and write audio, BVH, GLB, timeline and viewer");
+          sub->add_option("input", inputs, "MURML or BML files, performed in order (-: standard input)")
+              ->required()
+              ->check(input_file());
           sub->add_option("-o,--output", out_dir, "Output folder")->required()->check(non_empty());
           sub->add_option("--fps", fps, "Frames per second of the animation")
               ->check(finite_range(1.0, 1000.0));

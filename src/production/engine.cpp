@@ -12,6 +12,7 @@
 #include "motor/agent.h"
 #include "murml/reader.h"
 #include "production/blackboard.h"
+#include "production/bml_blocks.h"
 #include "production/engine_access.h"
 #include "production/face_mixer.h"
 #include "production/model_parts.h"
@@ -65,11 +66,12 @@ struct Engine::Impl {
     wall_start = std::chrono::steady_clock::now();
   }
 
-  SubmitResult submit(spec::Utterance spec) {
+  SubmitResult submit(spec::Utterance spec, std::optional<double> speech_start = std::nullopt) {
     SubmitResult r;
-    Validation v = validate(std::move(spec), model, {.rate = options.rate});
+    Validation v = validate(std::move(spec), model, {.rate = options.rate, .speech_start = speech_start});
     r.diagnostics = std::move(v.diagnostics);
     if (!v.ok()) return r;
+    last_valid = v.utterance;
     std::vector<GesturePlan> timed;
     for (const int g : v.utterance->segmentation.timed_gestures) {
       if (v.utterance->by_gesture[g]) {
@@ -79,6 +81,37 @@ struct Engine::Impl {
     }
     r.utterance = board.add(std::move(v.utterance), std::move(timed)).id;
     start_planning();
+    return r;
+  }
+
+  SubmitResult submit_bml(std::string_view text, std::string_view file_name) {
+    PreparedBlock block = bml.prepare(text, file_name, options.rate, !idle());
+    SubmitResult r;
+    if (block.utterance) {
+      r = submit(std::move(*block.utterance), block.speech_start);
+      block.diagnostics.insert(block.diagnostics.end(), r.diagnostics.begin(), r.diagnostics.end());
+    }
+    r.diagnostics = std::move(block.diagnostics);
+    if (r.ok()) {
+      bml.add(r.utterance, std::move(block), *last_valid, now, log);
+    } else {
+      if (block.warnings.empty() || block.warnings.back().kind != bml::Feedback::Kind::kWarning ||
+          block.warnings.back().warning != bml::WarningType::kParsingFailure) {
+        // Readable, but not performable (a MURML description inside that does not resolve on this body).
+        for (const spec::Diagnostic& d : r.diagnostics) {
+          if (d.severity != spec::Severity::kError) continue;
+          bml::Feedback f;
+          f.kind = bml::Feedback::Kind::kWarning;
+          f.id = block.block.id;
+          f.warning = bml::WarningType::kCannotCreateBehavior;
+          f.text = spec::to_string(d);
+          block.warnings.push_back(std::move(f));
+          break;
+        }
+      }
+      BmlBlocks::send(block.warnings, -1, now, log);
+    }
+    last_valid.reset();
     return r;
   }
 
@@ -160,6 +193,7 @@ struct Engine::Impl {
     scheduler.start_chunkless(t, board, log);
     start_planning();
     board.retire(t, FaceMixer::kTail, log);
+    bml.frame(t, log);
     write_outputs();
   }
 
@@ -177,7 +211,8 @@ struct Engine::Impl {
     for (const UtteranceEntry& u : board.utterances()) {
       if (!u.done) return false;
     }
-    return agent.arm(spec::Arm::kRight).pending_count() == 0 &&
+    // A BML block ends when the clock has passed its last sync point (a wait, a behaviour followed by it).
+    return bml.empty() && agent.arm(spec::Arm::kRight).pending_count() == 0 &&
            agent.arm(spec::Arm::kLeft).pending_count() == 0;
   }
 
@@ -212,6 +247,8 @@ struct Engine::Impl {
   MotorDispatch dispatch;
   Scheduler scheduler;
   FaceMixer face;
+  BmlBlocks bml{model};
+  std::shared_ptr<const ValidUtterance> last_valid;  // the utterance submit() queued last, while submitting
   std::vector<JointRotation> rotations;
   std::vector<std::shared_ptr<PlanJob>> awaited;
   double now = 0.0;
@@ -236,6 +273,10 @@ SubmitResult Engine::submit_murml(std::string_view text, std::string_view file_n
 }
 
 SubmitResult Engine::submit(const spec::Utterance& utterance) { return impl_->submit(utterance); }
+
+SubmitResult Engine::submit_bml(std::string_view text, std::string_view file_name) {
+  return impl_->submit_bml(text, file_name);
+}
 
 bool Engine::advance(double dt) {
   if (impl_->options.clock != Clock::kSimulated || !std::isfinite(dt) || dt < 0.0) return false;

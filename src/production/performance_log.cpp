@@ -13,7 +13,13 @@ void PerformanceLog::push(Event e) {
     events_.pop_front();
     ++dropped_;
   }
+  if (observe_) observed_.push_back(e);
   events_.push_back(std::move(e));
+}
+
+void PerformanceLog::take_observed(std::vector<Event>& out) {
+  out.clear();
+  out.swap(observed_);
 }
 
 void PerformanceLog::warn(double t, int utterance, int chunk, std::string gesture, std::string text) {

@@ -22,6 +22,11 @@ class PerformanceLog {
   void warn(double t, int utterance, int chunk, std::string gesture, std::string text);
   // Every event since the last poll, in time order (a frame's events are sorted stably by time).
   std::vector<Event> poll();
+  // While observed, every event pushed is also kept for take_observed() (the BML feedback reads the
+  // frame's events before the caller polls them); off, nothing is kept.
+  void observe(bool on) { observe_ = on; }
+  // The events pushed since the last call (swapped into `out`, whose old contents are cleared).
+  void take_observed(std::vector<Event>& out);
 
   // Whether the whole performance is recorded, and the record of what is over (the engine adds the chunks
   // and gestures it retires, and words, marks, visemes and accents as phrases are placed on the clock).
@@ -34,6 +39,8 @@ class PerformanceLog {
   bool record_;
   std::deque<Event> events_;
   std::size_t dropped_ = 0;
+  bool observe_ = false;
+  std::vector<Event> observed_;
   Timeline timeline_;
 };
 

@@ -70,6 +70,11 @@ void Scheduler::start_utterance(UtteranceEntry& u, double t, Blackboard& board, 
   if (u.started) return;
   u.started = true;
   u.start = t;
+  Event e;
+  e.kind = Event::Kind::kUtteranceStart;
+  e.time = t;
+  e.utterance = u.id;
+  log.push(std::move(e));
   std::vector<int> timed;
   for (GesturePlan& plan : u.timed_plans) {
     const spec::Gesture& g = u.data->spec.gestures[plan.gesture];
@@ -86,8 +91,9 @@ void Scheduler::place(ChunkEntry& c, double t, Blackboard& board, PerformanceLog
   UtteranceEntry& u = *board.utterance(c.utterance);
   const ChunkPlan& plan = *c.plan;
   const double previous_end = board.previous_speech_end(c);
-  const PhraseOnset onset = phrase_onset(plan, t, t + (c.local == 0 ? model_.production.lead_in : 0.0),
-                                         previous_end, agent_, model_.production);
+  const double earliest =
+      c.local > 0 ? t : std::max(t, u.start + u.data->speech_start.value_or(model_.production.lead_in));
+  const PhraseOnset onset = phrase_onset(plan, t, earliest, previous_end, agent_, model_.production);
   const double start = onset.start;
   c.speech_start = start;
   c.speech_end = start + plan.speech_duration();

@@ -9,6 +9,7 @@
 #include <coverbal/spec.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ inline constexpr double kMaxPerformance = 3600.0;
 struct ValidationOptions {
   int rate = 160;  // words per minute: the speech rate the duration is estimated at
   double max_duration = kMaxPerformance;
+  // s after the utterance's start when its first phrase may begin (a BML block's scheduled speech start);
+  // none: the model's lead_in.
+  std::optional<double> speech_start = std::nullopt;
 };
 
 // An utterance ready to perform: its spec, its chunks, and its gestures resolved on the model's body. Shared
@@ -34,6 +38,7 @@ struct ValidUtterance {
   Segmentation segmentation;
   std::vector<murml::ResolvedGesture> resolved;
   std::vector<const murml::ResolvedGesture*> by_gesture;  // per spec gesture (null: it was not resolved)
+  std::optional<double> speech_start;                     // ValidationOptions::speech_start
 };
 
 struct Validation {

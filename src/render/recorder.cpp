@@ -51,6 +51,7 @@ Recording record(Engine& engine, const RecordOptions& options) {
     for (const Event& e : engine.poll_events()) {
       if (e.kind == Event::Kind::kError && error.empty()) error = e.text;
       if (e.kind == Event::Kind::kWarning) r.warnings.push_back(e.text);
+      if (e.kind == Event::Kind::kBmlFeedback) r.feedback.push_back(e.text);
       if (e.kind == Event::Kind::kSpeechStart && e.speech) {
         speech_end = std::max(speech_end, e.speech->end());
         clips.push_back(e.speech);

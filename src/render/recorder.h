@@ -24,6 +24,7 @@ struct Recording {
   std::vector<std::int16_t> audio;  // mono; exactly duration * sample_rate samples
   Timeline timeline;
   std::vector<std::string> warnings;   // the engine's kWarning events
+  std::vector<std::string> feedback;   // the engine's kBmlFeedback elements, in the order sent
   std::shared_ptr<const Model> model;  // the engine's: the skeleton of the motion
   double duration() const {
     return motion.fps > 0 ? motion.frame_count() / static_cast<double>(motion.fps) : 0.0;

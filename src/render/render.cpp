@@ -11,7 +11,10 @@
 #include "io/atomic_file.h"
 #include "io/bvh.h"
 #include "io/wav.h"
+#include "bml/feedback.h"
+#include "bml/reader.h"
 #include "murml/reader.h"
+#include "murml/xml_reader.h"
 #include "production/model_parts.h"
 #include "render/timeline_files.h"
 #include "speech/synthesizer.h"
@@ -33,47 +36,41 @@ RenderResult& stopped(RenderResult& r) {
 
 }  // namespace
 
-RenderResult perform(const fs::path& input, const RenderOptions& options) {
+RenderResult perform(const std::vector<fs::path>& inputs, const RenderOptions& options) {
   RenderResult r;
   const std::shared_ptr<const Model> model = options.model ? options.model : Model::builtin();
   murml::ReadOptions read_options;
   read_options.cancelled = options.cancelled;
-  murml::ReadResult read = murml::parse_file(input, model->parts().vocabulary, read_options);
-  const std::string name = read.utterance.file;
-  r.diagnostics = read.diagnostics;
-  if (cancelled(options)) return stopped(r);
-  if (!read.ok()) {
-    r.status = 1;
-    return r;
+  // Every input read first: one that cannot be read stops the render before anything is performed.
+  struct Source {
+    std::string name, text;
+    bool bml = false;
+  };
+  std::vector<Source> sources;
+  for (const fs::path& input : inputs) {
+    const Input in = murml::detail::read_source(input, read_options, r.diagnostics);
+    if (cancelled(options)) return stopped(r);
+    if (!in.ok()) {
+      r.status = 1;
+      return r;
+    }
+    sources.push_back({in.name, in.bytes, bml::is_bml(in.bytes)});
+    r.bml = r.bml || sources.back().bml;
   }
-  // The voice first: a missing voice is the environment's fault, whatever the input says.
-  try {
-    speech::PhraseRequest probe;
-    probe.tokens = {speech::Token::word("a")};
-    probe.voice = options.voice;
-    speech::synthesize(probe);
-  } catch (const speech::VoiceUnavailable& e) {
-    r.status = 3;
-    r.message = e.what();
-    return r;
-  } catch (const Error& e) {
-    // One word of the voice's own language failed: espeak-ng itself, not the input.
-    r.status = 3;
-    r.message = std::string("coverbal: error: the speech synthesizer failed: ") + e.what();
-    return r;
-  }
+  const std::string name = sources.empty() ? std::string("<none>") : sources.front().name;
   EngineOptions eo;
   eo.clock = Clock::kSimulated;
   eo.voice = options.voice;
   eo.rate = options.rate;
   eo.record_timeline = true;
   Engine engine(model, eo);
-  SubmitResult submitted = engine.submit(read.utterance);
-  r.diagnostics.insert(r.diagnostics.end(), submitted.diagnostics.begin(), submitted.diagnostics.end());
-  if (!submitted.ok()) {
-    r.status = 1;
-    return r;
+  for (const Source& source : sources) {
+    const SubmitResult submitted = source.bml ? engine.submit_bml(source.text, source.name)
+                                              : engine.submit_murml(source.text, source.name);
+    r.diagnostics.insert(r.diagnostics.end(), submitted.diagnostics.begin(), submitted.diagnostics.end());
+    if (!submitted.ok()) r.status = 1;
   }
+  if (r.status != 0) return r;
   RecordOptions ro;
   ro.fps = options.fps;
   ro.progress = options.progress;
@@ -98,11 +95,19 @@ RenderResult perform(const fs::path& input, const RenderOptions& options) {
   return r;
 }
 
+RenderResult perform(const fs::path& input, const RenderOptions& options) {
+  return perform(std::vector<fs::path>{input}, options);
+}
+
 RenderResult render(const fs::path& input, const fs::path& outdir, const RenderOptions& options) {
-  RenderResult r = perform(input, options);
+  return render(std::vector<fs::path>{input}, outdir, options);
+}
+
+RenderResult render(const std::vector<fs::path>& inputs, const fs::path& outdir, const RenderOptions& options) {
+  RenderResult r = perform(inputs, options);
   if (r.status != 0) return r;
   const Recording& rec = r.recording;
-  const std::string name = input_name(input);
+  const std::string name = inputs.empty() ? std::string("<none>") : input_name(inputs.front());
   try {
     OutputFolder out(outdir);
     const fs::path staging = out.files();
@@ -114,6 +119,11 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
         [&] { io::write_file_atomically(staging / "timeline.json", timeline_json(rec.timeline)); },
         [&] { io::write_file_atomically(staging / "timeline.svg", timeline_svg(rec.timeline)); },
     };
+    if (r.bml) {
+      writes.emplace_back([&] {
+        io::write_file_atomically(staging / "feedback.xml", bml::feedback_document(rec.feedback));
+      });
+    }
     if (options.viewer) {
       if (avatar::viewer_files().empty()) {
         // Everything else still serves: say what is missing and how to get it.

@@ -1,4 +1,4 @@
-// `coverbal render`: one MURML file performed offline on the simulated clock and written as the files of
+// `coverbal render`: MURML or BML files performed offline on the simulated clock and written as the files of
 // ../shared/DESIGN.md's contract — speech.wav, animation.bvh, animation.glb, timeline.json, timeline.svg and
 // the viewer (index.html, viewer.js). Everything is written into a staging folder first and put into OUTDIR
 // only when complete (render/output_folder.h: crash-consistent, beside OUTDIR's real target), so a failed or
@@ -38,11 +38,19 @@ struct RenderResult {
   std::string message;
   Recording recording;
   std::vector<std::string> files;  // written, relative to the output folder
+  bool bml = false;                // an input was BML: feedback.xml is written
 };
 
-// Reads, performs and records an utterance (no files). `input` "-" is standard input.
+// Reads, performs and records MURML utterances and BML blocks (no files): each input is read (a <bml> root
+// is BML, anything else MURML) and submitted in order at time 0, as a client sending them one after another
+// does. `input` "-" is standard input. Errors in any input: nothing is performed (status 1). The BML
+// feedback, on the render's clock (0 = the first sample of speech.wav), is in RenderResult::feedback.
+RenderResult perform(const std::vector<std::filesystem::path>& inputs, const RenderOptions& options);
 RenderResult perform(const std::filesystem::path& input, const RenderOptions& options);
-// perform(), then writes the outputs into `outdir` (created if need be).
+// perform(), then writes the outputs into `outdir` (created if need be); with a BML input, feedback.xml too:
+// every feedback element in the order it was sent, in one <feedback> root.
+RenderResult render(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& outdir,
+                    const RenderOptions& options);
 RenderResult render(const std::filesystem::path& input, const std::filesystem::path& outdir,
                     const RenderOptions& options);
 

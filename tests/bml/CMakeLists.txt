@@ -2,5 +2,5 @@
 # the feedback.
 coverbal_add_test(test_bml MODULES bml
   SOURCES block_test.cpp reader_test.cpp corpus_test.cpp docs_test.cpp schedule_test.cpp feedback_test.cpp
-          pipeline_test.cpp
+          pipeline_test.cpp translate_test.cpp
   LIBS pugixml::pugixml coverbal_bml_judge)

@@ -1,6 +1,6 @@
 // The BML parts that exist so far, end to end on a case of the shared corpus, up to the performance: the
-// reader's block, timed by the scheduler with layouts estimated here (the realizer's planners will give real
-// ones), its progress written as feedback.xml and judged by tests/bml_judge as BML.md says.
+// reader's block, timed by the scheduler with estimated layouts (bml/layout.h), its progress written as
+// feedback.xml and judged by tests/bml_judge as BML.md says.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 
 #include "../support/builtin.h"
 #include "bml/feedback.h"
+#include "bml/layout.h"
 #include "bml/reader.h"
 #include "bml/schedule.h"
 #include "bml_judge/feedback.h"
@@ -22,32 +23,6 @@ namespace fs = std::filesystem;
 
 const fs::path kCases = fs::path(COVERBAL_SHARED_DIR) / "corpus/bml-realizer-tester/testcases/bml-1";
 
-// Estimated spacing: a word of speech 0.4 s (rigid); a movement's phases with the gesture's proportions,
-// its holds (and a gaze's or face's sustain) as long as asked.
-Layout estimated(const Behavior& b) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  Layout l;
-  const std::size_t points = b.sync_points().size();
-  if (b.kind == BehaviorKind::kSpeech) {
-    double since = 0.0;
-    for (const TextItem& t : b.text) {
-      if (t.kind == TextItem::Kind::kWord) {
-        since += 0.4;
-      } else {
-        l.segments.push_back({since, since, since});
-        since = 0.0;
-      }
-    }
-    l.segments.push_back({since, since, since});
-    return l;
-  }
-  if (points == 7)
-    return Layout{
-        {{0.4, 0.2, 1.0}, {0, 0, kInf}, {0.15, 0.1, 0.3}, {0.15, 0.1, 0.3}, {0, 0, kInf}, {0.5, 0.3, 1.0}}};
-  if (points == 4) return Layout{{{0.3, 0.1, 0.6}, {0, 0, kInf}, {0.3, 0.1, 0.6}}};
-  return Layout{std::vector<Segment>(points - 1, Segment{0.0, 0.0, kInf})};
-}
-
 TEST(Pipeline, ChainedGesturesAroundASpeechMarkAreJudgedAsTheCaseRequires) {
   // core/testspeechgestures.xml: its required timing depends on no speech duration (the mark opens the
   // text), only on references, offsets and the shift that keeps the block after 0.
@@ -55,7 +30,7 @@ TEST(Pipeline, ChainedGesturesAroundASpeechMarkAreJudgedAsTheCaseRequires) {
   const ReadResult read = read_file(file, builtin::vocabulary());
   ASSERT_TRUE(read.ok());
   std::vector<Layout> layouts;
-  for (const Behavior& b : read.block.behaviors) layouts.push_back(estimated(b));
+  for (const Behavior& b : read.block.behaviors) layouts.push_back(estimated_layout(b, LayoutParams{}));
   const Schedule s = schedule(read.block, layouts);
   EXPECT_TRUE(s.warnings.empty());
   const std::string xml = feedback_document(progress(read.block, s, 0.0));

@@ -1,0 +1,158 @@
+#include "bml/block_feedback.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace coverbal::bml {
+
+BlockFeedback::BlockFeedback(Block block, Schedule schedule, std::vector<Tracking> tracking,
+                             double stroke_offset)
+    : block_(std::move(block)),
+      schedule_(std::move(schedule)),
+      tracking_(std::move(tracking)),
+      stroke_offset_(stroke_offset) {
+  progress_.resize(block_.behaviors.size());
+  for (std::size_t i = 0; i < progress_.size(); ++i) progress_[i].points = block_.behaviors[i].sync_points();
+}
+
+int BlockFeedback::movement(const std::string& gesture) const {
+  for (std::size_t i = 0; i < block_.behaviors.size(); ++i) {
+    if (tracking_[i] == Tracking::kMovement && block_.behaviors[i].id == gesture) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void BlockFeedback::reach(std::size_t behavior, std::size_t point, double t, std::vector<Feedback>& out) {
+  Progress& p = progress_[behavior];
+  if (point >= p.points.size() || point < p.next) return;
+  t = std::max(t, p.last);
+  for (; p.next <= point; ++p.next) {
+    Feedback f;
+    f.kind = Feedback::Kind::kSyncPointProgress;
+    f.id = block_.id + ":" + block_.behaviors[behavior].id + ":" + p.points[p.next];
+    f.time = t - origin_;
+    f.global_time = t;
+    f.character = block_.character;
+    out.push_back(std::move(f));
+  }
+  p.last = t;
+  if (p.due >= 0.0 && p.due_point < p.next) p.due = -1.0;
+}
+
+void BlockFeedback::reach(std::size_t behavior, std::string_view point, double t,
+                          std::vector<Feedback>& out) {
+  const auto& points = progress_[behavior].points;
+  const auto it = std::find(points.begin(), points.end(), point);
+  if (it != points.end()) reach(behavior, static_cast<std::size_t>(it - points.begin()), t, out);
+}
+
+void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
+  if (ended_) return;
+  switch (e.kind) {
+    case Event::Kind::kUtteranceStart: {
+      if (started_) return;
+      started_ = true;
+      origin_ = e.time;
+      Feedback f;
+      f.kind = Feedback::Kind::kBlockProgress;
+      f.id = block_.id + ":start";
+      f.global_time = e.time;
+      f.character = block_.character;
+      out.push_back(std::move(f));
+      on_time(e.time, out);
+      return;
+    }
+    case Event::Kind::kSpeechStart:
+      for (std::size_t i = 0; i < tracking_.size(); ++i) {
+        if (tracking_[i] != Tracking::kSpeech) continue;
+        reach(i, std::size_t{0}, e.time, out);
+        if (e.speech && e.speech->sample_rate > 0) {
+          progress_[i].due =
+              e.speech->start + static_cast<double>(e.speech->samples.size()) / e.speech->sample_rate;
+          progress_[i].due_point = progress_[i].points.size() - 1;
+        }
+      }
+      return;
+    case Event::Kind::kMark:
+      for (std::size_t i = 0; i < tracking_.size(); ++i) {
+        if (tracking_[i] == Tracking::kSpeech) reach(i, e.text, e.time, out);
+      }
+      return;
+    case Event::Kind::kPhaseStart:
+    case Event::Kind::kPhaseEnd: {
+      const int b = movement(e.gesture);
+      if (b < 0) return;
+      const auto i = static_cast<std::size_t>(b);
+      Progress& p = progress_[i];
+      const bool start = e.kind == Event::Kind::kPhaseStart;
+      switch (e.phase) {
+        case GesturePhase::kPreparation:
+          reach(i, start ? "start" : "ready", e.time, out);
+          break;
+        case GesturePhase::kStroke:
+          if (start && !p.stroke_seen) {
+            p.stroke_seen = true;
+            reach(i, "strokeStart", e.time, out);
+            p.due = e.time + stroke_offset_;
+            p.due_point = 3;  // stroke
+          } else if (!start && p.due >= 0.0 && e.time < p.due) {
+            reach(i, "stroke", e.time, out);  // a stroke shorter than the offset peaks at its end
+          }
+          break;
+        case GesturePhase::kHold:
+          if (start) reach(i, "strokeEnd", e.time, out);
+          break;
+        case GesturePhase::kRetraction:
+          reach(i, start ? "relax" : "end", e.time, out);
+          break;
+      }
+      return;
+    }
+    case Event::Kind::kUtteranceDone: {
+      // What the movements did not say (a movement that went straight into the next: no retraction), at the
+      // last time each said something; what the clock follows is sent as the clock passes it, then the end.
+      for (std::size_t i = 0; i < progress_.size(); ++i) {
+        Progress& p = progress_[i];
+        if (tracking_[i] == Tracking::kClock || p.next >= p.points.size()) continue;
+        if (p.due >= 0.0 && p.due <= e.time) reach(i, p.due_point, p.due, out);
+        if (p.next < p.points.size()) reach(i, p.points.size() - 1, p.next == 0 ? e.time : p.last, out);
+      }
+      performed_ = true;
+      performed_at_ = e.time;
+      on_time(e.time, out);
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+void BlockFeedback::on_time(double t, std::vector<Feedback>& out) {
+  if (!started_ || ended_) return;
+  bool complete = true;
+  for (std::size_t i = 0; i < progress_.size(); ++i) {
+    Progress& p = progress_[i];
+    if (p.due >= 0.0 && p.due <= t) {
+      const double due = p.due;
+      p.due = -1.0;
+      reach(i, p.due_point, due, out);
+    }
+    if (tracking_[i] == Tracking::kClock) {
+      const std::vector<double>& times = schedule_.behaviors[i].times;
+      while (p.next < p.points.size() && origin_ + times[p.next] <= t)
+        reach(i, p.next, origin_ + times[p.next], out);
+    }
+    complete = complete && p.next >= p.points.size();
+  }
+  if (!performed_ || !complete) return;
+  Feedback f;
+  f.kind = Feedback::Kind::kBlockProgress;
+  f.id = block_.id + ":end";
+  f.global_time = performed_at_;
+  for (const Progress& p : progress_) f.global_time = std::max(f.global_time, p.last);
+  f.character = block_.character;
+  out.push_back(std::move(f));
+  ended_ = true;
+}
+
+}  // namespace coverbal::bml

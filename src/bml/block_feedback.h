@@ -1,0 +1,65 @@
+// The feedback of one BML block while the engine performs it (../shared/BML.md): the engine's own events
+// — the utterance's start and end, the phrase's start, marks and last sample, each gesture's motor phases —
+// become blockProgress and syncPointProgress as they happen, so that what runs late reports late. A
+// behaviour's sync points are sent in their order: one reached before an earlier one was (a movement that
+// went straight into the next, without retraction) sends the earlier ones with it, at the same time.
+// Behaviours followed by the clock (Tracking::kClock) report their scheduled times as they pass.
+//
+// Movement phases to sync points: start = the preparation's start, ready = its end, strokeStart = the
+// stroke's start, stroke = `stroke_offset` later (the paper's stroke anticipates its affiliate by that much;
+// at the latest the stroke's end), strokeEnd = the first phase after the strokes (hold or retraction) begins,
+// relax = the retraction's start, end = its end.
+#pragma once
+
+#include <coverbal/engine.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "bml/block.h"
+#include "bml/feedback.h"
+#include "bml/schedule.h"
+#include "bml/translate.h"
+
+namespace coverbal::bml {
+
+class BlockFeedback {
+ public:
+  BlockFeedback(Block block, Schedule schedule, std::vector<Tracking> tracking, double stroke_offset);
+
+  // An event of the block's utterance (kUtteranceStart, kSpeechStart, kMark, kPhaseStart, kPhaseEnd,
+  // kUtteranceDone); others are ignored. Appends what it sends to `out`.
+  void on_event(const Event& e, std::vector<Feedback>& out);
+  // The clock reached t: what is due by then is sent (and the block's end, once its utterance is done and
+  // every sync point has been sent).
+  void on_time(double t, std::vector<Feedback>& out);
+  bool started() const { return started_; }
+  bool ended() const { return ended_; }
+  const Block& block() const { return block_; }
+
+ private:
+  struct Progress {
+    std::vector<std::string> points;
+    std::size_t next = 0;  // the first sync point not sent
+    double last = 0.0;     // when the last one was
+    double due = -1.0;     // a sync point to send at this time (the stroke, the speech's end), < 0: none
+    std::size_t due_point = 0;
+    bool stroke_seen = false;
+  };
+  void reach(std::size_t behavior, std::size_t point, double t, std::vector<Feedback>& out);
+  void reach(std::size_t behavior, std::string_view point, double t, std::vector<Feedback>& out);
+  int movement(const std::string& gesture) const;
+
+  Block block_;
+  Schedule schedule_;
+  std::vector<Tracking> tracking_;
+  double stroke_offset_;
+  std::vector<Progress> progress_;
+  double origin_ = 0.0;
+  bool started_ = false;
+  bool performed_ = false;  // the utterance is done: the block ends once the clock has passed the rest
+  double performed_at_ = 0.0;
+  bool ended_ = false;
+};
+
+}  // namespace coverbal::bml

@@ -1,0 +1,63 @@
+#include "bml/layout.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace coverbal::bml {
+
+namespace {
+
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
+Segment rigid(double s) { return {s, s, s}; }
+
+}  // namespace
+
+Layout estimated_layout(const Behavior& behavior, const LayoutParams& p) {
+  Layout l;
+  const std::size_t points = behavior.sync_points().size();
+  switch (behavior.kind) {
+    case BehaviorKind::kSpeech: {
+      double since = 0.0;
+      for (const TextItem& t : behavior.text) {
+        if (t.kind == TextItem::Kind::kWord) {
+          since += p.seconds_per_word;
+        } else {
+          l.segments.push_back(rigid(since));
+          since = 0.0;
+        }
+      }
+      l.segments.push_back(rigid(since));
+      return l;
+    }
+    case BehaviorKind::kGesture:
+    case BehaviorKind::kPointing:
+    case BehaviorKind::kHead:
+    case BehaviorKind::kMurmlGesture: {
+      // start, ready, strokeStart, stroke, strokeEnd, relax, end.
+      const double peak = std::min(p.stroke_offset, p.stroke);
+      l.segments = {{p.preparation, 0.5 * p.preparation, 2.0 * p.preparation},
+                    {0.0, 0.0, kUnbounded},
+                    {peak, 0.5 * peak, peak},
+                    {p.stroke - peak, 0.5 * (p.stroke - peak), kUnbounded},
+                    {0.0, 0.0, kUnbounded},
+                    {p.retraction, 0.5 * p.retraction, 2.0 * p.retraction}};
+      break;
+    }
+    case BehaviorKind::kGaze:
+    case BehaviorKind::kFaceLexeme:
+    case BehaviorKind::kFaceFacs:
+      // start, ready/attackPeak, relax, end.
+      l.segments = {{p.attack, p.attack / 3.0, 2.0 * p.attack},
+                    {0.0, 0.0, kUnbounded},
+                    {p.attack, p.attack / 3.0, 2.0 * p.attack}};
+      break;
+    default:
+      break;
+  }
+  if (l.segments.size() + 1 != points)
+    l.segments.assign(points > 0 ? points - 1 : 0, Segment{0.0, 0.0, kUnbounded});
+  return l;
+}
+
+}  // namespace coverbal::bml

@@ -1,0 +1,25 @@
+// How a behaviour's planner can space its sync points, estimated before anything is planned (the Layouts
+// bml::schedule() times a block with). Speech is rigid: its words at the rate, its marks where they fall.
+// A movement (gesture, pointing, head, murmlgesture) has the paper's phases: preparation, a pre-stroke hold
+// as long as asked, the stroke (its peak `stroke_offset` after its onset, as the paper's stroke anticipates
+// the affiliate), a post-stroke hold as long as asked, the retraction. A gaze, face lexeme or posture has an
+// attack, a sustain as long as asked and a decay. Anything else: start and end, as far apart as asked.
+#pragma once
+
+#include "bml/block.h"
+#include "bml/schedule.h"
+
+namespace coverbal::bml {
+
+struct LayoutParams {
+  double seconds_per_word = 0.375;  // 60 / rate
+  double preparation = 0.5;         // s, squeezable to half, stretchable to twice
+  double stroke = 0.4;              // s from strokeStart to strokeEnd, squeezable to half
+  double stroke_offset = 0.3;       // s from strokeStart to stroke (at most the stroke)
+  double retraction = 0.5;          // s, squeezable to half
+  double attack = 0.3;              // s (gaze, face, posture), squeezable to a third
+};
+
+Layout estimated_layout(const Behavior& behavior, const LayoutParams& params);
+
+}  // namespace coverbal::bml

@@ -1,0 +1,139 @@
+#include "bml/translate.h"
+
+#include <algorithm>
+#include <string>
+#include <utility>
+
+namespace coverbal::bml {
+
+namespace {
+
+// The speech mark a movement's stroke is tied to, if its `stroke` attribute names one of the performed
+// speech's marks in this block with no offset.
+const SyncRef* stroke_mark(const Behavior& b, const Behavior& speech) {
+  for (const SyncAttribute& a : b.timing) {
+    if (a.sync != "stroke") continue;
+    const SyncRef& r = a.ref;
+    if (!r.block.empty() || r.behavior != speech.id || r.offset != 0.0) return nullptr;
+    for (const TextItem& t : speech.text) {
+      if (t.kind == TextItem::Kind::kSync && t.text == r.sync) return &r;
+    }
+    return nullptr;
+  }
+  return nullptr;
+}
+
+// Index of the time tag `id` among the utterance's tokens.
+std::size_t tag_index(const std::vector<spec::Token>& tokens, const std::string& id) {
+  for (std::size_t k = 0; k < tokens.size(); ++k) {
+    if (tokens[k].kind == spec::Token::Kind::kTimeTag && tokens[k].text == id) return k;
+  }
+  return tokens.size();
+}
+
+// A time tag closing the first word after tag `onset`, inserted if none is there; its id, or "" when no word
+// follows the mark.
+std::string tag_after_next_word(std::vector<spec::Token>& tokens, const std::string& onset) {
+  std::size_t k = tag_index(tokens, onset) + 1;
+  while (k < tokens.size() && tokens[k].kind != spec::Token::Kind::kWord) ++k;
+  if (k >= tokens.size()) return "";
+  ++k;
+  if (k < tokens.size() && tokens[k].kind == spec::Token::Kind::kTimeTag) return tokens[k].text;
+  spec::Token t;
+  t.kind = spec::Token::Kind::kTimeTag;
+  t.text = onset + ".affiliate";
+  t.where = tokens[k - 1].where;
+  tokens.insert(tokens.begin() + static_cast<std::ptrdiff_t>(k), t);
+  return t.text;
+}
+
+bool is_movement(BehaviorKind k) {
+  return k == BehaviorKind::kGesture || k == BehaviorKind::kHead || k == BehaviorKind::kFaceLexeme ||
+         k == BehaviorKind::kMurmlGesture || k == BehaviorKind::kMurmlFace;
+}
+
+}  // namespace
+
+Translation translate(const Block& block, const Schedule& schedule, const LayoutParams& params,
+                      const Lexicon& lexicon) {
+  Translation out;
+  out.utterance.file = block.file;
+  out.utterance.kind = spec::DocumentKind::kBml;
+  const std::size_t n = block.behaviors.size();
+  out.tracking.assign(n, Tracking::kClock);
+  out.gesture.assign(n, -1);
+  auto leave_out = [&](const Behavior& b, std::string why) {
+    out.warnings.push_back(
+        {WarningType::kCannotCreateBehavior, block.id + ":" + b.id, std::move(why), b.where});
+  };
+
+  const Behavior* speech = nullptr;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Behavior& b = block.behaviors[i];
+    if (b.kind != BehaviorKind::kSpeech) continue;
+    if (speech != nullptr) {
+      leave_out(b, "coverbal speaks one speech behaviour per block; '" + b.id +
+                       "' is not spoken (its sync points follow its schedule)");
+      continue;
+    }
+    speech = &b;
+    out.tracking[i] = Tracking::kSpeech;
+    out.utterance.kind = spec::DocumentKind::kUtterance;
+    out.speech_start = schedule.behaviors[i].times.front();
+    for (const TextItem& t : b.text) {
+      spec::Token token;
+      token.kind = t.kind == TextItem::Kind::kWord ? spec::Token::Kind::kWord : spec::Token::Kind::kTimeTag;
+      token.text = t.text;
+      token.where = t.where;
+      out.utterance.tokens.push_back(std::move(token));
+    }
+  }
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const Behavior& b = block.behaviors[i];
+    if (b.kind == BehaviorKind::kSpeech) continue;
+    if (b.kind == BehaviorKind::kWait) continue;  // nothing to move: its sync points are the clock's
+    if (!is_movement(b.kind)) {
+      leave_out(b, "coverbal does not perform <" + std::string(to_string(b.kind)) +
+                       "> yet; its sync points follow its schedule");
+      continue;
+    }
+    std::optional<spec::Gesture> g;
+    if (b.murml) {
+      g = *b.murml;
+    } else if (lexicon) {
+      std::vector<spec::Diagnostic> diagnostics;
+      g = lexicon(b, diagnostics);
+      if (!g) {
+        leave_out(b, diagnostics.empty() ? "no gesture for it" : diagnostics.front().message);
+        continue;
+      }
+    } else {
+      leave_out(b, "coverbal has no gestuary for <" + std::string(to_string(b.kind)) +
+                       "> lexemes yet; its sync points follow its schedule");
+      continue;
+    }
+    g->id = b.id;
+    g->behavior_id = b.id;
+    g->affiliate.reset();
+    g->timing.reset();
+    const ScheduledBehavior& s = schedule.behaviors[i];
+    const SyncRef* mark = speech != nullptr ? stroke_mark(b, *speech) : nullptr;
+    std::string end;
+    if (mark != nullptr) end = tag_after_next_word(out.utterance.tokens, mark->sync);
+    if (!end.empty()) {
+      g->affiliate = spec::Affiliate{mark->sync, end, "", b.where};
+    } else {
+      // strokeStart and strokeEnd are the 3rd and 5th of a movement's sync points.
+      const double onset = s.times.size() == 7 ? s.times[2] : s.times.front();
+      const double stroke_end = s.times.size() == 7 ? s.times[4] : s.times.back();
+      g->timing = spec::Timing{onset, std::max(stroke_end, onset + params.stroke * 0.5), b.where};
+    }
+    out.tracking[i] = Tracking::kMovement;
+    out.gesture[i] = static_cast<int>(out.utterance.gestures.size());
+    out.utterance.gestures.push_back(std::move(*g));
+  }
+  return out;
+}
+
+}  // namespace coverbal::bml

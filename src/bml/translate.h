@@ -1,0 +1,44 @@
+// A scheduled BML block as the utterance coverbal's production model performs (Kopp & Wachsmuth 2004): the
+// block's speech becomes the utterance's words, its <sync> marks time tags; a movement whose stroke is tied
+// to a mark of that speech is bound to the words after the mark by an affiliate (the paper's synchrony,
+// from the real synthesized timing), every other movement is timed in seconds from the block's start by the
+// schedule. What coverbal cannot perform yet is a warning (CANNOT_CREATE_BEHAVIOR) and left out; its sync
+// points are still reported, when the clock passes their scheduled times, so that what depends on them holds.
+#pragma once
+
+#include <coverbal/spec.h>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "bml/block.h"
+#include "bml/layout.h"
+#include "bml/schedule.h"
+
+namespace coverbal::bml {
+
+// How a behaviour's progress is known while it is performed.
+enum class Tracking : std::uint8_t {
+  kSpeech,    // the phrase's start, its marks and its last sample
+  kMovement,  // the motor layer's phase events of the gesture named by the behaviour's id
+  kClock,     // the schedule's times, as the clock passes them (wait; what is not performed)
+};
+
+struct Translation {
+  spec::Utterance utterance;
+  double speech_start = 0.0;              // s after the block's start, when the utterance has words
+  std::vector<Tracking> tracking;         // per Block::behaviors
+  std::vector<int> gesture;               // per behaviour: its index in utterance.gestures, or -1
+  std::vector<ScheduleWarning> warnings;  // behaviours left out, and why
+};
+
+// A lexeme behaviour (gesture, head, faceLexeme) as a MURML gesture from a gestuary, or nullopt with a
+// warning in the diagnostics. May be empty: then no lexeme behaviour is performed.
+using Lexicon = std::function<std::optional<spec::Gesture>(const Behavior&, std::vector<spec::Diagnostic>&)>;
+
+Translation translate(const Block& block, const Schedule& schedule, const LayoutParams& params,
+                      const Lexicon& lexicon = {});
+
+}  // namespace coverbal::bml

@@ -1,0 +1,153 @@
+#include "production/bml_blocks.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "bml/layout.h"
+#include "bml/reader.h"
+#include "bml/schedule.h"
+#include "bml/translate.h"
+
+namespace coverbal::production {
+
+namespace {
+
+bml::Feedback warning(const std::string& id, bml::WarningType type, const std::string& text,
+                      const std::string& character) {
+  bml::Feedback f;
+  f.kind = bml::Feedback::Kind::kWarning;
+  f.id = id;
+  f.warning = type;
+  f.text = text;
+  f.character = character;
+  return f;
+}
+
+}  // namespace
+
+PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_name, int rate,
+                                 bool busy) const {
+  PreparedBlock p;
+  bml::ReadResult read = bml::read(text, file_name, model_.vocabulary);
+  const bool readable = read.ok();
+  p.diagnostics = std::move(read.diagnostics);
+  if (!readable) {
+    for (const spec::Diagnostic& d : p.diagnostics) {
+      if (d.severity != spec::Severity::kError) continue;
+      p.warnings.push_back(warning(read.block.id, bml::WarningType::kParsingFailure, spec::to_string(d),
+                                   read.block.character));
+      break;
+    }
+    return p;
+  }
+  p.block = std::move(read.block);
+  const bml::Block& b = p.block;
+  auto warn = [&](const std::string& id, bml::WarningType type, const std::string& message,
+                  const spec::SourceLocation& where) {
+    p.diagnostics.push_back({spec::Severity::kWarning, where, message});
+    p.warnings.push_back(warning(id, type, message, b.character));
+  };
+  if (b.composition == bml::Composition::kReplace) {
+    warn(b.id, bml::WarningType::kCannotCreateBehavior,
+         "composition REPLACE is not performed yet: the block waits for the ones before it", b.where);
+  } else if (b.composition == bml::Composition::kMerge && busy) {
+    warn(b.id, bml::WarningType::kCannotCreateBehavior,
+         "composition MERGE alongside a running block is not performed yet: the block waits for it", b.where);
+  }
+  if (!b.chunk_after.empty() || !b.on_start.empty() || !b.interrupt.empty() || b.preplan) {
+    warn(b.id, bml::WarningType::kCannotCreateBehavior,
+         "the BMLA extensions chunkAfter, onStart, interrupt and preplan are not performed yet: the block "
+         "waits for the ones before it",
+         b.where);
+  }
+
+  bml::LayoutParams lp;
+  lp.seconds_per_word = 60.0 / std::max(rate, 1);
+  lp.stroke_offset = model_.production.stroke_offset;
+  std::vector<bml::Layout> layouts;
+  layouts.reserve(b.behaviors.size());
+  for (const bml::Behavior& behavior : b.behaviors) layouts.push_back(bml::estimated_layout(behavior, lp));
+  p.schedule = bml::schedule(b, layouts);
+  for (const bml::ScheduleWarning& w : p.schedule.warnings) warn(w.id, w.type, w.text, w.where);
+
+  bml::Translation t = bml::translate(b, p.schedule, lp);
+  for (const bml::ScheduleWarning& w : t.warnings) warn(w.id, w.type, w.text, w.where);
+  p.utterance = std::move(t.utterance);
+  p.speech_start = t.speech_start;
+  p.tracking = std::move(t.tracking);
+  return p;
+}
+
+void BmlBlocks::send(const std::vector<bml::Feedback>& feedback, int utterance, double t,
+                     PerformanceLog& log) {
+  for (bml::Feedback f : feedback) {
+    f.global_time = t;
+    Event e;
+    e.kind = Event::Kind::kBmlFeedback;
+    e.time = t;
+    e.utterance = utterance;
+    e.bml_id = f.id;
+    e.text = bml::to_xml(f);
+    log.push(std::move(e));
+  }
+}
+
+void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& valid, double t,
+                    PerformanceLog& log) {
+  send(block.warnings, utterance, t, log);
+  // A movement without arms (a face or head keyframe) has no motor phases: the clock follows it.
+  for (std::size_t i = 0; i < block.tracking.size(); ++i) {
+    if (block.tracking[i] != bml::Tracking::kMovement) continue;
+    for (std::size_t g = 0; g < valid.spec.gestures.size(); ++g) {
+      if (valid.spec.gestures[g].id != block.block.behaviors[i].id) continue;
+      const murml::ResolvedGesture* r = valid.by_gesture[g];
+      if (r == nullptr || (!r->uses(murml::Part::kRightArm) && !r->uses(murml::Part::kLeftArm))) {
+        block.tracking[i] = bml::Tracking::kClock;
+      }
+    }
+  }
+  active_.push_back(
+      {utterance, bml::BlockFeedback(std::move(block.block), std::move(block.schedule),
+                                     std::move(block.tracking), model_.production.stroke_offset)});
+  log.observe(true);
+}
+
+void BmlBlocks::frame(double t, PerformanceLog& log) {
+  if (active_.empty()) return;
+  log.take_observed(events_);
+  out_.clear();
+  for (Active& a : active_) {
+    const std::size_t before = out_.size();
+    for (const Event& e : events_) {
+      if (e.utterance != a.utterance) continue;
+      if (e.kind == Event::Kind::kError && !a.feedback.started()) {
+        // Its planning failed before it began: it ends now (once begun, it ends when what plays has ended).
+        Event start = e;
+        start.kind = Event::Kind::kUtteranceStart;
+        a.feedback.on_event(start, out_);
+        Event done = e;
+        done.kind = Event::Kind::kUtteranceDone;
+        a.feedback.on_event(done, out_);
+        continue;
+      }
+      a.feedback.on_event(e, out_);
+    }
+    a.feedback.on_time(t, out_);
+    for (std::size_t k = before; k < out_.size(); ++k) {
+      Event e;
+      e.kind = Event::Kind::kBmlFeedback;
+      e.time = out_[k].global_time;
+      e.utterance = a.utterance;
+      e.bml_id = out_[k].id;
+      e.text = bml::to_xml(out_[k]);
+      log.push(std::move(e));
+    }
+  }
+  std::erase_if(active_, [](const Active& a) { return a.feedback.ended(); });
+  if (active_.empty()) log.observe(false);
+  // What this frame pushed is not read again.
+  log.take_observed(events_);
+  events_.clear();
+}
+
+}  // namespace coverbal::production

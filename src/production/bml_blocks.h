@@ -1,0 +1,62 @@
+// The BML blocks an engine performs (Engine::submit_bml, docs/bml.md): each block read, timed by the BML
+// scheduler with layouts estimated from the model, translated into an utterance of the paper's production
+// model (bml/translate.h), and followed while it is performed, its feedback sent as kBmlFeedback events
+// (bml/block_feedback.h). Blocks are performed one after another in the order they were submitted, like
+// the engine's utterances: APPEND as BML says; a MERGE block submitted while another still runs waits for
+// it (with a warning); REPLACE and the BMLA scheduling extensions are warnings, not performed yet.
+#pragma once
+
+#include <coverbal/engine.h>
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bml/block_feedback.h"
+#include "bml/feedback.h"
+#include "production/model_parts.h"
+#include "production/performance_log.h"
+#include "production/validation.h"
+
+namespace coverbal::production {
+
+// A block read and translated, not yet queued.
+struct PreparedBlock {
+  std::vector<spec::Diagnostic> diagnostics;  // the reader's, the scheduler's warnings, what is left out
+  std::vector<bml::Feedback> warnings;        // the same warnings as BML feedback
+  std::optional<spec::Utterance> utterance;   // none: the block cannot be performed (errors)
+  double speech_start = 0.0;
+  bml::Block block;
+  bml::Schedule schedule;
+  std::vector<bml::Tracking> tracking;
+};
+
+class BmlBlocks {
+ public:
+  explicit BmlBlocks(const Model::Parts& model) : model_(model) {}
+
+  // Reads and translates a block (`rate`: words per minute, for the speech's estimated timing; `busy`:
+  // something is still performed, which a MERGE block waits for).
+  PreparedBlock prepare(std::string_view text, std::string_view file_name, int rate, bool busy) const;
+  // Follows the queued block (its utterance `utterance`, validated as `valid`); its warnings are sent now.
+  void add(int utterance, PreparedBlock block, const ValidUtterance& valid, double t, PerformanceLog& log);
+  // Warnings about a block that was not queued.
+  static void send(const std::vector<bml::Feedback>& feedback, int utterance, double t, PerformanceLog& log);
+  // The frame at time t: the events pushed since the last frame are read and the feedback they make is
+  // pushed. Allocates nothing when no block is followed.
+  void frame(double t, PerformanceLog& log);
+  bool empty() const { return active_.empty(); }
+
+ private:
+  struct Active {
+    int utterance = -1;
+    bml::BlockFeedback feedback;
+  };
+  const Model::Parts& model_;
+  std::vector<Active> active_;
+  std::vector<Event> events_;
+  std::vector<bml::Feedback> out_;
+};
+
+}  // namespace coverbal::production

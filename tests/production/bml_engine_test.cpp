@@ -1,0 +1,203 @@
+// BML blocks performed by the engine (Engine::submit_bml): the feedback comes as kBmlFeedback events from
+// the performance itself, each element ready to send, on the engine's clock.
+#include <coverbal/engine.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "../support/alloc_counter.h"
+
+namespace coverbal {
+namespace {
+
+std::vector<Event> run_to_idle(Engine& e, double limit = 60.0) {
+  std::vector<Event> all;
+  for (auto& ev : e.poll_events()) all.push_back(ev);
+  while (!e.idle() && e.time() < limit) {
+    e.advance(1.0 / 60.0);
+    for (auto& ev : e.poll_events()) all.push_back(ev);
+  }
+  e.advance(1.0 / 60.0);
+  for (auto& ev : e.poll_events()) all.push_back(ev);
+  return all;
+}
+
+std::vector<const Event*> feedback(const std::vector<Event>& events) {
+  std::vector<const Event*> out;
+  for (const Event& e : events) {
+    if (e.kind == Event::Kind::kBmlFeedback) out.push_back(&e);
+  }
+  return out;
+}
+
+const Event* find(const std::vector<const Event*>& f, const std::string& id) {
+  for (const Event* e : f) {
+    if (e->bml_id == id) return e;
+  }
+  return nullptr;
+}
+
+constexpr const char* kSpeech = R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1">
+  <speech id="speech1"><text>Welcome <sync id="s1"/> ladies and gentlemen!</text></speech>
+</bml>)";
+
+TEST(EngineBml, ASpeechBlockReportsItsStartItsMarksAndItsEndAsTheyAreSpoken) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(kSpeech, "speech.xml");
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.diagnostics.empty());
+  const std::vector<Event> events = run_to_idle(e);
+  const auto f = feedback(events);
+  std::vector<std::string> ids;
+  for (const Event* x : f) ids.push_back(x->bml_id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"bml1:start", "bml1:speech1:start", "bml1:speech1:s1",
+                                           "bml1:speech1:end", "bml1:end"}));
+  // On the clock of the speech itself: its start, its mark's event, its last sample.
+  double speech_start = -1, mark = -1, speech_end = -1;
+  for (const Event& x : events) {
+    if (x.kind == Event::Kind::kSpeechStart) {
+      speech_start = x.time;
+      speech_end = x.speech->end();
+    }
+    if (x.kind == Event::Kind::kMark && x.text == "s1") mark = x.time;
+  }
+  EXPECT_DOUBLE_EQ(find(f, "bml1:speech1:start")->time, speech_start);
+  EXPECT_DOUBLE_EQ(find(f, "bml1:speech1:s1")->time, mark);
+  EXPECT_DOUBLE_EQ(find(f, "bml1:speech1:end")->time, speech_end);
+  EXPECT_NEAR(speech_start - find(f, "bml1:start")->time, 0.0, 1e-9);  // speech1 starts with the block
+  EXPECT_GT(mark, speech_start + 0.2);                                 // after "Welcome"
+  // The elements, ready to send.
+  EXPECT_NE(find(f, "bml1:speech1:s1")->text.find("<syncPointProgress id=\"bml1:speech1:s1\""),
+            std::string::npos);
+  EXPECT_NE(find(f, "bml1:end")->text.find("<blockProgress id=\"bml1:end\""), std::string::npos);
+  // Feedback arrives in time order with the rest.
+  EXPECT_TRUE(std::is_sorted(events.begin(), events.end(),
+                             [](const Event& a, const Event& b) { return a.time < b.time; }));
+}
+
+TEST(EngineBml, ASpeechStartedLaterInTheBlockStartsLater) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <speech id="s" start="1.5"><text>Hello.</text></speech></bml>)",
+                           "late.xml")
+                  .ok());
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  ASSERT_NE(find(f, "b:s:start"), nullptr);
+  EXPECT_NEAR(find(f, "b:s:start")->time - find(f, "b:start")->time, 1.5, 1e-6);
+}
+
+TEST(EngineBml, AGestureOnAMarkStrokesWithTheWordAndReportsEverySyncPointInOrder) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1">
+  <speech id="speech1"><text>I was <sync id="s1"/> there, then.</text></speech>
+  <murmlgesture id="g1" stroke="speech1:s1">
+    <murml-description><static slot="HandLocation" value="LocShoulder LocCenterRight LocNorm" scope="right_arm"/>
+    </murml-description>
+  </murmlgesture></bml>)",
+                                      "gesture.xml");
+  ASSERT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : spec::to_string(r.diagnostics.front()));
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  std::vector<std::string> g1;
+  double last = -1.0;
+  for (const Event* x : f) {
+    if (x->bml_id.rfind("bml1:g1:", 0) != 0) continue;
+    g1.push_back(x->bml_id.substr(8));
+    EXPECT_GE(x->time, last);
+    last = x->time;
+  }
+  EXPECT_EQ(
+      g1, (std::vector<std::string>{"start", "ready", "strokeStart", "stroke", "strokeEnd", "relax", "end"}));
+  // The paper's synchrony: the stroke's onset anticipates the affiliate (the word after the mark) by the
+  // stroke offset, so BML's stroke meets the mark.
+  EXPECT_NEAR(find(f, "bml1:g1:stroke")->time, find(f, "bml1:speech1:s1")->time, 0.1);
+  EXPECT_EQ(f.back()->bml_id, "bml1:end");
+}
+
+TEST(EngineBml, WhatCannotBeDoneIsAWarningAndTheBlockStillStartsAndEnds) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <gaze id="z" target="listener"/></bml>)",
+                                      "gaze.xml");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].severity, spec::Severity::kWarning);
+  EXPECT_EQ(r.diagnostics[0].where.line, 2);
+  const auto f = feedback(run_to_idle(e));
+  ASSERT_GE(f.size(), 3u);
+  EXPECT_EQ(f[0]->bml_id, "b:z");
+  EXPECT_NE(f[0]->text.find("type=\"CANNOT_CREATE_BEHAVIOR\""), std::string::npos);
+  EXPECT_NE(find(f, "b:start"), nullptr);
+  EXPECT_NE(find(f, "b:z:end"), nullptr);
+  EXPECT_EQ(f.back()->bml_id, "b:end");
+}
+
+TEST(EngineBml, ABlockThatCannotBeReadGivesErrorsAndAParsingFailure) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(
+      R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0"><speech id="s"><text>Hi</text></speech></bml>)",
+      "noid.xml");
+  EXPECT_FALSE(r.ok());
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_EQ(r.diagnostics[0].where.file, "noid.xml");
+  const auto events = e.poll_events();
+  const auto f = feedback(events);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NE(f[0]->text.find("PARSING_FAILURE"), std::string::npos);
+  EXPECT_TRUE(e.idle());
+}
+
+TEST(EngineBml, BlocksArePerformedOneAfterAnother) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(kSpeech, "a.xml").ok());
+  ASSERT_TRUE(
+      e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml2" composition="APPEND">
+    <speech id="speech1"><text>Next.</text></speech></bml>)",
+                   "b.xml")
+          .ok());
+  const auto f = feedback(run_to_idle(e));
+  ASSERT_NE(find(f, "bml1:end"), nullptr);
+  ASSERT_NE(find(f, "bml2:start"), nullptr);
+  EXPECT_GE(find(f, "bml2:start")->time, find(f, "bml1:end")->time);
+  EXPECT_EQ(f.back()->bml_id, "bml2:end");
+}
+
+TEST(EngineBml, ABlockEndsWhenTheClockHasPassedItsLastSyncPoint) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <wait id="w" start="1" end="2.5"/></bml>)",
+                           "wait.xml")
+                  .ok());
+  const auto f = feedback(run_to_idle(e));
+  ASSERT_EQ(f.size(), 4u);
+  EXPECT_EQ(f[1]->bml_id, "b:w:start");
+  EXPECT_NEAR(f[1]->time - f[0]->time, 1.0, 1e-9);
+  EXPECT_EQ(f[2]->bml_id, "b:w:end");
+  EXPECT_NEAR(f[2]->time - f[0]->time, 2.5, 1e-9);
+  EXPECT_EQ(f[3]->bml_id, "b:end");
+  EXPECT_NEAR(f[3]->time, f[2]->time, 1e-9);
+  EXPECT_GE(e.time(), f[3]->time);  // sent once the clock got there
+}
+
+TEST(EngineBml, AFrameWithNothingToReportAllocatesNothing) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <wait id="w" start="0" end="30"/></bml>)",
+                           "wait.xml")
+                  .ok());
+  for (int k = 0; k < 30; ++k) {
+    e.advance(1.0 / 60.0);
+    e.poll_events();
+  }
+  // Mid-wait: the block runs, its frames report nothing.
+  EXPECT_FALSE(e.idle());  // the block lasts until its wait ends
+  const testing::AllocationCounter count;
+  for (int k = 0; k < 60; ++k) e.advance(1.0 / 60.0);
+  EXPECT_EQ(count.count(), 0u);
+}
+
+}  // namespace
+}  // namespace coverbal
