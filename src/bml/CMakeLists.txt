@@ -1,6 +1,7 @@
 # BML 1.0 (issue 11): the reader (a <bml> block to bml::Block, with the MURML reader's machinery), the
-# scheduler (every sync point timed) and the feedback a realizer sends.
+# scheduler (every sync point timed), the feedback a realizer sends, and the gestuary (lexemes as MURML
+# templates, data/bml/gestuary.xml).
 coverbal_module(bml
-  SOURCES block.cpp behaviors.cpp reader.cpp docs.cpp schedule.cpp feedback.cpp
+  SOURCES block.cpp behaviors.cpp reader.cpp docs.cpp schedule.cpp feedback.cpp gestuary.cpp
   DEPS murml
   LIBS pugixml::pugixml)
