@@ -108,6 +108,7 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
         leave_out(b, diagnostics.empty() ? "no gesture for it" : diagnostics.front().message);
         continue;
       }
+      out.notes.insert(out.notes.end(), diagnostics.begin(), diagnostics.end());
     } else {
       leave_out(b, "coverbal has no gestuary for <" + std::string(to_string(b.kind)) +
                        "> lexemes yet; its sync points follow its schedule");
@@ -118,7 +119,9 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     g->affiliate.reset();
     g->timing.reset();
     const ScheduledBehavior& s = schedule.behaviors[i];
-    const SyncRef* mark = speech != nullptr ? stroke_mark(b, *speech) : nullptr;
+    // Arms only: the paper's synchrony of a chunk places arm movements; head and face follow the schedule.
+    const bool arms = b.kind == BehaviorKind::kGesture || b.kind == BehaviorKind::kMurmlGesture;
+    const SyncRef* mark = speech != nullptr && arms ? stroke_mark(b, *speech) : nullptr;
     std::string end;
     if (mark != nullptr) end = tag_after_next_word(out.utterance.tokens, mark->sync);
     if (!end.empty()) {

@@ -32,6 +32,7 @@ struct Translation {
   std::vector<Tracking> tracking;         // per Block::behaviors
   std::vector<int> gesture;               // per behaviour: its index in utterance.gestures, or -1
   std::vector<ScheduleWarning> warnings;  // behaviours left out, and why
+  std::vector<spec::Diagnostic> notes;    // what the lexicon resolved as documented (a value clamped)
 };
 
 // A lexeme behaviour (gesture, head, faceLexeme) as a MURML gesture from a gestuary, or nullopt with a

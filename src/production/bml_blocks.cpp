@@ -7,6 +7,7 @@
 #include "bml/reader.h"
 #include "bml/schedule.h"
 #include "bml/translate.h"
+#include "production/gesture_planner.h"
 
 namespace coverbal::production {
 
@@ -70,8 +71,15 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
   p.schedule = bml::schedule(b, layouts);
   for (const bml::ScheduleWarning& w : p.schedule.warnings) warn(w.id, w.type, w.text, w.where);
 
-  bml::Translation t = bml::translate(b, p.schedule, lp);
+  const bml::Lexicon lexicon = [&](const bml::Behavior& behavior,
+                                   std::vector<spec::Diagnostic>& diagnostics) {
+    bml::Instance instance = model_.gestuary.instantiate(behavior);
+    diagnostics = std::move(instance.diagnostics);
+    return std::move(instance.gesture);
+  };
+  bml::Translation t = bml::translate(b, p.schedule, lp, lexicon);
   for (const bml::ScheduleWarning& w : t.warnings) warn(w.id, w.type, w.text, w.where);
+  p.diagnostics.insert(p.diagnostics.end(), t.notes.begin(), t.notes.end());
   p.utterance = std::move(t.utterance);
   p.speech_start = t.speech_start;
   p.tracking = std::move(t.tracking);
@@ -94,18 +102,32 @@ void BmlBlocks::send(const std::vector<bml::Feedback>& feedback, int utterance, 
 
 void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& valid, double t,
                     PerformanceLog& log) {
-  send(block.warnings, utterance, t, log);
-  // A movement without arms (a face or head keyframe) has no motor phases: the clock follows it.
+  // A movement without arms (a head movement) has no motor phases: the clock follows it. One the motor
+  // layer has nothing for (keyframes, a face's form: not performed yet), or bound to words without arms
+  // (the chunk's synchrony places arm movements only), is a warning.
   for (std::size_t i = 0; i < block.tracking.size(); ++i) {
     if (block.tracking[i] != bml::Tracking::kMovement) continue;
+    const bml::Behavior& b = block.block.behaviors[i];
     for (std::size_t g = 0; g < valid.spec.gestures.size(); ++g) {
-      if (valid.spec.gestures[g].id != block.block.behaviors[i].id) continue;
+      if (valid.spec.gestures[g].id != b.id) continue;
       const murml::ResolvedGesture* r = valid.by_gesture[g];
-      if (r == nullptr || (!r->uses(murml::Part::kRightArm) && !r->uses(murml::Part::kLeftArm))) {
-        block.tracking[i] = bml::Tracking::kClock;
+      const GesturePlan plan =
+          r ? plan_gesture(*r, static_cast<int>(g), model_.production, model_.body_vocabulary)
+            : GesturePlan{};
+      if (!plan.arms.empty()) continue;
+      block.tracking[i] = bml::Tracking::kClock;
+      if (plan.gaze.empty() || valid.spec.gestures[g].affiliate) {
+        block.warnings.push_back(
+            warning(block.block.id + ":" + b.id, bml::WarningType::kCannotCreateBehavior,
+                    "<" + std::string(bml::to_string(b.kind)) +
+                        "> is not performed: coverbal's motor layer has no program yet "
+                        "for its form (keyframes, face controls); its sync points follow "
+                        "its schedule",
+                    block.block.character));
       }
     }
   }
+  send(block.warnings, utterance, t, log);
   active_.push_back(
       {utterance, bml::BlockFeedback(std::move(block.block), std::move(block.schedule),
                                      std::move(block.tracking), model_.production.stroke_offset)});

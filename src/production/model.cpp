@@ -18,11 +18,12 @@ namespace coverbal {
 
 namespace {
 
-constexpr std::array<std::string_view, 10> kFiles = {"skeleton.json",         "ik/arm.json",
+constexpr std::array<std::string_view, 11> kFiles = {"skeleton.json",         "ik/arm.json",
                                                      "motor/mcp.json",        "motor/trajectory.json",
                                                      "murml/vocabulary.json", "murml/handshapes.json",
                                                      "face/channels.json",    "face/visemes.json",
-                                                     "face/face.json",        "production/production.json"};
+                                                     "face/face.json",        "production/production.json",
+                                                     "bml/gestuary.xml"};
 
 bool is_model_file(std::string_view path) {
   return std::find(kFiles.begin(), kFiles.end(), path) != kFiles.end();
@@ -65,6 +66,10 @@ Model::Parts::Parts(const std::function<File(std::string_view)>& file)
       production([&] {
         const File f = file("production/production.json");
         return production::ProductionParams::from_json(f.text, f.name);
+      }()),
+      gestuary([&] {
+        const File f = file("bml/gestuary.xml");
+        return bml::Gestuary::from_xml(f.text, f.name, vocabulary);
       }()) {
   for (int j = 0; j < skeleton.size(); ++j) joint_names.push_back(skeleton.name(j));
 }
@@ -94,7 +99,8 @@ std::shared_ptr<const Model> Model::load(const std::filesystem::path& folder) {
   std::vector<ModelFile> files;
   for (auto it = fs::recursive_directory_iterator(folder, ec);
        !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    if (it->path().extension() != ".json" || !it->is_regular_file(ec)) continue;
+    const auto extension = it->path().extension();
+    if ((extension != ".json" && extension != ".xml") || !it->is_regular_file(ec)) continue;
     const std::string path = it->path().lexically_relative(folder).generic_string();
     const auto embedded = data::embedded_files();
     const bool data_file = std::any_of(embedded.begin(), embedded.end(),

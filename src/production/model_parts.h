@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "bml/gestuary.h"
 #include "body/skeleton.h"
 #include "face/face_model.h"
 #include "ik/arm_ik.h"
@@ -29,6 +30,7 @@ struct Model::Parts {
   murml::BodyVocabulary body_vocabulary;  // the vocabulary on the skeleton (both above)
   face::FaceModel face;
   production::ProductionParams production;
+  bml::Gestuary gestuary;  // BML's lexemes as MURML templates on the vocabulary
   std::vector<std::string> joint_names;
 
   // A model file's text and the name errors give it ("skeleton.json", or the caller's path).

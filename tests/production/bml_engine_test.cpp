@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -197,6 +198,76 @@ TEST(EngineBml, AFrameWithNothingToReportAllocatesNothing) {
   const testing::AllocationCounter count;
   for (int k = 0; k < 60; ++k) e.advance(1.0 / 60.0);
   EXPECT_EQ(count.count(), 0u);
+}
+
+}  // namespace
+}  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+// The largest angle (degrees) any of `joints` turns from its rest while the engine runs to idle.
+double largest_turn(Engine& e, const std::vector<std::string>& joints, std::vector<Event>* events = nullptr) {
+  std::vector<int> index;
+  const auto names = e.joint_names();
+  for (const std::string& j : joints) {
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      if (names[k] == j) index.push_back(static_cast<int>(k));
+    }
+  }
+  double largest = 0.0;
+  for (int frame = 0; frame < 60 * 30 && (frame < 2 || !e.idle()); ++frame) {
+    e.advance(1.0 / 60.0);
+    for (auto& ev : e.poll_events()) {
+      if (events) events->push_back(ev);
+    }
+    for (const int k : index) {
+      const JointRotation q = e.joint_rotations()[static_cast<std::size_t>(k)];
+      largest = std::max(largest, 2.0 * std::acos(std::min(1.0f, std::abs(q.w))) * 180.0 / 3.14159265358979);
+    }
+  }
+  return largest;
+}
+
+TEST(EngineBml, LexemesFromTheGestuaryArePerformed) {
+  Engine beat;
+  ASSERT_TRUE(beat.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <gesture id="g1" lexeme="BEAT" mode="LEFT_HAND"/></bml>)",
+                              "beat.xml")
+                  .ok());
+  std::vector<Event> events;
+  EXPECT_GT(largest_turn(beat, {"l_shoulder", "l_elbow"}, &events), 5.0);
+  const auto f = feedback(events);
+  ASSERT_NE(find(f, "b:g1:end"), nullptr);
+  EXPECT_EQ(f.back()->bml_id, "b:end");
+
+  Engine nod;
+  const SubmitResult r = nod.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <head id="h1" lexeme="NOD" start="0.5"/></bml>)",
+                                        "nod.xml");
+  ASSERT_TRUE(r.ok());
+  for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
+  EXPECT_GT(largest_turn(nod, {"skullbase", "vc4", "vc2"}), 3.0);
+}
+
+}  // namespace
+}  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+TEST(EngineBml, AFormTheMotorLayerCannotPerformIsAWarning) {
+  // Keyframes are not performed yet (docs/bml.md): said, not silently skipped.
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <faceLexeme id="f1" lexeme="SMILE" start="0.2"/></bml>)",
+                                      "face.xml");
+  ASSERT_TRUE(r.ok());
+  const auto f = feedback(run_to_idle(e));
+  ASSERT_FALSE(f.empty());
+  EXPECT_EQ(f[0]->bml_id, "b:f1");
+  EXPECT_NE(f[0]->text.find("CANNOT_CREATE_BEHAVIOR"), std::string::npos);
+  EXPECT_NE(find(f, "b:f1:end"), nullptr);
 }
 
 }  // namespace
