@@ -27,7 +27,20 @@ namespace fs = std::filesystem;
 const fs::path kCorpus = fs::path(COVERBAL_SHARED_DIR) / "corpus/bml-realizer-tester/testcases/bml-1";
 
 // What passes today (docs/bml.md says what the others still need).
-const std::vector<std::string> kPassing = {};
+const std::vector<std::string> kPassing = {
+    "bmlis/filler.xml",
+    "core/empty.xml",
+    "core/testbeatgesture.xml",
+    "core/testgazeoverlap.xml",
+    "core/testnodlong.xml",
+    "core/testspeech.xml",
+    "core/testspeech2.xml",
+    "core/testspeechandnod_synctimed.xml",
+    "core/testspeechappend.xml",
+    "murml/murmlhandlocation.xml",
+    "murml/murmlpalmorientation.xml",
+    "murml/murmlrelativepalmorientation.xml",
+};
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
