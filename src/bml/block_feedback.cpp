@@ -100,7 +100,8 @@ void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
           }
           break;
         case GesturePhase::kHold:
-          if (start) reach(i, "strokeEnd", e.time, out);
+          // The hold's end is the relax: a retraction follows, or the movement goes on into the next.
+          reach(i, start ? "strokeEnd" : "relax", e.time, out);
           break;
         case GesturePhase::kRetraction:
           reach(i, start ? "relax" : "end", e.time, out);

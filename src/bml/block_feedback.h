@@ -8,7 +8,8 @@
 // Movement phases to sync points: start = the preparation's start, ready = its end, strokeStart = the
 // stroke's start, stroke = `stroke_offset` later (the paper's stroke anticipates its affiliate by that much;
 // at the latest the stroke's end), strokeEnd = the first phase after the strokes (hold or retraction) begins,
-// relax = the retraction's start, end = its end.
+// relax = the hold's end or the retraction's start, end = the retraction's end (without one, as the movement
+// goes on into the next gesture: the relax).
 #pragma once
 
 #include <coverbal/engine.h>

@@ -1,6 +1,8 @@
 #include "production/bml_blocks.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <exception>
 #include <utility>
 
 #include "bml/layout.h"
@@ -8,6 +10,7 @@
 #include "bml/schedule.h"
 #include "bml/translate.h"
 #include "production/gesture_planner.h"
+#include "speech/synthesizer.h"
 
 namespace coverbal::production {
 
@@ -24,10 +27,42 @@ bml::Feedback warning(const std::string& id, bml::WarningType type, const std::s
   return f;
 }
 
+// The speech's layout from its synthesis: rigid, its marks where the voice says them, its end at the last
+// sample (the planner synthesizes the same phrase again; espeak-ng gives the same timing for the same
+// request). Nullopt when it cannot be synthesized: validation says why, or the estimate serves.
+std::optional<bml::Layout> synthesized_layout(const bml::Behavior& b, const std::string& voice, int rate) {
+  speech::PhraseRequest request;
+  for (const bml::TextItem& t : b.text) {
+    request.tokens.push_back(t.kind == bml::TextItem::Kind::kWord ? speech::Token::word(t.text)
+                                                                  : speech::Token::mark(t.text));
+  }
+  request.voice = voice;
+  request.rate = rate;
+  speech::Phrase phrase;
+  try {
+    phrase = speech::synthesize(request);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  bml::Layout l;
+  double previous = 0.0;
+  for (const bml::TextItem& t : b.text) {
+    if (t.kind != bml::TextItem::Kind::kSync) continue;
+    const std::optional<std::int64_t> sample = phrase.mark(t.text);
+    if (!sample) return std::nullopt;
+    const double at = phrase.seconds(*sample);
+    l.segments.push_back({at - previous, at - previous, at - previous});
+    previous = at;
+  }
+  const double rest = std::max(0.0, phrase.duration() - previous);
+  l.segments.push_back({rest, rest, rest});
+  return l;
+}
+
 }  // namespace
 
-PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_name, int rate,
-                                 bool busy) const {
+PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_name, const std::string& voice,
+                                 int rate, bool busy) const {
   PreparedBlock p;
   bml::ReadResult read = bml::read(text, file_name, model_.vocabulary);
   const bool readable = read.ok();
@@ -35,8 +70,10 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
   if (!readable) {
     for (const spec::Diagnostic& d : p.diagnostics) {
       if (d.severity != spec::Severity::kError) continue;
-      p.warnings.push_back(warning(read.block.id, bml::WarningType::kParsingFailure, spec::to_string(d),
-                                   read.block.character));
+      // A block without an id is named by its input.
+      const std::string id = read.block.id.empty() ? std::string(file_name) : read.block.id;
+      p.warnings.push_back(
+          warning(id, bml::WarningType::kParsingFailure, spec::to_string(d), read.block.character));
       break;
     }
     return p;
@@ -51,14 +88,16 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
   if (b.composition == bml::Composition::kReplace) {
     warn(b.id, bml::WarningType::kCannotCreateBehavior,
          "composition REPLACE is not performed yet: the block waits for the ones before it", b.where);
-  } else if (b.composition == bml::Composition::kMerge && busy) {
+  } else if (b.composition == bml::Composition::kMerge && busy && b.chunk_after.empty() &&
+             b.append_after.empty()) {
+    // chunkAfter and appendAfter ask for the wait: the block starts when those before it have ended.
     warn(b.id, bml::WarningType::kCannotCreateBehavior,
          "composition MERGE alongside a running block is not performed yet: the block waits for it", b.where);
   }
-  if (!b.chunk_after.empty() || !b.on_start.empty() || !b.interrupt.empty() || b.preplan) {
+  if (!b.on_start.empty() || !b.interrupt.empty() || b.preplan) {
     warn(b.id, bml::WarningType::kCannotCreateBehavior,
-         "the BMLA extensions chunkAfter, onStart, interrupt and preplan are not performed yet: the block "
-         "waits for the ones before it",
+         "the BMLA extensions onStart, interrupt and preplan are not performed yet: the block waits for the "
+         "ones before it",
          b.where);
   }
 
@@ -67,7 +106,15 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
   lp.stroke_offset = model_.production.stroke_offset;
   std::vector<bml::Layout> layouts;
   layouts.reserve(b.behaviors.size());
-  for (const bml::Behavior& behavior : b.behaviors) layouts.push_back(bml::estimated_layout(behavior, lp));
+  bool spoken = false;  // the first speech is the one spoken (bml/translate.h)
+  for (const bml::Behavior& behavior : b.behaviors) {
+    std::optional<bml::Layout> l;
+    if (behavior.kind == bml::BehaviorKind::kSpeech && !spoken) {
+      spoken = true;
+      l = synthesized_layout(behavior, voice, rate);
+    }
+    layouts.push_back(l ? std::move(*l) : bml::estimated_layout(behavior, lp));
+  }
   p.schedule = bml::schedule(b, layouts);
   for (const bml::ScheduleWarning& w : p.schedule.warnings) warn(w.id, w.type, w.text, w.where);
 

@@ -36,9 +36,10 @@ class BmlBlocks {
  public:
   explicit BmlBlocks(const Model::Parts& model) : model_(model) {}
 
-  // Reads and translates a block (`rate`: words per minute, for the speech's estimated timing; `busy`:
-  // something is still performed, which a MERGE block waits for).
-  PreparedBlock prepare(std::string_view text, std::string_view file_name, int rate, bool busy) const;
+  // Reads and translates a block. Its speech is synthesized once here (`voice`, `rate` in words per minute)
+  // for the timing of its marks; `busy`: something is still performed, which a MERGE block waits for.
+  PreparedBlock prepare(std::string_view text, std::string_view file_name, const std::string& voice, int rate,
+                        bool busy) const;
   // Follows the queued block (its utterance `utterance`, validated as `valid`); its warnings are sent now.
   void add(int utterance, PreparedBlock block, const ValidUtterance& valid, double t, PerformanceLog& log);
   // Warnings about a block that was not queued.

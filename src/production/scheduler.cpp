@@ -91,9 +91,12 @@ void Scheduler::place(ChunkEntry& c, double t, Blackboard& board, PerformanceLog
   UtteranceEntry& u = *board.utterance(c.utterance);
   const ChunkPlan& plan = *c.plan;
   const double previous_end = board.previous_speech_end(c);
+  // A BML block's speech starts where its schedule says, not a pause after the previous utterance's.
+  const bool scheduled = c.local == 0 && u.data->speech_start.has_value();
   const double earliest =
       c.local > 0 ? t : std::max(t, u.start + u.data->speech_start.value_or(model_.production.lead_in));
-  const PhraseOnset onset = phrase_onset(plan, t, earliest, previous_end, agent_, model_.production);
+  const PhraseOnset onset =
+      phrase_onset(plan, t, earliest, scheduled ? -1e300 : previous_end, agent_, model_.production);
   const double start = onset.start;
   c.speech_start = start;
   c.speech_end = start + plan.speech_duration();

@@ -70,7 +70,14 @@ RenderResult perform(const std::vector<fs::path>& inputs, const RenderOptions& o
     r.diagnostics.insert(r.diagnostics.end(), submitted.diagnostics.begin(), submitted.diagnostics.end());
     if (!submitted.ok()) r.status = 1;
   }
-  if (r.status != 0) return r;
+  if (r.status != 0) {
+    // Nothing is performed or written; what a realizer would have answered (a warningFeedback for a block
+    // it refused) is still told.
+    for (const Event& e : engine.poll_events()) {
+      if (e.kind == Event::Kind::kBmlFeedback) r.recording.feedback.push_back(e.text);
+    }
+    return r;
+  }
   RecordOptions ro;
   ro.fps = options.fps;
   ro.progress = options.progress;

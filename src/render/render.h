@@ -43,8 +43,9 @@ struct RenderResult {
 
 // Reads, performs and records MURML utterances and BML blocks (no files): each input is read (a <bml> root
 // is BML, anything else MURML) and submitted in order at time 0, as a client sending them one after another
-// does. `input` "-" is standard input. Errors in any input: nothing is performed (status 1). The BML
-// feedback, on the render's clock (0 = the first sample of speech.wav), is in RenderResult::feedback.
+// does. `input` "-" is standard input. Errors in any input: nothing is performed (status 1), and
+// recording.feedback holds the warningFeedback of a BML block refused. Otherwise recording.feedback holds
+// every BML feedback element sent, on the render's clock (0 = the first sample of speech.wav).
 RenderResult perform(const std::vector<std::filesystem::path>& inputs, const RenderOptions& options);
 RenderResult perform(const std::filesystem::path& input, const RenderOptions& options);
 // perform(), then writes the outputs into `outdir` (created if need be); with a BML input, feedback.xml too:

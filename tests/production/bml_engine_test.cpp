@@ -148,6 +148,7 @@ TEST(EngineBml, ABlockThatCannotBeReadGivesErrorsAndAParsingFailure) {
   const auto f = feedback(events);
   ASSERT_EQ(f.size(), 1u);
   EXPECT_NE(f[0]->text.find("PARSING_FAILURE"), std::string::npos);
+  EXPECT_EQ(f[0]->bml_id, "noid.xml");  // named by its input
   EXPECT_TRUE(e.idle());
 }
 

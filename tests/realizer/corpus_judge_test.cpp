@@ -28,13 +28,18 @@ const fs::path kCorpus = fs::path(COVERBAL_SHARED_DIR) / "corpus/bml-realizer-te
 
 // What passes today (docs/bml.md says what the others still need).
 const std::vector<std::string> kPassing = {
+    "asap/appendafter",
+    "asap/chunkspeech",
     "bmlis/filler.xml",
+    "core/bmlnoid.xml",
     "core/empty.xml",
     "core/testbeatgesture.xml",
     "core/testgazeoverlap.xml",
     "core/testnodlong.xml",
     "core/testspeech.xml",
     "core/testspeech2.xml",
+    "core/testspeech_nodtimedtosync.xml",
+    "core/testspeech_nodtimedtosyncinverseorder.xml",
     "core/testspeechandnod_synctimed.xml",
     "core/testspeechappend.xml",
     "murml/murmlhandlocation.xml",
@@ -63,14 +68,22 @@ TEST(RealizerCorpus, EveryScenarioIsRenderedAndJudged) {
     const fs::path out = scratch / std::to_string(rendered);
     const render::RenderResult r = render::render(s.files, out, o);
     std::string verdict;
-    if (r.status != 0 || !fs::exists(out / "feedback.xml")) {
-      // A scenario whose blocks cannot be read must still give feedback (a warning) when its input is BML.
+    bml_judge::Feedback feedback;
+    if (r.status == 0 && fs::exists(out / "feedback.xml")) {
+      ++rendered;
+      feedback = bml_judge::parse_feedback(slurp(out / "feedback.xml"));
+    } else if (r.status == 1 && !r.recording.feedback.empty()) {
+      // A block render refuses (it cannot be read) fails the render, which writes nothing: judged on the
+      // feedback it still gives (the warning a realizer sends for a dropped block).
+      for (const std::string& element : r.recording.feedback) {
+        feedback.add(bml_judge::parse_feedback_elements(element));
+      }
+    } else {
       verdict = "FAIL " + s.name + "\n  render status " + std::to_string(r.status) + " " + r.message;
       for (const auto& d : r.diagnostics) verdict += "\n  " + spec::to_string(d);
-    } else {
-      ++rendered;
-      const bml_judge::Verdict v =
-          bml_judge::judge(s, bml_judge::parse_feedback(slurp(out / "feedback.xml")));
+    }
+    if (verdict.empty()) {
+      const bml_judge::Verdict v = bml_judge::judge(s, feedback);
       verdict = v.to_string();
       if (v.passed()) passed.push_back(s.name);
     }
