@@ -49,7 +49,7 @@ TEST(Model, TheBuiltInModelIsBuiltOnceAndNamesItsJointsAndChannels) {
   ASSERT_EQ(a->joint_names().size(), 57u);
   EXPECT_EQ(a->joint_names()[0], "humanoid_root");
   EXPECT_EQ(a->face_channels().size(), a->parts().face.channels().size());
-  EXPECT_EQ(Model::file_paths().size(), 10u);
+  EXPECT_EQ(Model::file_paths().size(), 11u);
   for (const std::string_view path : Model::file_paths()) EXPECT_NO_THROW(data::file(path)) << path;
 }
 
@@ -158,6 +158,34 @@ TEST(Model, EnginesShareOneModelAndPerformOnTheirOwn) {
   EXPECT_TRUE(a.idle());
   EXPECT_EQ(words, 2);
   EXPECT_TRUE(b.idle());
+}
+
+}  // namespace
+}  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+TEST(Model, ACallersGestuaryReplacesTheBuiltInLexemes) {
+  const auto model = Model::from_files({{"bml/gestuary.xml", R"(<gestures>
+  <gesture id="BOW" scope="head">
+    <constraints>
+      <dynamic slot="Neck" scope="neck">
+        <dynamicElement type="linear"><value type="start" name="0 0 1"/><value type="end" name="0 -0.5 1"/></dynamicElement>
+      </dynamic>
+    </constraints>
+  </gesture>
+</gestures>)"}});
+  const auto& gestuary = model->parts().gestuary;
+  ASSERT_EQ(gestuary.lexemes().size(), 1u);
+  EXPECT_EQ(gestuary.lexemes()[0].name, "BOW");
+  EXPECT_GT(Model::builtin()->parts().gestuary.lexemes().size(), 10u);
+  try {
+    Model::from_files({{"bml/gestuary.xml", "<gestures>\n  <gesture scope=\"head\"/>\n</gestures>"}});
+    ADD_FAILURE() << "a gestuary without lexeme names was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bml/gestuary.xml:2:"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
