@@ -1,13 +1,19 @@
-// coverbal check FILE... [--rate WPM]: reads each MURML file and checks it with the engine's own validation
-// (production/validation.h: chunks, affiliates, foci, timings, symbols on the body, speakable words,
-// markable time tags, the length of the speech), so that check accepts exactly what render can perform, and
-// prints every problem as FILE:LINE:COLUMN: severity: message. Exit 0 when all files are valid, 1 otherwise.
+// coverbal check FILE... [--rate WPM] [--voice en|de]: reads each MURML or BML file (a <bml> root is BML)
+// and checks it with the engine's own validation (production/validation.h: chunks, affiliates, foci,
+// timings, symbols on the body, speakable words, markable time tags, the length of the speech; for BML
+// first the block read, scheduled and translated as Engine::submit_bml does: unknown behaviours, references
+// to nothing, impossible constraints, what coverbal does not perform yet), so that check accepts exactly
+// what render can perform, and prints every problem as FILE:LINE:COLUMN: severity: message. Exit 0 when all
+// files are valid, 1 otherwise.
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "bml/reader.h"
 #include "cli/command.h"
 #include "murml/reader.h"
+#include "murml/xml_reader.h"
+#include "production/bml_blocks.h"
 #include "production/model_parts.h"
 #include "production/validation.h"
 
@@ -18,6 +24,7 @@ std::vector<std::string> files;
 bool quiet = false;
 bool verbose = false;
 int rate = 160;
+std::string voice = "en";
 std::string model_folder;
 
 // One line per gesture: what was read, for -v.
@@ -43,14 +50,30 @@ int run() {
   if (!model) return kInvalidInput;
   for (const auto& file : files) {
     std::vector<spec::Diagnostic> diagnostics;
-    auto read = murml::parse_file(file, model->parts().vocabulary);
-    diagnostics = std::move(read.diagnostics);
-    const std::size_t tokens = read.utterance.tokens.size(), gestures = read.utterance.gestures.size();
+    const Input input = murml::detail::read_source(file, {}, diagnostics);
+    std::size_t tokens = 0, gestures = 0;
     production::Validation validation;
-    if (!spec::has_errors(diagnostics)) {
-      validation = production::validate(std::move(read.utterance), model->parts(), {.rate = rate});
-      diagnostics.insert(diagnostics.end(), validation.diagnostics.begin(), validation.diagnostics.end());
+    if (input.ok() && bml::is_bml(input.bytes)) {
+      // BML: read, scheduled and translated as the engine does (production/bml_blocks.h), then validated.
+      production::PreparedBlock block =
+          production::BmlBlocks(model->parts()).prepare(input.bytes, input.name, voice, rate, false);
+      diagnostics.insert(diagnostics.end(), block.diagnostics.begin(), block.diagnostics.end());
+      if (block.utterance) {
+        tokens = block.utterance->tokens.size();
+        gestures = block.utterance->gestures.size();
+        validation = production::validate(std::move(*block.utterance), model->parts(),
+                                          {.rate = rate, .speech_start = block.speech_start});
+      }
+    } else if (input.ok()) {
+      auto read = murml::parse(input.bytes, input.name, model->parts().vocabulary);
+      diagnostics.insert(diagnostics.end(), read.diagnostics.begin(), read.diagnostics.end());
+      tokens = read.utterance.tokens.size();
+      gestures = read.utterance.gestures.size();
+      if (!spec::has_errors(diagnostics)) {
+        validation = production::validate(std::move(read.utterance), model->parts(), {.rate = rate});
+      }
     }
+    diagnostics.insert(diagnostics.end(), validation.diagnostics.begin(), validation.diagnostics.end());
     const bool ok = !spec::has_errors(diagnostics);
     invalid += ok ? 0 : 1;
     for (const auto& d : diagnostics) {
@@ -76,11 +99,11 @@ const Register reg{{
     .setup =
         [](CLI::App& app) {
           auto* sub = app.add_subcommand("check",
-                                         "Read and resolve MURML files; print every problem as "
+                                         "Read and resolve MURML or BML files; print every problem as "
                                          "FILE:LINE:COLUMN: severity: message");
           sub->add_option("files", files,
-                          "MURML files (utterances, murml-descriptions, BML, gesture lexicons; -: standard "
-                          "input)")
+                          "MURML files (utterances, murml-descriptions, gesture lexicons) or BML blocks (-: "
+                          "standard input)")
               ->required()
               ->check(non_empty());
           sub->add_flag("-q,--quiet", quiet, "Print errors only (no warnings or notes)");
@@ -89,6 +112,8 @@ const Register reg{{
           sub->add_option("--rate", rate,
                           "Speech rate the length is checked at, words per minute (as render)")
               ->check(CLI::Range(80, 450));
+          sub->add_option("--voice", voice, "Voice a BML block's speech is timed with: en or de (as render)")
+              ->check(CLI::IsMember({"en", "de"}));
           add_model_option(*sub, model_folder);
           return sub;
         },

@@ -64,6 +64,42 @@ TEST(Cli, CheckRefusesWhatRenderWouldRefuse) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, CheckReadsBmlAsRenderPerformsIt) {
+  const auto dir = scratch_dir("check-bml");
+  std::filesystem::create_directories(dir);
+  // An unknown behaviour: an error at its element.
+  const auto bad = dir / "bad.xml";
+  std::ofstream(bad) << "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b1\">\n"
+                        "  <speech id=\"s\"><text>Hi <sync id=\"m\"/> there.</text></speech>\n"
+                        "  <flail id=\"f\"/>\n"
+                        "</bml>\n";
+  const auto r = run_coverbal("check " + bad.string());
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find(bad.string() + ":3:3: error: unknown BML behaviour"), std::string::npos) << r.out;
+  // A reference to nothing and a behaviour not performed yet: warnings at their place, the block valid.
+  const auto warned = dir / "warned.xml";
+  std::ofstream(warned) << "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b1\">\n"
+                           "  <speech id=\"s\"><text>Hi <sync id=\"m\"/> there.</text></speech>\n"
+                           "  <gesture id=\"g\" lexeme=\"BEAT\" stroke=\"s:nowhere\"/>\n"
+                           "  <gaze id=\"z\" target=\"listener\"/>\n"
+                           "</bml>\n";
+  const auto w = run_coverbal("check " + warned.string());
+  EXPECT_EQ(w.status, 0) << w.out;
+  EXPECT_NE(w.out.find(warned.string() + ":4:3: warning: coverbal does not perform <gaze> yet"),
+            std::string::npos)
+      << w.out;
+  EXPECT_NE(w.out.find("nowhere"), std::string::npos) << w.out;
+  // A word no voice can speak: the engine's validation, as for MURML.
+  const auto unspeakable = dir / "emoji.xml";
+  std::ofstream(unspeakable) << "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b1\">\n"
+                                "  <speech id=\"s\"><text>Hi \xF0\x9F\x98\x80 there.</text></speech>\n"
+                                "</bml>\n";
+  const auto u = run_coverbal("check " + unspeakable.string());
+  EXPECT_EQ(u.status, 1) << u.out;
+  EXPECT_NE(u.out.find(unspeakable.string() + ":2:"), std::string::npos) << u.out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run_coverbal("").status, 2);
   EXPECT_EQ(run_coverbal("no-such-command").status, 2);
