@@ -212,7 +212,8 @@ struct Engine::Impl {
       if (!u.done) return false;
     }
     // A BML block ends when the clock has passed its last sync point (a wait, a behaviour followed by it).
-    return bml.empty() && agent.arm(spec::Arm::kRight).pending_count() == 0 &&
+    // A head movement (a gaze, a nod) is over when it is back at the listener.
+    return bml.empty() && now >= dispatch.head_until() && agent.arm(spec::Arm::kRight).pending_count() == 0 &&
            agent.arm(spec::Arm::kLeft).pending_count() == 0;
   }
 

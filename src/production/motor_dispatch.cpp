@@ -118,6 +118,7 @@ void MotorDispatch::queue_head(GestureEntry& g, double now, PerformanceLog& log)
   motor::HeadKey back;
   back.time = std::max(g.hold_end, head_keys_.back().time) + 0.5;
   head_keys_.push_back(back);
+  head_until_ = std::max(head_until_, back.time);
   motor::HeadGesture hg;
   hg.id = g.id;
   hg.start_time = std::max(now, head_keys_.front().time - 0.4);

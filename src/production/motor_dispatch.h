@@ -29,6 +29,8 @@ class MotorDispatch {
 
   // The motor layer's events since the last frame, onto the blackboard.
   void drain(Blackboard& board, PerformanceLog& log);
+  // When the last head movement handed to the head's MCP is back at the listener (0 before any).
+  double head_until() const { return head_until_; }
 
  private:
   void queue_arm(GestureEntry& g, const ArmStroke& a, const GestureEntry* next, bool more_to_come, double now,
@@ -45,6 +47,7 @@ class MotorDispatch {
   std::vector<motor::OrientationKey> orientation_;
   std::vector<motor::HandShapeKey> shapes_;
   std::vector<motor::HeadKey> head_keys_;
+  double head_until_ = 0.0;
 };
 
 }  // namespace coverbal::production

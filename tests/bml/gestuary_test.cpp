@@ -355,7 +355,7 @@ TEST(GestuaryPerformed, ALeftHandBeatMovesTheLeftArmNotTheRight) {
   EXPECT_LT(largest(angles(p, "r_shoulder")), 0.02);
 }
 
-TEST(GestuaryPerformed, DISABLED_ANodWithRepetitionTwoMovesTheHeadTwice) {
+TEST(GestuaryPerformed, ANodWithRepetitionTwoMovesTheHeadTwice) {
   const Performance twice = perform(R"(<head id="h1" lexeme="NOD" repetition="2"/>)");
   EXPECT_TRUE(no_errors(twice));
   const auto head = angles(twice, "skullbase");
