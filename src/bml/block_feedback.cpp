@@ -46,6 +46,17 @@ void BlockFeedback::reach(std::size_t behavior, std::string_view point, double t
   if (it != points.end()) reach(behavior, static_cast<std::size_t>(it - points.begin()), t, out);
 }
 
+void BlockFeedback::went_on(std::size_t behavior, const std::string& arm, double t,
+                            std::vector<Feedback>& out) {
+  for (std::size_t i = 0; i < progress_.size(); ++i) {
+    Progress& p = progress_[i];
+    if (i == behavior || tracking_[i] != Tracking::kMovement || p.points.empty()) continue;
+    // Relaxed, not retracting, and its arm begins the next gesture's preparation: it went on into it.
+    const bool relaxed = p.next + 1 == p.points.size() && p.points[p.next - 1] == "relax";
+    if (relaxed && std::find(p.arms.begin(), p.arms.end(), arm) != p.arms.end()) reach(i, p.next, t, out);
+  }
+}
+
 void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
   if (ended_) return;
   switch (e.kind) {
@@ -85,8 +96,11 @@ void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
       const auto i = static_cast<std::size_t>(b);
       Progress& p = progress_[i];
       const bool start = e.kind == Event::Kind::kPhaseStart;
+      if (!e.arm.empty() && std::find(p.arms.begin(), p.arms.end(), e.arm) == p.arms.end())
+        p.arms.push_back(e.arm);
       switch (e.phase) {
         case GesturePhase::kPreparation:
+          if (start) went_on(i, e.arm, e.time, out);
           reach(i, start ? "start" : "ready", e.time, out);
           break;
         case GesturePhase::kStroke:
@@ -116,7 +130,8 @@ void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
         Progress& p = progress_[i];
         if (tracking_[i] == Tracking::kClock || p.next >= p.points.size()) continue;
         if (p.due >= 0.0 && p.due <= e.time) reach(i, p.due_point, p.due, out);
-        if (p.next < p.points.size()) reach(i, p.points.size() - 1, p.next == 0 ? e.time : p.last, out);
+        // Sent now, so that the stream stays in time order.
+        if (p.next < p.points.size()) reach(i, p.points.size() - 1, e.time, out);
       }
       performed_ = true;
       performed_at_ = e.time;

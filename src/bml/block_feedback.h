@@ -8,8 +8,8 @@
 // Movement phases to sync points: start = the preparation's start, ready = its end, strokeStart = the
 // stroke's start, stroke = `stroke_offset` later (the paper's stroke anticipates its affiliate by that much;
 // at the latest the stroke's end), strokeEnd = the first phase after the strokes (hold or retraction) begins,
-// relax = the hold's end or the retraction's start, end = the retraction's end (without one, as the movement
-// goes on into the next gesture: the relax).
+// relax = the hold's end or the retraction's start, end = the retraction's end (without one: as the next
+// gesture's preparation takes the arm over, or when the utterance is over).
 #pragma once
 
 #include <coverbal/engine.h>
@@ -46,7 +46,11 @@ class BlockFeedback {
     double due = -1.0;     // a sync point to send at this time (the stroke, the speech's end), < 0: none
     std::size_t due_point = 0;
     bool stroke_seen = false;
+    std::vector<std::string> arms;  // a movement's arms, as its phase events name them
   };
+  // `behavior`'s preparation begins on `arm` at t: a movement of that arm still relaxed ends there (it went
+  // straight on into this one, without a retraction).
+  void went_on(std::size_t behavior, const std::string& arm, double t, std::vector<Feedback>& out);
   void reach(std::size_t behavior, std::size_t point, double t, std::vector<Feedback>& out);
   void reach(std::size_t behavior, std::string_view point, double t, std::vector<Feedback>& out);
   int movement(const std::string& gesture) const;

@@ -36,10 +36,12 @@ Layout estimated_layout(const Behavior& behavior, const LayoutParams& p) {
     case BehaviorKind::kMurmlGesture: {
       // start, ready, strokeStart, stroke, strokeEnd, relax, end.
       const double peak = std::min(p.stroke_offset, p.stroke);
+      // The motor layer prepares right before the stroke (no pre-stroke hold) and plays a stroke at its
+      // natural speed or faster, to half (timed_synchrony); the post-stroke hold lasts as long as asked.
       l.segments = {{p.preparation, 0.5 * p.preparation, 2.0 * p.preparation},
-                    {0.0, 0.0, kUnbounded},
+                    {0.0, 0.0, 0.0},
                     {peak, 0.5 * peak, peak},
-                    {p.stroke - peak, 0.5 * (p.stroke - peak), kUnbounded},
+                    {p.stroke - peak, 0.5 * (p.stroke - peak), p.stroke - peak},
                     {0.0, 0.0, kUnbounded},
                     {p.retraction, 0.5 * p.retraction, 2.0 * p.retraction}};
       break;

@@ -1,8 +1,9 @@
 // How a behaviour's planner can space its sync points, estimated before anything is planned (the Layouts
 // bml::schedule() times a block with). Speech is rigid: its words at the rate, its marks where they fall.
-// A movement (gesture, pointing, head, murmlgesture) has the paper's phases: preparation, a pre-stroke hold
-// as long as asked, the stroke (its peak `stroke_offset` after its onset, as the paper's stroke anticipates
-// the affiliate), a post-stroke hold as long as asked, the retraction. A gaze, face lexeme or posture has an
+// A movement (gesture, pointing, head, murmlgesture) has the paper's phases as coverbal's motor layer makes
+// them: preparation (right before the stroke: no pre-stroke hold), the stroke (its peak `stroke_offset` after
+// its onset, as the paper's stroke anticipates the affiliate; faster to half its duration, never slower), a
+// post-stroke hold as long as asked, the retraction. A gaze, face lexeme or posture has an
 // attack, a sustain as long as asked and a decay. Anything else: start and end, as far apart as asked.
 #pragma once
 

@@ -54,6 +54,36 @@ bool is_movement(BehaviorKind k) {
 
 }  // namespace
 
+std::optional<spec::Gesture> movement_form(const Behavior& b, const Lexicon& lexicon,
+                                           std::vector<spec::Diagnostic>& notes, std::string& why) {
+  if (!is_movement(b.kind)) {
+    why = "coverbal does not perform <" + std::string(to_string(b.kind)) +
+          "> yet; its sync points follow its schedule";
+    return std::nullopt;
+  }
+  std::optional<spec::Gesture> g;
+  if (b.murml) {
+    g = *b.murml;
+  } else if (lexicon) {
+    std::vector<spec::Diagnostic> diagnostics;
+    g = lexicon(b, diagnostics);
+    if (!g) {
+      why = diagnostics.empty() ? "no gesture for it" : diagnostics.front().message;
+      return std::nullopt;
+    }
+    notes.insert(notes.end(), diagnostics.begin(), diagnostics.end());
+  } else {
+    why = "coverbal has no gestuary for <" + std::string(to_string(b.kind)) +
+          "> lexemes yet; its sync points follow its schedule";
+    return std::nullopt;
+  }
+  g->id = b.id;
+  g->behavior_id = b.id;
+  g->affiliate.reset();
+  g->timing.reset();
+  return g;
+}
+
 Translation translate(const Block& block, const Schedule& schedule, const LayoutParams& params,
                       const Lexicon& lexicon) {
   Translation out;
@@ -93,31 +123,12 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     const Behavior& b = block.behaviors[i];
     if (b.kind == BehaviorKind::kSpeech) continue;
     if (b.kind == BehaviorKind::kWait) continue;  // nothing to move: its sync points are the clock's
-    if (!is_movement(b.kind)) {
-      leave_out(b, "coverbal does not perform <" + std::string(to_string(b.kind)) +
-                       "> yet; its sync points follow its schedule");
+    std::string why;
+    std::optional<spec::Gesture> g = movement_form(b, lexicon, out.notes, why);
+    if (!g) {
+      leave_out(b, why);
       continue;
     }
-    std::optional<spec::Gesture> g;
-    if (b.murml) {
-      g = *b.murml;
-    } else if (lexicon) {
-      std::vector<spec::Diagnostic> diagnostics;
-      g = lexicon(b, diagnostics);
-      if (!g) {
-        leave_out(b, diagnostics.empty() ? "no gesture for it" : diagnostics.front().message);
-        continue;
-      }
-      out.notes.insert(out.notes.end(), diagnostics.begin(), diagnostics.end());
-    } else {
-      leave_out(b, "coverbal has no gestuary for <" + std::string(to_string(b.kind)) +
-                       "> lexemes yet; its sync points follow its schedule");
-      continue;
-    }
-    g->id = b.id;
-    g->behavior_id = b.id;
-    g->affiliate.reset();
-    g->timing.reset();
     const ScheduledBehavior& s = schedule.behaviors[i];
     // Arms only: the paper's synchrony of a chunk places arm movements; head and face follow the schedule.
     const bool arms = b.kind == BehaviorKind::kGesture || b.kind == BehaviorKind::kMurmlGesture;
@@ -127,10 +138,10 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     if (!end.empty()) {
       g->affiliate = spec::Affiliate{mark->sync, end, "", b.where};
     } else {
-      // strokeStart and strokeEnd are the 3rd and 5th of a movement's sync points.
+      // From strokeStart (the 3rd of a movement's sync points) to relax (the 6th): the stroke, then its hold.
       const double onset = s.times.size() == 7 ? s.times[2] : s.times.front();
-      const double stroke_end = s.times.size() == 7 ? s.times[4] : s.times.back();
-      g->timing = spec::Timing{onset, std::max(stroke_end, onset + params.stroke * 0.5), b.where};
+      const double relax = s.times.size() == 7 ? s.times[5] : s.times.back();
+      g->timing = spec::Timing{onset, std::max(relax, onset + params.stroke * 0.5), b.where};
     }
     out.tracking[i] = Tracking::kMovement;
     out.gesture[i] = static_cast<int>(out.utterance.gestures.size());

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "bml/block.h"
@@ -38,6 +39,13 @@ struct Translation {
 // A lexeme behaviour (gesture, head, faceLexeme) as a MURML gesture from a gestuary, or nullopt with a
 // warning in the diagnostics. May be empty: then no lexeme behaviour is performed.
 using Lexicon = std::function<std::optional<spec::Gesture>(const Behavior&, std::vector<spec::Diagnostic>&)>;
+
+// The MURML gesture a movement behaviour (gesture, head, faceLexeme, murmlgesture, murmlface) is performed
+// as: its own MURML, or its lexeme's template; id and behavior_id the behaviour's, no affiliate or timing.
+// Nullopt, with `why`, for a behaviour coverbal does not perform this way; the lexicon's warnings on a form
+// it could make (a value clamped) are appended to `notes`.
+std::optional<spec::Gesture> movement_form(const Behavior& behavior, const Lexicon& lexicon,
+                                           std::vector<spec::Diagnostic>& notes, std::string& why);
 
 Translation translate(const Block& block, const Schedule& schedule, const LayoutParams& params,
                       const Lexicon& lexicon = {});

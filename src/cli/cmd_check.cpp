@@ -11,6 +11,7 @@
 
 #include "bml/reader.h"
 #include "cli/command.h"
+#include "motor/agent.h"
 #include "murml/reader.h"
 #include "murml/xml_reader.h"
 #include "production/bml_blocks.h"
@@ -55,8 +56,11 @@ int run() {
     production::Validation validation;
     if (input.ok() && bml::is_bml(input.bytes)) {
       // BML: read, scheduled and translated as the engine does (production/bml_blocks.h), then validated.
+      // An agent at rest, as a new engine's (the movements' phases are estimated from where its hands are).
+      const Model::Parts& parts = model->parts();
+      const motor::Agent agent(parts.skeleton, parts.motor, parts.trajectory, parts.arm);
       production::PreparedBlock block =
-          production::BmlBlocks(model->parts()).prepare(input.bytes, input.name, voice, rate, false);
+          production::BmlBlocks(parts).prepare(input.bytes, input.name, voice, rate, false, agent);
       diagnostics.insert(diagnostics.end(), block.diagnostics.begin(), block.diagnostics.end());
       if (block.utterance) {
         tokens = block.utterance->tokens.size();

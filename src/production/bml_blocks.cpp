@@ -1,6 +1,7 @@
 #include "production/bml_blocks.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <exception>
 #include <utility>
@@ -9,6 +10,7 @@
 #include "bml/reader.h"
 #include "bml/schedule.h"
 #include "bml/translate.h"
+#include "murml/resolver.h"
 #include "production/gesture_planner.h"
 #include "speech/synthesizer.h"
 
@@ -59,10 +61,56 @@ std::optional<bml::Layout> synthesized_layout(const bml::Behavior& b, const std:
   return l;
 }
 
+// A movement behaviour's form planned as the engine will plan it; nullopt when it does not resolve
+// (validation says why later).
+std::optional<GesturePlan> planned(const spec::Gesture& form, const Model::Parts& model) {
+  spec::Utterance u;
+  u.kind = spec::DocumentKind::kBml;
+  u.gestures.push_back(form);
+  u.gestures.back().timing = spec::Timing{1.0, 2.0, {}};
+  const murml::ResolveResult resolved = murml::resolve(u, model.body_vocabulary);
+  if (resolved.gestures.size() != 1 || spec::has_errors(resolved.diagnostics)) return std::nullopt;
+  return plan_gesture(resolved.gestures.front(), 0, model.production, model.body_vocabulary);
+}
+
+// Where each arm's hand is before a movement (nullopt: where the agent's hand is now) and where its
+// retraction goes (to the interim rest when the arm moves again in the block, as the motor dispatch does).
+struct ArmContext {
+  std::array<std::optional<Vec3d>, 2> from;
+  std::array<motor::Retraction, 2> to = {motor::Retraction::kRest, motor::Retraction::kRest};
+};
+
+// A movement's phases as the model will perform them: the preparation the log law gives from each hand's
+// place to the stroke's start (the slower arm), the planned stroke, the retraction from the stroke's start
+// to where it goes; a head movement's lead of 0.4 s and return of 0.5 s (motor_dispatch.cpp).
+bml::LayoutParams movement_params(const GesturePlan& plan, const Model::Parts& model,
+                                  const motor::Agent& agent, const ArmContext& context, bml::LayoutParams p) {
+  if (plan.stroke_duration > 0.0) p.stroke = plan.stroke_duration;
+  if (plan.arms.empty()) {
+    p.preparation = 0.4;
+    p.retraction = 0.5;
+    return p;
+  }
+  double preparation = 0.0, retraction = 0.0;
+  for (const ArmStroke& a : plan.arms) {
+    const motor::ArmMcp& mcp = agent.arm(a.arm);
+    const int side = a.arm == spec::Arm::kRight ? 0 : 1;
+    const Vec3d hand = context.from[side].value_or(mcp.hand_state().position);
+    const Vec3d start = a.start_from_current ? hand : a.start;
+    preparation = std::max(preparation, motor::preparation_duration(model.trajectory, hand, start));
+    retraction =
+        std::max(retraction, model.motor.retraction_duration(
+                                 start, model.motor.retraction_target(a.arm, context.to[side], start)));
+  }
+  p.preparation = preparation;
+  p.retraction = retraction;
+  return p;
+}
+
 }  // namespace
 
 PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_name, const std::string& voice,
-                                 int rate, bool busy) const {
+                                 int rate, bool busy, const motor::Agent& agent) const {
   PreparedBlock p;
   bml::ReadResult read = bml::read(text, file_name, model_.vocabulary);
   const bool readable = read.ok();
@@ -106,24 +154,66 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
   lp.stroke_offset = model_.production.stroke_offset;
   std::vector<bml::Layout> layouts;
   layouts.reserve(b.behaviors.size());
-  bool spoken = false;  // the first speech is the one spoken (bml/translate.h)
-  for (const bml::Behavior& behavior : b.behaviors) {
-    std::optional<bml::Layout> l;
-    if (behavior.kind == bml::BehaviorKind::kSpeech && !spoken) {
-      spoken = true;
-      l = synthesized_layout(behavior, voice, rate);
-    }
-    layouts.push_back(l ? std::move(*l) : bml::estimated_layout(behavior, lp));
-  }
-  p.schedule = bml::schedule(b, layouts);
-  for (const bml::ScheduleWarning& w : p.schedule.warnings) warn(w.id, w.type, w.text, w.where);
-
   const bml::Lexicon lexicon = [&](const bml::Behavior& behavior,
                                    std::vector<spec::Diagnostic>& diagnostics) {
     bml::Instance instance = model_.gestuary.instantiate(behavior);
     diagnostics = std::move(instance.diagnostics);
     return std::move(instance.gesture);
   };
+  bool spoken = false;  // the first speech is the one spoken (bml/translate.h)
+  const std::size_t n = b.behaviors.size();
+  std::vector<std::optional<GesturePlan>> plans(n);
+  std::vector<std::optional<bml::Layout>> fixed(n);  // the speech's, from its synthesis
+  for (std::size_t i = 0; i < n; ++i) {
+    const bml::Behavior& behavior = b.behaviors[i];
+    if (behavior.kind == bml::BehaviorKind::kSpeech && !spoken) {
+      spoken = true;
+      fixed[i] = synthesized_layout(behavior, voice, rate);
+    }
+    std::vector<spec::Diagnostic> notes;  // translate() reports them
+    std::string why;
+    if (const auto form = bml::movement_form(behavior, lexicon, notes, why))
+      plans[i] = planned(*form, model_);
+  }
+  // Twice: first every movement from where the hands are now; then, in the order the first schedule
+  // performs them, each arm's later movements from the interim rest its previous one retracted to.
+  std::vector<ArmContext> contexts(n);
+  for (int pass = 0; pass < 2; ++pass) {
+    layouts.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      bml::LayoutParams own = lp;
+      if (plans[i]) own = movement_params(*plans[i], model_, agent, contexts[i], lp);
+      layouts.push_back(fixed[i] ? *fixed[i] : bml::estimated_layout(b.behaviors[i], own));
+    }
+    p.schedule = bml::schedule(b, layouts);
+    if (pass == 1) break;
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (plans[i] && !plans[i]->arms.empty()) order.push_back(i);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return p.schedule.behaviors[x].times.front() < p.schedule.behaviors[y].times.front();
+    });
+    std::array<bool, 2> moved = {false, false};
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      ArmContext& c = contexts[order[k]];
+      for (const ArmStroke& a : plans[order[k]]->arms) {
+        const int side = a.arm == spec::Arm::kRight ? 0 : 1;
+        if (moved[side]) {
+          c.from[side] =
+              model_.motor.retraction_target(a.arm, motor::Retraction::kInterimRest, Vec3d::Zero());
+        }
+        moved[side] = true;
+        // Gestures timed in seconds retract to the interim rest while the utterance's phrase is to come.
+        if (spoken) c.to[side] = motor::Retraction::kInterimRest;
+        for (std::size_t later = k + 1; later < order.size(); ++later) {
+          if (plans[order[later]]->uses(a.arm)) c.to[side] = motor::Retraction::kInterimRest;
+        }
+      }
+    }
+  }
+  for (const bml::ScheduleWarning& w : p.schedule.warnings) warn(w.id, w.type, w.text, w.where);
+
   bml::Translation t = bml::translate(b, p.schedule, lp, lexicon);
   for (const bml::ScheduleWarning& w : t.warnings) warn(w.id, w.type, w.text, w.where);
   p.diagnostics.insert(p.diagnostics.end(), t.notes.begin(), t.notes.end());

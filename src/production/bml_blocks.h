@@ -15,6 +15,7 @@
 
 #include "bml/block_feedback.h"
 #include "bml/feedback.h"
+#include "motor/agent.h"
 #include "production/model_parts.h"
 #include "production/performance_log.h"
 #include "production/validation.h"
@@ -38,8 +39,9 @@ class BmlBlocks {
 
   // Reads and translates a block. Its speech is synthesized once here (`voice`, `rate` in words per minute)
   // for the timing of its marks; `busy`: something is still performed, which a MERGE block waits for.
+  // The movements' phases are estimated from where `agent`'s hands are now and the model's motor laws.
   PreparedBlock prepare(std::string_view text, std::string_view file_name, const std::string& voice, int rate,
-                        bool busy) const;
+                        bool busy, const motor::Agent& agent) const;
   // Follows the queued block (its utterance `utterance`, validated as `valid`); its warnings are sent now.
   void add(int utterance, PreparedBlock block, const ValidUtterance& valid, double t, PerformanceLog& log);
   // Warnings about a block that was not queued.

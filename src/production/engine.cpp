@@ -85,7 +85,7 @@ struct Engine::Impl {
   }
 
   SubmitResult submit_bml(std::string_view text, std::string_view file_name) {
-    PreparedBlock block = bml.prepare(text, file_name, options.voice, options.rate, !idle());
+    PreparedBlock block = bml.prepare(text, file_name, options.voice, options.rate, !idle(), agent);
     SubmitResult r;
     if (block.utterance) {
       r = submit(std::move(*block.utterance), block.speech_start);

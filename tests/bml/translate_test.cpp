@@ -56,7 +56,7 @@ TEST(Translate, SpeechMarksBecomeTimeTagsAndAStrokeOnAMarkAnAffiliate) {
     tokens.push_back((t.kind == spec::Token::Kind::kTimeTag ? "#" : "") + t.text);
   // The affiliate ends after the word that follows the mark.
   EXPECT_EQ(tokens, (std::vector<std::string>{"Look", "over", "there", "#s1", "my", "#s1.affiliate", "friend",
-                                               "please."}));
+                                              "please."}));
   ASSERT_EQ(u.gestures.size(), 2u);
   EXPECT_EQ(u.gestures[0].id, "g1");
   ASSERT_TRUE(u.gestures[0].affiliate);
@@ -218,6 +218,26 @@ TEST(BlockFeedback, ARetractionGivesRelaxAndEnd) {
   EXPECT_EQ(
       g2, (std::vector<std::string>{"start", "ready", "strokeStart", "stroke", "strokeEnd", "relax", "end"}));
   EXPECT_EQ(times, (std::vector<double>{3.0, 3.5, 3.5, 3.6, 3.6, 4.0, 4.5}));
+}
+
+TEST(BlockFeedback, AMovementThatGoesStraightOnIntoTheNextEndsAsTheNextPrepares) {
+  Scheduled s = scheduled(kBlock);
+  BlockFeedback fb(s.block, s.schedule, s.translation.tracking, 0.3);
+  std::vector<Feedback> out;
+  fb.on_event(event(Event::Kind::kUtteranceStart, 0.0), out);
+  auto on_arm = [](Event e) {
+    e.arm = "right_arm";
+    return e;
+  };
+  fb.on_event(on_arm(phase(Event::Kind::kPhaseStart, GesturePhase::kPreparation, 1.0, "g1")), out);
+  fb.on_event(on_arm(phase(Event::Kind::kPhaseStart, GesturePhase::kStroke, 1.4, "g1")), out);
+  fb.on_event(on_arm(phase(Event::Kind::kPhaseStart, GesturePhase::kHold, 1.8, "g1")), out);
+  fb.on_event(on_arm(phase(Event::Kind::kPhaseEnd, GesturePhase::kHold, 2.5, "g1")), out);
+  out.clear();
+  // No retraction: g2's preparation takes the arm over.
+  fb.on_event(on_arm(phase(Event::Kind::kPhaseStart, GesturePhase::kPreparation, 2.5, "g2")), out);
+  ASSERT_EQ(ids(out), (std::vector<std::string>{"bml1:g1:end", "bml1:g2:start"}));
+  EXPECT_NEAR(out[0].time, 2.5, 1e-9);
 }
 
 }  // namespace

@@ -38,6 +38,7 @@ const std::vector<std::string> kPassing = {
     "core/testnodlong.xml",
     "core/testspeech.xml",
     "core/testspeech2.xml",
+    "core/testspeechgestures.xml",
     "core/testspeech_nodtimedtosync.xml",
     "core/testspeech_nodtimedtosyncinverseorder.xml",
     "core/testspeechandnod_synctimed.xml",
