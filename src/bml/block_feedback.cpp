@@ -64,6 +64,8 @@ void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
       if (started_) return;
       started_ = true;
       origin_ = e.time;
+      // The plan first, with the block's start now known, then the start itself.
+      out.push_back(prediction(block_, schedule_, e.time));
       Feedback f;
       f.kind = Feedback::Kind::kBlockProgress;
       f.id = block_.id + ":start";

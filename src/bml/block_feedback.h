@@ -1,4 +1,6 @@
-// The feedback of one BML block while the engine performs it (../shared/BML.md): the engine's own events
+// The feedback of one BML block while the engine performs it (../shared/BML.md): as it begins, its
+// predictionFeedback (every sync point as scheduled, on the engine's clock) and its blockProgress start;
+// then the engine's own events
 // — the utterance's start and end, the phrase's start, marks and last sample, each gesture's motor phases —
 // become blockProgress and syncPointProgress as they happen, so that what runs late reports late. A
 // behaviour's sync points are sent in their order: one reached before an earlier one was (a movement that

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <stdexcept>
 #include <pugixml.hpp>
+#include <stdexcept>
 
 namespace coverbal::bml {
 namespace {
@@ -82,7 +82,8 @@ std::string feedback_document(std::span<const std::string> elements) {
   auto root = doc.append_child("feedback");
   root.append_attribute("xmlns") = std::string(kBmlNamespace).c_str();
   for (const std::string& e : elements) {
-    if (!root.append_buffer(e.data(), e.size())) throw std::invalid_argument("feedback_document: not XML: " + e);
+    if (!root.append_buffer(e.data(), e.size()))
+      throw std::invalid_argument("feedback_document: not XML: " + e);
   }
   StringWriter w;
   doc.save(w, "  ", pugi::format_indent, pugi::encoding_utf8);

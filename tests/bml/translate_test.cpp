@@ -143,8 +143,11 @@ TEST(BlockFeedback, TheEnginesEventsBecomeProgressInOrderOnTheBlocksClock) {
   BlockFeedback fb(s.block, s.schedule, s.translation.tracking, 0.3);
   std::vector<Feedback> out;
   fb.on_event(event(Event::Kind::kUtteranceStart, 10.0), out);
-  ASSERT_EQ(ids(out), (std::vector<std::string>{"bml1:start"}));
-  EXPECT_EQ(out[0].global_time, 10.0);
+  // The plan, then the start.
+  ASSERT_EQ(ids(out), (std::vector<std::string>{"bml1", "bml1:start"}));
+  EXPECT_EQ(out[0].kind, Feedback::Kind::kPrediction);
+  EXPECT_NE(out[0].text.find("globalStart=\"10.0000\""), std::string::npos) << out[0].text;
+  EXPECT_EQ(out[1].global_time, 10.0);
   out.clear();
   Event speech = event(Event::Kind::kSpeechStart, 10.0);
   auto clip = std::make_shared<SpeechClip>();

@@ -53,8 +53,11 @@ TEST(EngineBml, ASpeechBlockReportsItsStartItsMarksAndItsEndAsTheyAreSpoken) {
   const auto f = feedback(events);
   std::vector<std::string> ids;
   for (const Event* x : f) ids.push_back(x->bml_id);
-  EXPECT_EQ(ids, (std::vector<std::string>{"bml1:start", "bml1:speech1:start", "bml1:speech1:s1",
+  EXPECT_EQ(ids, (std::vector<std::string>{"bml1", "bml1:start", "bml1:speech1:start", "bml1:speech1:s1",
                                            "bml1:speech1:end", "bml1:end"}));
+  // The prediction as the block begins: every sync point as scheduled.
+  EXPECT_EQ(f[0]->text.rfind("<predictionFeedback", 0), 0u) << f[0]->text;
+  EXPECT_NE(f[0]->text.find("<speech id=\"speech1\" start=\"0.0000\""), std::string::npos) << f[0]->text;
   // On the clock of the speech itself: its start, its mark's event, its last sample.
   double speech_start = -1, mark = -1, speech_end = -1;
   for (const Event& x : events) {
@@ -174,14 +177,15 @@ TEST(EngineBml, ABlockEndsWhenTheClockHasPassedItsLastSyncPoint) {
                            "wait.xml")
                   .ok());
   const auto f = feedback(run_to_idle(e));
-  ASSERT_EQ(f.size(), 4u);
-  EXPECT_EQ(f[1]->bml_id, "b:w:start");
-  EXPECT_NEAR(f[1]->time - f[0]->time, 1.0, 1e-9);
-  EXPECT_EQ(f[2]->bml_id, "b:w:end");
-  EXPECT_NEAR(f[2]->time - f[0]->time, 2.5, 1e-9);
-  EXPECT_EQ(f[3]->bml_id, "b:end");
-  EXPECT_NEAR(f[3]->time, f[2]->time, 1e-9);
-  EXPECT_GE(e.time(), f[3]->time);  // sent once the clock got there
+  ASSERT_EQ(f.size(), 5u);  // the prediction, the start, the wait's two, the end
+  EXPECT_EQ(f[1]->bml_id, "b:start");
+  EXPECT_EQ(f[2]->bml_id, "b:w:start");
+  EXPECT_NEAR(f[2]->time - f[1]->time, 1.0, 1e-9);
+  EXPECT_EQ(f[3]->bml_id, "b:w:end");
+  EXPECT_NEAR(f[3]->time - f[1]->time, 2.5, 1e-9);
+  EXPECT_EQ(f[4]->bml_id, "b:end");
+  EXPECT_NEAR(f[4]->time, f[3]->time, 1e-9);
+  EXPECT_GE(e.time(), f[4]->time);  // sent once the clock got there
 }
 
 TEST(EngineBml, AFrameWithNothingToReportAllocatesNothing) {

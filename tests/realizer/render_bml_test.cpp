@@ -50,7 +50,9 @@ TEST(RenderBml, SeveralInputsArePerformedInOrderAndTheirFeedbackWritten) {
   ASSERT_TRUE(fs::exists(s.dir / "out/feedback.xml"));
   const bml_judge::Feedback f = bml_judge::parse_feedback(slurp(s.dir / "out/feedback.xml"));
   ASSERT_FALSE(f.items.empty());
-  EXPECT_EQ(f.items.front().id, "bml1:start");
+  ASSERT_GE(f.items.size(), 2u);
+  EXPECT_EQ(f.items[0].kind, bml_judge::FeedbackKind::kPrediction);
+  EXPECT_EQ(f.items[1].id, "bml1:start");
   EXPECT_EQ(f.items.back().id, "bml1:end");
   // The BML block follows the MURML utterance: its speech begins after the figure's (4 s of speech and more),
   // on the clock of speech.wav.
