@@ -76,21 +76,24 @@ struct SpeechClip {
   std::vector<std::int16_t> samples;
   int utterance = -1;
   int chunk = -1;
-  double end() const;  // when the last sample has played
+  // When the last sample has played.
+  double end() const {
+    return sample_rate > 0 ? start + static_cast<double>(samples.size()) / sample_rate : start;
+  }
 };
 
 struct Event {
   enum class Kind : std::uint8_t {
-    kUtteranceStart,  // utterance `utterance` begins (the one before it is over)
-    kChunkState,      // chunk changed to `state`
-    kPhaseStart,      // gesture `gesture` began `phase` on `arm`
+    kChunkState,  // chunk changed to `state`
+    kPhaseStart,  // gesture `gesture` began `phase` on `arm`
     kPhaseEnd,
-    kSpeechStart,    // chunk's phrase begins: play `speech`
-    kWord,           // word `text` begins
-    kMark,           // time tag `text` reached
-    kUtteranceDone,  // every chunk of utterance `utterance` is Done
-    kError,          // planning failed (text says why); the rest of the utterance is dropped
-    kWarning,        // something was resolved as documented, not as asked (text says what)
+    kSpeechStart,     // chunk's phrase begins: play `speech`
+    kWord,            // word `text` begins
+    kMark,            // time tag `text` reached
+    kUtteranceDone,   // every chunk of utterance `utterance` is Done
+    kError,           // planning failed (text says why); the rest of the utterance is dropped
+    kWarning,         // something was resolved as documented, not as asked (text says what)
+    kUtteranceStart,  // utterance `utterance` begins (the one before it is over)
     // BML feedback of a block submitted with submit_bml(): `text` is the element, ready to send
     // (<blockProgress .../>, <syncPointProgress .../>, <warningFeedback ...>), `bml_id` its id
     // ("bml1:start", "bml1:g1:stroke", "bml1:g1"), `time` its globalTime.
@@ -132,10 +135,15 @@ class Engine {
   SubmitResult submit_murml(std::string_view text, std::string_view file_name);
   SubmitResult submit(const spec::Utterance& utterance);
   // Reads a BML 1.0 block (../shared/BML.md, docs/bml.md) and queues it like an utterance, behind those
-  // submitted before; its feedback comes as kBmlFeedback events: the block's start and end, every sync
-  // point as it is passed, and warnings (a behaviour coverbal does not perform yet, a reference to nothing,
-  // an impossible constraint). A block that cannot be read (no id, bad XML) or performed gives the errors
-  // and one warningFeedback, and queues nothing.
+  // submitted before (it begins once they have ended, and ends once its last sync point has passed); its
+  // feedback comes as kBmlFeedback events: its predictionFeedback and start as it begins, every sync point
+  // as it is passed, its end, and warnings (a behaviour coverbal does not perform yet, a reference to
+  // nothing, an impossible constraint). A block that cannot be read (no id, bad XML, an unknown behaviour)
+  // gives the errors and one warningFeedback PARSING_FAILURE; one that can be read but not performed (its
+  // MURML does not resolve, its schedule runs past an hour) the errors, its warnings and one
+  // CANNOT_CREATE_BEHAVIOR; neither is queued. The feedback shares the bounded queue of poll_events() (see
+  // EngineOptions::max_events): a client that polls less often than the queue fills loses elements, and is
+  // told so by a kWarning. The block's speech is synthesized once on the calling thread for its timing.
   SubmitResult submit_bml(std::string_view text, std::string_view file_name);
 
   // The latest time an engine's clock may reach (seconds, about 31 years).

@@ -39,11 +39,14 @@ void BlockFeedback::reach(std::size_t behavior, std::size_t point, double t, std
   if (p.due >= 0.0 && p.due_point < p.next) p.due = -1.0;
 }
 
+std::size_t BlockFeedback::index(std::size_t behavior, std::string_view point) const {
+  const auto& points = progress_[behavior].points;
+  return static_cast<std::size_t>(std::find(points.begin(), points.end(), point) - points.begin());
+}
+
 void BlockFeedback::reach(std::size_t behavior, std::string_view point, double t,
                           std::vector<Feedback>& out) {
-  const auto& points = progress_[behavior].points;
-  const auto it = std::find(points.begin(), points.end(), point);
-  if (it != points.end()) reach(behavior, static_cast<std::size_t>(it - points.begin()), t, out);
+  reach(behavior, index(behavior, point), t, out);  // one past the end (no such point) is ignored
 }
 
 void BlockFeedback::went_on(std::size_t behavior, const std::string& arm, double t,
@@ -52,7 +55,7 @@ void BlockFeedback::went_on(std::size_t behavior, const std::string& arm, double
     Progress& p = progress_[i];
     if (i == behavior || tracking_[i] != Tracking::kMovement || p.points.empty()) continue;
     // Relaxed, not retracting, and its arm begins the next gesture's preparation: it went on into it.
-    const bool relaxed = p.next + 1 == p.points.size() && p.points[p.next - 1] == "relax";
+    const bool relaxed = p.next > 0 && p.next + 1 == p.points.size() && p.points[p.next - 1] == "relax";
     if (relaxed && std::find(p.arms.begin(), p.arms.end(), arm) != p.arms.end()) reach(i, p.next, t, out);
   }
 }
@@ -80,8 +83,7 @@ void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
         if (tracking_[i] != Tracking::kSpeech) continue;
         reach(i, std::size_t{0}, e.time, out);
         if (e.speech && e.speech->sample_rate > 0) {
-          progress_[i].due =
-              e.speech->start + static_cast<double>(e.speech->samples.size()) / e.speech->sample_rate;
+          progress_[i].due = e.speech->end();
           progress_[i].due_point = progress_[i].points.size() - 1;
         }
       }
@@ -110,7 +112,7 @@ void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
             p.stroke_seen = true;
             reach(i, "strokeStart", e.time, out);
             p.due = e.time + stroke_offset_;
-            p.due_point = 3;  // stroke
+            p.due_point = index(i, "stroke");
           } else if (!start && p.due >= 0.0 && e.time < p.due) {
             reach(i, "stroke", e.time, out);  // a stroke shorter than the offset peaks at its end
           }

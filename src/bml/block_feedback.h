@@ -56,6 +56,8 @@ class BlockFeedback {
   void reach(std::size_t behavior, std::size_t point, double t, std::vector<Feedback>& out);
   void reach(std::size_t behavior, std::string_view point, double t, std::vector<Feedback>& out);
   int movement(const std::string& gesture) const;
+  // The index of `behavior`'s sync point `point`; the number of its points when it has none of that name.
+  std::size_t index(std::size_t behavior, std::string_view point) const;
 
   Block block_;
   Schedule schedule_;

@@ -497,6 +497,12 @@ void BlockReader::read_text(const pugi::xml_node& text, Behavior& b) {
     const auto id = xml_.required(c, "id", "the sync point's name");
     if (!id) continue;
     const SourceLocation where = xml_.value_at(c, "id");
+    const auto defaults = default_sync_points(b.kind);
+    if (std::find(defaults.begin(), defaults.end(), *id) != defaults.end()) {
+      diag_.error(where, "sync id " + in_quotes(*id) + " is the name of a sync point every " +
+                             std::string(to_string(b.kind)) + " has: name the mark otherwise");
+      continue;
+    }
     if (const auto first = marks.find(*id); first != marks.end()) {
       diag_.error(where, "sync id " + in_quotes(*id) + " is used twice in " + describe(b) +
                              " (first at line " + std::to_string(first->second) + ")");

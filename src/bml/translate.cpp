@@ -138,9 +138,14 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     if (!end.empty()) {
       g->affiliate = spec::Affiliate{mark->sync, end, "", b.where};
     } else {
-      // From strokeStart (the 3rd of a movement's sync points) to relax (the 6th): the stroke, then its hold.
-      const double onset = s.times.size() == 7 ? s.times[2] : s.times.front();
-      const double relax = s.times.size() == 7 ? s.times[5] : s.times.back();
+      // From strokeStart to relax: the stroke, then its hold.
+      const auto at = [&](std::string_view point, double otherwise) {
+        const auto it = std::find(s.sync_points.begin(), s.sync_points.end(), point);
+        return it == s.sync_points.end() ? otherwise
+                                         : s.times[static_cast<std::size_t>(it - s.sync_points.begin())];
+      };
+      const double onset = at("strokeStart", s.times.front());
+      const double relax = at("relax", s.times.back());
       g->timing = spec::Timing{onset, std::max(relax, onset + params.stroke * 0.5), b.where};
     }
     out.tracking[i] = Tracking::kMovement;

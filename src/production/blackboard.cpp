@@ -137,6 +137,7 @@ void Blackboard::progress(double t, PerformanceLog& log) {
   // Utterances done.
   for (UtteranceEntry& u : utterances_) {
     if (u.done || !u.started) continue;
+    if (u.data->lasts && t + kEpsilon < u.start + *u.data->lasts) continue;
     bool all = true;
     for (int k = 0; k < u.chunk_count && all; ++k) all = chunk(u.first_chunk + k)->state == ChunkState::kDone;
     for (const int id : u.gestures) all = all && gesture(id)->finished;

@@ -44,6 +44,8 @@ std::optional<bml::Layout> synthesized_layout(const bml::Behavior& b, const std:
   try {
     phrase = speech::synthesize(request);
   } catch (const std::exception&) {
+    // A word no voice speaks, a voice that is missing: validation or the planner says so; the estimate
+    // serves until then.
     return std::nullopt;
   }
   bml::Layout l;
@@ -60,6 +62,8 @@ std::optional<bml::Layout> synthesized_layout(const bml::Behavior& b, const std:
   l.segments.push_back({rest, rest, rest});
   return l;
 }
+
+int side_of(spec::Arm arm) { return arm == spec::Arm::kRight ? 0 : 1; }
 
 // A movement behaviour's form planned as the engine will plan it; nullopt when it does not resolve
 // (validation says why later).
@@ -94,7 +98,7 @@ bml::LayoutParams movement_params(const GesturePlan& plan, const Model::Parts& m
   double preparation = 0.0, retraction = 0.0;
   for (const ArmStroke& a : plan.arms) {
     const motor::ArmMcp& mcp = agent.arm(a.arm);
-    const int side = a.arm == spec::Arm::kRight ? 0 : 1;
+    const int side = side_of(a.arm);
     const Vec3d hand = context.from[side].value_or(mcp.hand_state().position);
     const Vec3d start = a.start_from_current ? hand : a.start;
     preparation = std::max(preparation, motor::preparation_duration(model.trajectory, hand, start));
@@ -105,6 +109,17 @@ bml::LayoutParams movement_params(const GesturePlan& plan, const Model::Parts& m
   p.preparation = preparation;
   p.retraction = retraction;
   return p;
+}
+
+// A feedback element as the engine's event.
+Event event_of(const bml::Feedback& f, int utterance) {
+  Event e;
+  e.kind = Event::Kind::kBmlFeedback;
+  e.time = f.global_time;
+  e.utterance = utterance;
+  e.bml_id = f.id;
+  e.text = bml::to_xml(f);
+  return e;
 }
 
 }  // namespace
@@ -126,6 +141,7 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
     }
     return p;
   }
+  p.readable = true;
   p.block = std::move(read.block);
   const bml::Block& b = p.block;
   auto warn = [&](const std::string& id, bml::WarningType type, const std::string& message,
@@ -168,7 +184,13 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
     const bml::Behavior& behavior = b.behaviors[i];
     if (behavior.kind == bml::BehaviorKind::kSpeech && !spoken) {
       spoken = true;
-      fixed[i] = synthesized_layout(behavior, voice, rate);
+      // Not a speech longer than an utterance may be (validation refuses it): no hours of synthesis first.
+      const auto words =
+          std::count_if(behavior.text.begin(), behavior.text.end(),
+                        [](const bml::TextItem& x) { return x.kind == bml::TextItem::Kind::kWord; });
+      if (static_cast<double>(words) * lp.seconds_per_word <= kMaxPerformance) {
+        fixed[i] = synthesized_layout(behavior, voice, rate);
+      }
     }
     std::vector<spec::Diagnostic> notes;  // translate() reports them
     std::string why;
@@ -198,7 +220,7 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
     for (std::size_t k = 0; k < order.size(); ++k) {
       ArmContext& c = contexts[order[k]];
       for (const ArmStroke& a : plans[order[k]]->arms) {
-        const int side = a.arm == spec::Arm::kRight ? 0 : 1;
+        const int side = side_of(a.arm);
         if (moved[side]) {
           c.from[side] =
               model_.motor.retraction_target(a.arm, motor::Retraction::kInterimRest, Vec3d::Zero());
@@ -213,6 +235,17 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
     }
   }
   for (const bml::ScheduleWarning& w : p.schedule.warnings) warn(w.id, w.type, w.text, w.where);
+  for (const bml::ScheduledBehavior& sb : p.schedule.behaviors) {
+    for (const double time : sb.times) p.lasts = std::max(p.lasts, time);
+  }
+  if (!(p.lasts <= kMaxPerformance)) {
+    // A block the engine would perform for hours (or never end): refused, as an utterance that long is.
+    p.diagnostics.push_back({spec::Severity::kError, b.where,
+                             "the block's schedule ends " + std::to_string(static_cast<long long>(p.lasts)) +
+                                 " s after its start, past the limit of " +
+                                 std::to_string(static_cast<long long>(kMaxPerformance)) + " s per block"});
+    return p;
+  }
 
   bml::Translation t = bml::translate(b, p.schedule, lp, lexicon);
   for (const bml::ScheduleWarning& w : t.warnings) warn(w.id, w.type, w.text, w.where);
@@ -223,17 +256,19 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
   return p;
 }
 
-void BmlBlocks::send(const std::vector<bml::Feedback>& feedback, int utterance, double t,
-                     PerformanceLog& log) {
-  for (bml::Feedback f : feedback) {
+void BmlBlocks::refuse(PreparedBlock block, const std::vector<spec::Diagnostic>& diagnostics, double t,
+                       PerformanceLog& log) const {
+  if (block.readable) {
+    for (const spec::Diagnostic& d : diagnostics) {
+      if (d.severity != spec::Severity::kError) continue;
+      block.warnings.push_back(warning(block.block.id, bml::WarningType::kCannotCreateBehavior,
+                                       spec::to_string(d), block.block.character));
+      break;
+    }
+  }
+  for (bml::Feedback& f : block.warnings) {
     f.global_time = t;
-    Event e;
-    e.kind = Event::Kind::kBmlFeedback;
-    e.time = t;
-    e.utterance = utterance;
-    e.bml_id = f.id;
-    e.text = bml::to_xml(f);
-    log.push(std::move(e));
+    log.push(event_of(f, -1));
   }
 }
 
@@ -264,7 +299,10 @@ void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& va
       }
     }
   }
-  send(block.warnings, utterance, t, log);
+  for (bml::Feedback& f : block.warnings) {
+    f.global_time = t;
+    log.push(event_of(f, utterance));
+  }
   active_.push_back(
       {utterance, bml::BlockFeedback(std::move(block.block), std::move(block.schedule),
                                      std::move(block.tracking), model_.production.stroke_offset)});
@@ -289,24 +327,16 @@ void BmlBlocks::frame(double t, PerformanceLog& log) {
         a.feedback.on_event(done, out_);
         continue;
       }
+      // What fell due before this event goes first: the stream stays in time order.
+      a.feedback.on_time(e.time, out_);
       a.feedback.on_event(e, out_);
     }
     a.feedback.on_time(t, out_);
-    for (std::size_t k = before; k < out_.size(); ++k) {
-      Event e;
-      e.kind = Event::Kind::kBmlFeedback;
-      e.time = out_[k].global_time;
-      e.utterance = a.utterance;
-      e.bml_id = out_[k].id;
-      e.text = bml::to_xml(out_[k]);
-      log.push(std::move(e));
-    }
+    log.observe(false);  // the feedback pushed now is not read again
+    for (std::size_t k = before; k < out_.size(); ++k) log.push(event_of(out_[k], a.utterance));
   }
   std::erase_if(active_, [](const Active& a) { return a.feedback.ended(); });
-  if (active_.empty()) log.observe(false);
-  // What this frame pushed is not read again.
-  log.take_observed(events_);
-  events_.clear();
+  log.observe(!active_.empty());
 }
 
 }  // namespace coverbal::production

@@ -2,8 +2,10 @@
 // scheduler with layouts estimated from the model, translated into an utterance of the paper's production
 // model (bml/translate.h), and followed while it is performed, its feedback sent as kBmlFeedback events
 // (bml/block_feedback.h). Blocks are performed one after another in the order they were submitted, like
-// the engine's utterances: APPEND as BML says; a MERGE block submitted while another still runs waits for
-// it (with a warning); REPLACE and the BMLA scheduling extensions are warnings, not performed yet.
+// the engine's utterances (a block is over when its speech and movements are and its last scheduled sync
+// point has passed: ValidationOptions::lasts): APPEND as BML says; a MERGE block submitted while another
+// still runs waits for it (with a warning); REPLACE and the BMLA scheduling extensions are warnings, not
+// performed yet.
 #pragma once
 
 #include <coverbal/engine.h>
@@ -27,7 +29,9 @@ struct PreparedBlock {
   std::vector<spec::Diagnostic> diagnostics;  // the reader's, the scheduler's warnings, what is left out
   std::vector<bml::Feedback> warnings;        // the same warnings as BML feedback
   std::optional<spec::Utterance> utterance;   // none: the block cannot be performed (errors)
+  bool readable = false;  // the reader found no error (else one PARSING_FAILURE warning is prepared)
   double speech_start = 0.0;
+  double lasts = 0.0;  // the block's last scheduled sync point, s after its start
   bml::Block block;
   bml::Schedule schedule;
   std::vector<bml::Tracking> tracking;
@@ -44,8 +48,10 @@ class BmlBlocks {
                         bool busy, const motor::Agent& agent) const;
   // Follows the queued block (its utterance `utterance`, validated as `valid`); its warnings are sent now.
   void add(int utterance, PreparedBlock block, const ValidUtterance& valid, double t, PerformanceLog& log);
-  // Warnings about a block that was not queued.
-  static void send(const std::vector<bml::Feedback>& feedback, int utterance, double t, PerformanceLog& log);
+  // A block that is not queued: its warnings are sent, and for a block that was read but cannot be performed
+  // (`diagnostics` has the errors) one CANNOT_CREATE_BEHAVIOR naming the first error.
+  void refuse(PreparedBlock block, const std::vector<spec::Diagnostic>& diagnostics, double t,
+              PerformanceLog& log) const;
   // The frame at time t: the events pushed since the last frame are read and the feedback they make is
   // pushed. Allocates nothing when no block is followed.
   void frame(double t, PerformanceLog& log);

@@ -66,9 +66,11 @@ struct Engine::Impl {
     wall_start = std::chrono::steady_clock::now();
   }
 
-  SubmitResult submit(spec::Utterance spec, std::optional<double> speech_start = std::nullopt) {
+  SubmitResult submit(spec::Utterance spec, const ValidationOptions& extra = {}) {
     SubmitResult r;
-    Validation v = validate(std::move(spec), model, {.rate = options.rate, .speech_start = speech_start});
+    ValidationOptions vo = extra;
+    vo.rate = options.rate;
+    Validation v = validate(std::move(spec), model, vo);
     r.diagnostics = std::move(v.diagnostics);
     if (!v.ok()) return r;
     last_valid = v.utterance;
@@ -88,28 +90,14 @@ struct Engine::Impl {
     PreparedBlock block = bml.prepare(text, file_name, options.voice, options.rate, !idle(), agent);
     SubmitResult r;
     if (block.utterance) {
-      r = submit(std::move(*block.utterance), block.speech_start);
+      r = submit(std::move(*block.utterance), {.speech_start = block.speech_start, .lasts = block.lasts});
       block.diagnostics.insert(block.diagnostics.end(), r.diagnostics.begin(), r.diagnostics.end());
     }
     r.diagnostics = std::move(block.diagnostics);
     if (r.ok()) {
       bml.add(r.utterance, std::move(block), *last_valid, now, log);
     } else {
-      if (block.warnings.empty() || block.warnings.back().kind != bml::Feedback::Kind::kWarning ||
-          block.warnings.back().warning != bml::WarningType::kParsingFailure) {
-        // Readable, but not performable (a MURML description inside that does not resolve on this body).
-        for (const spec::Diagnostic& d : r.diagnostics) {
-          if (d.severity != spec::Severity::kError) continue;
-          bml::Feedback f;
-          f.kind = bml::Feedback::Kind::kWarning;
-          f.id = block.block.id;
-          f.warning = bml::WarningType::kCannotCreateBehavior;
-          f.text = spec::to_string(d);
-          block.warnings.push_back(std::move(f));
-          break;
-        }
-      }
-      BmlBlocks::send(block.warnings, -1, now, log);
+      bml.refuse(std::move(block), r.diagnostics, now, log);
     }
     last_valid.reset();
     return r;
@@ -309,9 +297,6 @@ std::vector<Event> Engine::poll_events() { return impl_->log.poll(); }
 Timeline Engine::timeline() const { return impl_->timeline(); }
 const std::shared_ptr<const Model>& Engine::model() const { return impl_->model_ptr; }
 
-double SpeechClip::end() const {
-  return sample_rate > 0 ? start + static_cast<double>(samples.size()) / sample_rate : start;
-}
 bool SubmitResult::ok() const { return utterance >= 0; }
 
 void EngineAccess::set_plan_function(Engine& engine, production::PlanFunction plan) {

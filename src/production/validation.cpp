@@ -93,6 +93,7 @@ Validation validate(spec::Utterance utterance, const Model::Parts& model, const 
   auto u = std::make_shared<ValidUtterance>();
   u->spec = std::move(utterance);
   u->speech_start = options.speech_start;
+  u->lasts = options.lasts;
   check_tokens(u->spec, out.diagnostics);
   u->segmentation = segment(u->spec);
   out.diagnostics.insert(out.diagnostics.end(), u->segmentation.diagnostics.begin(),

@@ -29,6 +29,9 @@ struct ValidationOptions {
   // s after the utterance's start when its first phrase may begin (a BML block's scheduled speech start);
   // none: the model's lead_in.
   std::optional<double> speech_start = std::nullopt;
+  // s after the utterance's start before which it is not over (a BML block's last scheduled sync point);
+  // none: it is over when its chunks and movements are.
+  std::optional<double> lasts = std::nullopt;
 };
 
 // An utterance ready to perform: its spec, its chunks, and its gestures resolved on the model's body. Shared
@@ -39,6 +42,7 @@ struct ValidUtterance {
   std::vector<murml::ResolvedGesture> resolved;
   std::vector<const murml::ResolvedGesture*> by_gesture;  // per spec gesture (null: it was not resolved)
   std::optional<double> speech_start;                     // ValidationOptions::speech_start
+  std::optional<double> lasts;                            // ValidationOptions::lasts
 };
 
 struct Validation {

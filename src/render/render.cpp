@@ -6,13 +6,13 @@
 
 #include "avatar/glb.h"
 #include "avatar/viewer.h"
+#include "bml/feedback.h"
+#include "bml/reader.h"
 #include "common/error.h"
 #include "common/read_input.h"
 #include "io/atomic_file.h"
 #include "io/bvh.h"
 #include "io/wav.h"
-#include "bml/feedback.h"
-#include "bml/reader.h"
 #include "murml/reader.h"
 #include "murml/xml_reader.h"
 #include "production/model_parts.h"
@@ -58,6 +58,22 @@ RenderResult perform(const std::vector<fs::path>& inputs, const RenderOptions& o
     r.bml = r.bml || sources.back().bml;
   }
   const std::string name = sources.empty() ? std::string("<none>") : sources.front().name;
+  // The voice first: a missing voice is the environment's fault, whatever the input says.
+  try {
+    speech::PhraseRequest probe;
+    probe.tokens = {speech::Token::word("a")};
+    probe.voice = options.voice;
+    speech::synthesize(probe);
+  } catch (const speech::VoiceUnavailable& e) {
+    r.status = 3;
+    r.message = e.what();
+    return r;
+  } catch (const Error& e) {
+    // One word of the voice's own language failed: espeak-ng itself, not the input.
+    r.status = 3;
+    r.message = std::string("coverbal: error: the speech synthesizer failed: ") + e.what();
+    return r;
+  }
   EngineOptions eo;
   eo.clock = Clock::kSimulated;
   eo.voice = options.voice;
@@ -110,7 +126,8 @@ RenderResult render(const fs::path& input, const fs::path& outdir, const RenderO
   return render(std::vector<fs::path>{input}, outdir, options);
 }
 
-RenderResult render(const std::vector<fs::path>& inputs, const fs::path& outdir, const RenderOptions& options) {
+RenderResult render(const std::vector<fs::path>& inputs, const fs::path& outdir,
+                    const RenderOptions& options) {
   RenderResult r = perform(inputs, options);
   if (r.status != 0) return r;
   const Recording& rec = r.recording;
@@ -127,9 +144,8 @@ RenderResult render(const std::vector<fs::path>& inputs, const fs::path& outdir,
         [&] { io::write_file_atomically(staging / "timeline.svg", timeline_svg(rec.timeline)); },
     };
     if (r.bml) {
-      writes.emplace_back([&] {
-        io::write_file_atomically(staging / "feedback.xml", bml::feedback_document(rec.feedback));
-      });
+      writes.emplace_back(
+          [&] { io::write_file_atomically(staging / "feedback.xml", bml::feedback_document(rec.feedback)); });
     }
     if (options.viewer) {
       if (avatar::viewer_files().empty()) {

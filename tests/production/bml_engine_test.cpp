@@ -277,3 +277,57 @@ TEST(EngineBml, AFormTheMotorLayerCannotPerformIsAWarning) {
 
 }  // namespace
 }  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+TEST(EngineBml, TheNextBlockWaitsUntilTheBlockBeforeHasEnded) {
+  // The first block's speech is short; its wait lasts 3 s: the second block begins after that.
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="a">
+    <speech id="s"><text>Hi.</text></speech><wait id="w" start="0" end="3"/></bml>)",
+                           "a.xml")
+                  .ok());
+  ASSERT_TRUE(
+      e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b" composition="APPEND">
+    <speech id="s"><text>Then.</text></speech></bml>)",
+                   "b.xml")
+          .ok());
+  const auto f = feedback(run_to_idle(e));
+  ASSERT_NE(find(f, "a:end"), nullptr);
+  ASSERT_NE(find(f, "b:start"), nullptr);
+  EXPECT_NEAR(find(f, "a:end")->time - find(f, "a:start")->time, 3.0, 1.0 / 60.0 + 1e-9);
+  EXPECT_GE(find(f, "b:start")->time, find(f, "a:end")->time);
+}
+
+TEST(EngineBml, ABlockScheduledBeyondTheLimitIsRefused) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <wait id="w" start="0" end="1e300"/></bml>)",
+                                      "forever.xml");
+  EXPECT_FALSE(r.ok());
+  bool said = false;
+  for (const auto& d : r.diagnostics) {
+    said = said ||
+           (d.severity == spec::Severity::kError && d.message.find("past the limit") != std::string::npos);
+  }
+  EXPECT_TRUE(said);
+  EXPECT_TRUE(e.idle());
+  const auto f = feedback(e.poll_events());
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NE(f[0]->text.find("CANNOT_CREATE_BEHAVIOR"), std::string::npos);
+}
+
+TEST(EngineBml, AMarkNamedLikeADefaultSyncPointIsAnError) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <speech id="s"><text>Hi <sync id="end"/> there.</text></speech></bml>)",
+                                      "marks.xml");
+  EXPECT_FALSE(r.ok());
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_EQ(r.diagnostics[0].where.line, 2);
+  EXPECT_NE(r.diagnostics[0].message.find("'end'"), std::string::npos) << r.diagnostics[0].message;
+}
+
+}  // namespace
+}  // namespace coverbal
