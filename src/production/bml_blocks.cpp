@@ -178,7 +178,8 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
   };
   bool spoken = false;  // the first speech is the one spoken (bml/translate.h)
   const std::size_t n = b.behaviors.size();
-  std::vector<std::optional<GesturePlan>> plans(n);
+  std::vector<std::optional<GesturePlan>>& plans = p.plans;
+  plans.assign(n, std::nullopt);
   std::vector<std::optional<bml::Layout>> fixed(n);  // the speech's, from its synthesis
   for (std::size_t i = 0; i < n; ++i) {
     const bml::Behavior& behavior = b.behaviors[i];
@@ -282,13 +283,11 @@ void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& va
     const bml::Behavior& b = block.block.behaviors[i];
     for (std::size_t g = 0; g < valid.spec.gestures.size(); ++g) {
       if (valid.spec.gestures[g].id != b.id) continue;
-      const murml::ResolvedGesture* r = valid.by_gesture[g];
-      const GesturePlan plan =
-          r ? plan_gesture(*r, static_cast<int>(g), model_.production, model_.body_vocabulary)
-            : GesturePlan{};
-      if (!plan.arms.empty()) continue;
+      // Planned as prepare() planned it (the engine plans the same form the same way).
+      const std::optional<GesturePlan>& plan = block.plans[i];
+      if (plan && !plan->arms.empty()) continue;
       block.tracking[i] = bml::Tracking::kClock;
-      if (plan.gaze.empty() || valid.spec.gestures[g].affiliate) {
+      if (!plan || plan->gaze.empty() || valid.spec.gestures[g].affiliate) {
         block.warnings.push_back(
             warning(block.block.id + ":" + b.id, bml::WarningType::kCannotCreateBehavior,
                     "<" + std::string(bml::to_string(b.kind)) +

@@ -18,6 +18,7 @@
 #include "bml/block_feedback.h"
 #include "bml/feedback.h"
 #include "motor/agent.h"
+#include "production/gesture_planner.h"
 #include "production/model_parts.h"
 #include "production/performance_log.h"
 #include "production/validation.h"
@@ -35,6 +36,7 @@ struct PreparedBlock {
   bml::Block block;
   bml::Schedule schedule;
   std::vector<bml::Tracking> tracking;
+  std::vector<std::optional<GesturePlan>> plans;  // per behaviour: its movement as planned, if it is one
 };
 
 class BmlBlocks {
