@@ -1,5 +1,6 @@
 // BML benchmarks: timing a block of 10 behaviours (issue 11: BM_ScheduleBmlBlock ≤ 50 µs).
 #include <benchmark/benchmark.h>
+#include <coverbal/engine.h>
 
 #include <limits>
 #include <string>
@@ -67,3 +68,47 @@ BENCHMARK(BM_ScheduleBmlBlock);
 
 }  // namespace
 }  // namespace coverbal::bml
+
+namespace coverbal {
+namespace {
+
+constexpr const char* kPerformedBlock = R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1">
+  <speech id="speech1"><text>Good evening <sync id="s1"/> ladies and gentlemen, and <sync id="s2"/> welcome.</text></speech>
+  <gesture id="beat1" lexeme="BEAT" stroke="speech1:s1"/>
+  <head id="nod1" lexeme="NOD" start="speech1:s2"/>
+  <gesture id="offer1" lexeme="OFFER" mode="BOTH_HANDS" stroke="speech1:s2"/>
+</bml>)";
+
+// Engine::submit_bml of a block with speech, two gestures and a nod: read, the speech synthesized for its
+// layout, planned, scheduled twice, translated and validated (the caller's thread's share of a block).
+void BM_SubmitBmlBlock(benchmark::State& state) {
+  const auto model = Model::builtin();
+  for (auto _ : state) {
+    Engine engine(model);
+    benchmark::DoNotOptimize(engine.submit_bml(kPerformedBlock, "bench.xml"));
+  }
+}
+BENCHMARK(BM_SubmitBmlBlock)->Unit(benchmark::kMillisecond);
+
+// A frame of an engine performing that block, its feedback followed (the whole performance at 60 fps,
+// divided by its frames: speech, movements and feedback together).
+void BM_BmlBlockFrame(benchmark::State& state) {
+  const auto model = Model::builtin();
+  long frames = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Engine engine(model);
+    engine.submit_bml(kPerformedBlock, "bench.xml");
+    state.ResumeTiming();
+    while (!engine.idle() && engine.time() < 30.0) {
+      engine.advance(1.0 / 60.0);
+      benchmark::DoNotOptimize(engine.poll_events());
+      ++frames;
+    }
+  }
+  state.SetItemsProcessed(frames);
+}
+BENCHMARK(BM_BmlBlockFrame)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace coverbal
