@@ -122,7 +122,11 @@ void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
           reach(i, start ? "strokeEnd" : "relax", e.time, out);
           break;
         case GesturePhase::kRetraction:
-          reach(i, start ? "relax" : "end", e.time, out);
+          if (start) {
+            reach(i, "relax", e.time, out);
+          } else if (++p.retracted >= p.arms.size()) {
+            reach(i, "end", e.time, out);  // a two-handed movement ends with its last arm
+          }
           break;
       }
       return;

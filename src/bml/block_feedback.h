@@ -10,8 +10,9 @@
 // Movement phases to sync points: start = the preparation's start, ready = its end, strokeStart = the
 // stroke's start, stroke = `stroke_offset` later (the paper's stroke anticipates its affiliate by that much;
 // at the latest the stroke's end), strokeEnd = the first phase after the strokes (hold or retraction) begins,
-// relax = the hold's end or the retraction's start, end = the retraction's end (without one: as the next
-// gesture's preparation takes the arm over, or when the utterance is over).
+// relax = the hold's end or the retraction's start, end = the retraction's end (the last arm's, for two
+// hands; without one: as the next gesture's preparation takes the arm over, or when the utterance is over).
+// The other sync points are the first arm's.
 #pragma once
 
 #include <coverbal/engine.h>
@@ -49,6 +50,7 @@ class BlockFeedback {
     std::size_t due_point = 0;
     bool stroke_seen = false;
     std::vector<std::string> arms;  // a movement's arms, as its phase events name them
+    std::size_t retracted = 0;      // arms whose retraction has ended
   };
   // `behavior`'s preparation begins on `arm` at t: a movement of that arm still relaxed ends there (it went
   // straight on into this one, without a retraction).

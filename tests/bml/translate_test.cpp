@@ -243,5 +243,32 @@ TEST(BlockFeedback, AMovementThatGoesStraightOnIntoTheNextEndsAsTheNextPrepares)
   EXPECT_NEAR(out[0].time, 2.5, 1e-9);
 }
 
+TEST(BlockFeedback, ATwoHandedMovementEndsWithItsLastArm) {
+  Scheduled s = scheduled(kBlock);
+  BlockFeedback fb(s.block, s.schedule, s.translation.tracking, 0.3);
+  std::vector<Feedback> out;
+  fb.on_event(event(Event::Kind::kUtteranceStart, 0.0), out);
+  for (const char* arm : {"right_arm", "left_arm"}) {
+    Event e = phase(Event::Kind::kPhaseStart, GesturePhase::kPreparation, 1.0, "g2");
+    e.arm = arm;
+    fb.on_event(e, out);
+  }
+  for (const char* arm : {"right_arm", "left_arm"}) {
+    Event e = phase(Event::Kind::kPhaseStart, GesturePhase::kRetraction, 2.0, "g2");
+    e.arm = arm;
+    fb.on_event(e, out);
+  }
+  out.clear();
+  Event right = phase(Event::Kind::kPhaseEnd, GesturePhase::kRetraction, 2.4, "g2");
+  right.arm = "right_arm";
+  fb.on_event(right, out);
+  EXPECT_TRUE(out.empty());  // the left arm still retracts
+  Event left = phase(Event::Kind::kPhaseEnd, GesturePhase::kRetraction, 2.6, "g2");
+  left.arm = "left_arm";
+  fb.on_event(left, out);
+  ASSERT_EQ(ids(out), (std::vector<std::string>{"bml1:g2:end"}));
+  EXPECT_NEAR(out[0].time, 2.6, 1e-9);
+}
+
 }  // namespace
 }  // namespace coverbal::bml
