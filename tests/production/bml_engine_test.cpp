@@ -130,7 +130,8 @@ TEST(EngineBml, WhatCannotBeDoneIsAWarningAndTheBlockStillStartsAndEnds) {
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].severity, spec::Severity::kWarning);
   EXPECT_EQ(r.diagnostics[0].where.line, 2);
-  const auto f = feedback(run_to_idle(e));
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
   ASSERT_GE(f.size(), 3u);
   EXPECT_EQ(f[0]->bml_id, "b:z");
   EXPECT_NE(f[0]->text.find("type=\"CANNOT_CREATE_BEHAVIOR\""), std::string::npos);
@@ -163,7 +164,8 @@ TEST(EngineBml, BlocksArePerformedOneAfterAnother) {
     <speech id="speech1"><text>Next.</text></speech></bml>)",
                    "b.xml")
           .ok());
-  const auto f = feedback(run_to_idle(e));
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
   ASSERT_NE(find(f, "bml1:end"), nullptr);
   ASSERT_NE(find(f, "bml2:start"), nullptr);
   EXPECT_GE(find(f, "bml2:start")->time, find(f, "bml1:end")->time);
@@ -176,7 +178,8 @@ TEST(EngineBml, ABlockEndsWhenTheClockHasPassedItsLastSyncPoint) {
     <wait id="w" start="1" end="2.5"/></bml>)",
                            "wait.xml")
                   .ok());
-  const auto f = feedback(run_to_idle(e));
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
   ASSERT_EQ(f.size(), 5u);  // the prediction, the start, the wait's two, the end
   EXPECT_EQ(f[1]->bml_id, "b:start");
   EXPECT_EQ(f[2]->bml_id, "b:w:start");
@@ -268,7 +271,8 @@ TEST(EngineBml, AFormTheMotorLayerCannotPerformIsAWarning) {
     <faceLexeme id="f1" lexeme="SMILE" start="0.2"/></bml>)",
                                       "face.xml");
   ASSERT_TRUE(r.ok());
-  const auto f = feedback(run_to_idle(e));
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
   ASSERT_FALSE(f.empty());
   EXPECT_EQ(f[0]->bml_id, "b:f1");
   EXPECT_NE(f[0]->text.find("CANNOT_CREATE_BEHAVIOR"), std::string::npos);
@@ -293,7 +297,8 @@ TEST(EngineBml, TheNextBlockWaitsUntilTheBlockBeforeHasEnded) {
     <speech id="s"><text>Then.</text></speech></bml>)",
                    "b.xml")
           .ok());
-  const auto f = feedback(run_to_idle(e));
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
   ASSERT_NE(find(f, "a:end"), nullptr);
   ASSERT_NE(find(f, "b:start"), nullptr);
   EXPECT_NEAR(find(f, "a:end")->time - find(f, "a:start")->time, 3.0, 1.0 / 60.0 + 1e-9);
@@ -313,7 +318,8 @@ TEST(EngineBml, ABlockScheduledBeyondTheLimitIsRefused) {
   }
   EXPECT_TRUE(said);
   EXPECT_TRUE(e.idle());
-  const auto f = feedback(e.poll_events());
+  const auto events = e.poll_events();
+  const auto f = feedback(events);
   ASSERT_EQ(f.size(), 1u);
   EXPECT_NE(f[0]->text.find("CANNOT_CREATE_BEHAVIOR"), std::string::npos);
 }
