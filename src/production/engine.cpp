@@ -66,14 +66,16 @@ struct Engine::Impl {
     wall_start = std::chrono::steady_clock::now();
   }
 
-  SubmitResult submit(spec::Utterance spec, const ValidationOptions& extra = {}) {
+  // Validates and queues; `queued` (if given) receives the utterance as queued.
+  SubmitResult submit(spec::Utterance spec, const ValidationOptions& extra = {},
+                      std::shared_ptr<const ValidUtterance>* queued = nullptr) {
     SubmitResult r;
     ValidationOptions vo = extra;
     vo.rate = options.rate;
     Validation v = validate(std::move(spec), model, vo);
     r.diagnostics = std::move(v.diagnostics);
     if (!v.ok()) return r;
-    last_valid = v.utterance;
+    if (queued != nullptr) *queued = v.utterance;
     std::vector<GesturePlan> timed;
     for (const int g : v.utterance->segmentation.timed_gestures) {
       if (v.utterance->by_gesture[g]) {
@@ -89,17 +91,18 @@ struct Engine::Impl {
   SubmitResult submit_bml(std::string_view text, std::string_view file_name) {
     PreparedBlock block = bml.prepare(text, file_name, options.voice, options.rate, !idle(), agent);
     SubmitResult r;
+    std::shared_ptr<const ValidUtterance> queued;
     if (block.utterance) {
-      r = submit(std::move(*block.utterance), {.speech_start = block.speech_start, .lasts = block.lasts});
+      r = submit(std::move(*block.utterance), {.speech_start = block.speech_start, .lasts = block.lasts},
+                 &queued);
       block.diagnostics.insert(block.diagnostics.end(), r.diagnostics.begin(), r.diagnostics.end());
     }
     r.diagnostics = std::move(block.diagnostics);
     if (r.ok()) {
-      bml.add(r.utterance, std::move(block), *last_valid, now, log);
+      bml.add(r.utterance, std::move(block), *queued, now, log);
     } else {
       bml.refuse(std::move(block), r.diagnostics, now, log);
     }
-    last_valid.reset();
     return r;
   }
 
@@ -237,7 +240,6 @@ struct Engine::Impl {
   Scheduler scheduler;
   FaceMixer face;
   BmlBlocks bml{model};
-  std::shared_ptr<const ValidUtterance> last_valid;  // the utterance submit() queued last, while submitting
   std::vector<JointRotation> rotations;
   std::vector<std::shared_ptr<PlanJob>> awaited;
   double now = 0.0;

@@ -58,18 +58,6 @@ std::string errors(const std::vector<spec::Diagnostic>& ds) {
   return out;
 }
 
-std::string element_of(LexemeKind kind) {
-  switch (kind) {
-    case LexemeKind::kGesture:
-      return "gesture";
-    case LexemeKind::kHead:
-      return "head";
-    case LexemeKind::kFace:
-      return "faceLexeme";
-  }
-  return "";
-}
-
 TEST(Gestuary, HoldsTheLexemesTheBriefAsksFor) {
   for (const char* name : {"BEAT", "POINT", "CONTRAST", "OFFER", "STOP", "CUP", "WAVE", "ENUMERATE"}) {
     EXPECT_NE(gestuary().find(LexemeKind::kGesture, name), nullptr) << name;
@@ -97,7 +85,7 @@ TEST(Gestuary, EveryLexemeInEveryModeIsValidOnTheBuiltinModel) {
     for (const std::string& v : variants) {
       SCOPED_TRACE(l.name + v);
       const Behavior b =
-          behavior("<" + element_of(l.kind) + " id=\"x1\" lexeme=\"" + l.name + "\"" + v + "/>");
+          behavior("<" + std::string(to_string(l.kind)) + " id=\"x1\" lexeme=\"" + l.name + "\"" + v + "/>");
       const Instance in = gestuary().instantiate(b);
       ASSERT_TRUE(in.ok());
       EXPECT_TRUE(in.diagnostics.empty());
