@@ -8,7 +8,7 @@
     default); mode LEFT_HAND mirrors the right arm's template to the left arm, BOTH_HANDS makes it a SymMS
     symmetry, RIGHT_HAND takes the right arm's part of a two-handed template;
   - head templates are one stroke as a dynamic Neck movement of numeric gaze directions (the head turns
-    head_share of the way, data/motor/mcp.json); repetition repeats the stroke, amount scales each
+    the NECK influence's head_share of the way, data/motor/mcp.json); repetition repeats the stroke, amount scales each
     direction's angle from straight ahead (amount 1 as written here: 20 degrees for a nod, 25 for a shake);
   - face templates are keyframes of face controls (data/murml/vocabulary.json), amount scaling their values.
   The timing is not written here: BML's sync points time the instance.

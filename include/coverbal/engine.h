@@ -146,6 +146,13 @@ class Engine {
   // told so by a kWarning. The block's speech is synthesized once on the calling thread for its timing.
   SubmitResult submit_bml(std::string_view text, std::string_view file_name);
 
+  // The scene's targets that BML gaze, gazeShift and pointing name (target="bluebox"): the model's table
+  // (data/bml/targets.json: `listener`, straight ahead at eye height, and `bluebox`), which this adds to or
+  // moves a target of: a position in the body frame (metres; y up, z forward, x to the agent's left). A
+  // block names the targets as they are when it is submitted. False, changing nothing, for an empty name or
+  // a non-finite position.
+  bool set_target(std::string_view name, const std::array<float, 3>& position);
+
   // The latest time an engine's clock may reach (seconds, about 31 years).
   static constexpr double kMaxClock = 1e9;
 

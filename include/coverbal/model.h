@@ -31,7 +31,8 @@ class Model {
  public:
   // The files a model is built from, relative to data/: skeleton.json, ik/arm.json, motor/mcp.json,
   // motor/trajectory.json, murml/vocabulary.json, murml/handshapes.json, face/channels.json,
-  // face/visemes.json, face/face.json, production/production.json, bml/gestuary.xml (BML's lexemes).
+  // face/visemes.json, face/face.json, production/production.json, bml/gestuary.xml (BML's lexemes),
+  // bml/targets.json (the scene BML behaviours name).
   static std::span<const std::string_view> file_paths();
 
   // The model of the data compiled into the library; the same object on every call (built on the first).
@@ -41,8 +42,8 @@ class Model {
   static std::shared_ptr<const Model> from_files(const std::vector<ModelFile>& files);
   // A folder laid out as data/ (as installed under share/coverbal/data): each model file found there
   // replaces the built-in one; the other files of data/ (the avatar's, the voices') are not the model's and
-  // are left alone, and any other .json or .xml file is an error (a misspelt name would otherwise be ignored).
-  // Throws coverbal::Error as from_files, or when the folder or a file cannot be read.
+  // are left alone, and any other .json or .xml file is an error (a misspelt name would otherwise be
+  // ignored). Throws coverbal::Error as from_files, or when the folder or a file cannot be read.
   static std::shared_ptr<const Model> load(const std::filesystem::path& folder);
 
   ~Model();

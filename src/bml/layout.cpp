@@ -54,6 +54,11 @@ Layout estimated_layout(const Behavior& behavior, const LayoutParams& p) {
                     {0.0, 0.0, kUnbounded},
                     {p.attack, p.attack / 3.0, 2.0 * p.attack}};
       break;
+    case BehaviorKind::kGazeShift:
+    case BehaviorKind::kFaceShift:
+      // start, end: the change takes an attack, or as long as asked.
+      l.segments = {{p.attack, p.attack / 3.0, kUnbounded}};
+      break;
     default:
       break;
   }

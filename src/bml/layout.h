@@ -4,7 +4,8 @@
 // them: preparation (right before the stroke: no pre-stroke hold), the stroke (its peak `stroke_offset` after
 // its onset, as the paper's stroke anticipates the affiliate; faster to half its duration, never slower), a
 // post-stroke hold as long as asked, the retraction. A gaze, face lexeme or posture has an
-// attack, a sustain as long as asked and a decay. Anything else: start and end, as far apart as asked.
+// attack, a sustain as long as asked and a decay; a gaze shift or face shift an attack, or as long as asked.
+// Anything else: start and end, as far apart as asked.
 #pragma once
 
 #include "bml/block.h"

@@ -1,6 +1,7 @@
 #include "bml/translate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -50,6 +51,48 @@ std::string tag_after_next_word(std::vector<spec::Token>& tokens, const std::str
 bool is_movement(BehaviorKind k) {
   return k == BehaviorKind::kGesture || k == BehaviorKind::kHead || k == BehaviorKind::kFaceLexeme ||
          k == BehaviorKind::kMurmlGesture || k == BehaviorKind::kMurmlFace;
+}
+
+// A gaze of the block at its scheduled times.
+GazeBehavior gaze_of(const Block& block, std::size_t i, const ScheduledBehavior& s) {
+  const Behavior& b = block.behaviors[i];
+  GazeBehavior g;
+  g.behavior = i;
+  g.shift = b.kind == BehaviorKind::kGazeShift;
+  if (const Attribute* a = b.attribute("target")) g.target = a->value;
+  const Attribute* influence = b.attribute("influence");
+  g.influence = influence != nullptr ? influence->value : "NECK";
+  g.start = s.times.front();
+  g.end = s.times.back();
+  g.ready = g.shift ? g.end : s.times[1];
+  g.relax = g.shift ? g.end : s.times[2];
+  return g;
+}
+
+// The eyes look at one target at a time: in start order, a gaze that starts together with one kept is left
+// out; one that starts while a kept gaze still runs cuts that one off.
+void settle_gazes(const Block& block, std::vector<GazeBehavior> all, Translation& out) {
+  std::stable_sort(all.begin(), all.end(),
+                   [](const GazeBehavior& x, const GazeBehavior& y) { return x.start < y.start; });
+  const auto name = [&](const GazeBehavior& x) { return block.id + ":" + block.behaviors[x.behavior].id; };
+  const auto where = [&](const GazeBehavior& x) { return block.behaviors[x.behavior].where; };
+  for (GazeBehavior& g : all) {
+    const GazeBehavior* previous = out.gazes.empty() ? nullptr : &out.gazes.back();
+    if (previous != nullptr && std::abs(previous->start - g.start) < 1e-9) {
+      out.warnings.push_back(
+          {WarningType::kCannotCreateBehavior, name(g),
+           "starts with " + name(*previous) + ", and the eyes look at one target at a time: it is left out",
+           where(g)});
+      continue;
+    }
+    if (previous != nullptr && !previous->shift && g.start < previous->end) {
+      out.warnings.push_back({WarningType::kBehaviorInterrupted, name(*previous),
+                              "is cut off " + std::to_string(g.start) + " s into the block by " + name(g) +
+                                  " (the eyes look at one target at a time)",
+                              where(*previous)});
+    }
+    out.gazes.push_back(std::move(g));
+  }
 }
 
 }  // namespace
@@ -119,10 +162,15 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     }
   }
 
+  std::vector<GazeBehavior> gazes;
   for (std::size_t i = 0; i < n; ++i) {
     const Behavior& b = block.behaviors[i];
     if (b.kind == BehaviorKind::kSpeech) continue;
     if (b.kind == BehaviorKind::kWait) continue;  // nothing to move: its sync points are the clock's
+    if (b.kind == BehaviorKind::kGaze || b.kind == BehaviorKind::kGazeShift) {
+      gazes.push_back(gaze_of(block, i, schedule.behaviors[i]));
+      continue;
+    }
     std::string why;
     std::optional<spec::Gesture> g = movement_form(b, lexicon, out.notes, why);
     if (!g) {
@@ -152,6 +200,7 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     out.gesture[i] = static_cast<int>(out.utterance.gestures.size());
     out.utterance.gestures.push_back(std::move(*g));
   }
+  settle_gazes(block, std::move(gazes), out);
   return out;
 }
 

@@ -2,8 +2,11 @@
 // block's speech becomes the utterance's words, its <sync> marks time tags; a movement whose stroke is tied
 // to a mark of that speech is bound to the words after the mark by an affiliate (the paper's synchrony,
 // from the real synthesized timing), every other movement is timed in seconds from the block's start by the
-// schedule. What coverbal cannot perform yet is a warning (CANNOT_CREATE_BEHAVIOR) and left out; its sync
-// points are still reported, when the clock passes their scheduled times, so that what depends on them holds.
+// schedule; gazes go to the head's motor program with their scheduled times. The eyes look at one target at
+// a time: a gaze that starts while another still runs cuts it off (a warning), and of two that start
+// together the later in the block is left out. What coverbal cannot perform yet is a warning
+// (CANNOT_CREATE_BEHAVIOR) and left out; its sync points are still reported, when the clock passes their
+// scheduled times, so that what depends on them holds.
 #pragma once
 
 #include <coverbal/spec.h>
@@ -27,11 +30,23 @@ enum class Tracking : std::uint8_t {
   kClock,     // the schedule's times, as the clock passes them (wait; what is not performed)
 };
 
+// A gaze or gazeShift as the head's motor program performs it (production/motor_dispatch.h): a gaze turns
+// to its target from start to ready, looks at it until relax and is back at the rest gaze by end; a
+// gazeShift turns from start to end and looks there from then on (it becomes the rest gaze).
+struct GazeBehavior {
+  std::size_t behavior = 0;  // its index in Block::behaviors
+  std::string target;        // a name of the scene's targets
+  std::string influence;     // EYES, HEAD, NECK (when not given), SHOULDER, WAIST, WHOLE
+  bool shift = false;
+  double start = 0.0, ready = 0.0, relax = 0.0, end = 0.0;  // s after the block's start (a shift: start, end)
+};
+
 struct Translation {
   spec::Utterance utterance;
   double speech_start = 0.0;              // s after the block's start, when the utterance has words
   std::vector<Tracking> tracking;         // per Block::behaviors
   std::vector<int> gesture;               // per behaviour: its index in utterance.gestures, or -1
+  std::vector<GazeBehavior> gazes;        // the gazes and gaze shifts performed, in start order
   std::vector<ScheduleWarning> warnings;  // behaviours left out, and why
   std::vector<spec::Diagnostic> notes;    // what the lexicon resolved as documented (a value clamped)
 };

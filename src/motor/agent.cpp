@@ -19,10 +19,11 @@ Agent::Agent(const body::Skeleton& skeleton, const MotorParams& params, const Tr
 }
 
 void Agent::update(double t) {
+  // The head first: a gaze may turn the torso, which the arms' IK then starts from.
+  head_.update(t, pose_.local, events_);
   body::local_to_model_range(skeleton_, pose_.local, pose_.root_translation, model_, 0, torso_end_);
   right_.update(t, model_[right_.arm().torso], pose_.local, events_);
   left_.update(t, model_[left_.arm().torso], pose_.local, events_);
-  head_.update(t, pose_.local, events_);
   body::local_to_model_range(skeleton_, pose_.local, pose_.root_translation, model_, torso_end_,
                              skeleton_.size());
 }

@@ -1,7 +1,10 @@
 #include "motor/head_mcp.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "common/error.h"
 
@@ -11,28 +14,60 @@ using body::Quat;
 using body::Vec3;
 
 namespace {
+
 constexpr std::array<std::string_view, 4> kHeadJoints = {"vc4", "skullbase", "l_eyeball_joint",
                                                          "r_eyeball_joint"};
+
+JointChannels head_channels(const body::Skeleton& skeleton, const MotorParams& params) {
+  std::vector<std::string_view> names;
+  for (const std::string& j : params.torso_joints) names.emplace_back(j);
+  names.insert(names.end(), kHeadJoints.begin(), kHeadJoints.end());
+  JointChannels c(skeleton, names);
+  if (c.channels() > kMaxChannels) {
+    throw Error("motor: the head's joints (torso joints " + std::to_string(params.torso_joints.size()) +
+                ", neck, skull base, eyes) have " + std::to_string(c.channels()) + " angles, more than " +
+                std::to_string(kMaxChannels));
+  }
+  return c;
 }
 
+}  // namespace
+
 HeadMcp::HeadMcp(const body::Skeleton& skeleton, const MotorParams& params)
-    : skeleton_(skeleton), params_(params), channels_(skeleton, kHeadJoints) {
+    : skeleton_(skeleton),
+      params_(params),
+      channels_(head_channels(skeleton, params)),
+      torso_(static_cast<int>(params.torso_joints.size())) {
   for (Slot& s : slots_) s.track.reset(channels_.channels());
 }
 
-void HeadMcp::key_angles(const HeadKey& key, std::span<float> out) const {
-  const Vec3 gaze = key.gaze.norm() > 1e-6f ? Vec3(key.gaze.normalized()) : Vec3::UnitZ();
-  const Quat follow = Quat::Identity().slerp(static_cast<float>(params_.head_share),
+void HeadMcp::key_angles(const HeadKey& key, GazeInfluence influence, std::span<float> out) const {
+  const GazeShares& share = params_.shares(influence);
+  Vec3 gaze = key.gaze.norm() > 1e-6f ? Vec3(key.gaze.normalized()) : Vec3::UnitZ();
+  // The torso: its share of the gaze's yaw, spread evenly over its turning joints, each within its limits;
+  // the joints that do not take part stay at rest.
+  const int turning = std::min(share.torso_joints, torso_);
+  const float yaw = std::atan2(gaze.x(), gaze.z()) * static_cast<float>(share.torso_share);
+  Quat torso = Quat::Identity();
+  for (int j = 0; j < torso_; ++j) {
+    const Quat q = j < turning ? Quat(Eigen::AngleAxisf(yaw / static_cast<float>(turning), Vec3::UnitY()))
+                               : Quat::Identity();
+    channels_.angles(j, q, out);
+    torso = channels_.rotation(j, out) * torso;
+  }
+  // The rest of the way, seen from the turned torso.
+  gaze = (torso.conjugate() * gaze).normalized();
+  const Quat follow = Quat::Identity().slerp(static_cast<float>(share.head_share),
                                              body::shortest_rotation(Vec3::UnitZ(), gaze));
   const Quat head = (key.head.normalized() * follow).normalized();
-  const Quat neck = Quat::Identity().slerp(static_cast<float>(params_.neck_share), head);
+  const Quat neck = Quat::Identity().slerp(static_cast<float>(share.neck_share), head);
   const Quat skull = neck.conjugate() * head;
   // The eyes, children of the skull base, turn from straight ahead to the gaze seen from the head.
   const Quat eyes = body::shortest_rotation(Vec3::UnitZ(), (head.conjugate() * gaze).normalized());
-  channels_.angles(0, neck, out);
-  channels_.angles(1, skull, out);
-  channels_.angles(2, eyes, out);
-  channels_.angles(3, eyes, out);
+  channels_.angles(torso_, neck, out);
+  channels_.angles(torso_ + 1, skull, out);
+  channels_.angles(torso_ + 2, eyes, out);
+  channels_.angles(torso_ + 3, eyes, out);
 }
 
 void HeadMcp::add(const HeadGesture& g) {
@@ -43,8 +78,12 @@ void HeadMcp::add(const HeadGesture& g) {
   if (!std::isfinite(g.start_time) || g.start_time > g.keys.front().time) {
     throw Error(where + "the start time must be finite and not after the first key");
   }
+  // Gestures not yet begun may be added in any order (the earliest due runs first), but none before one
+  // that has begun.
   for (const Slot& s : slots_) {
-    if (s.used && s.start >= g.start_time) throw Error(where + "starts before a head gesture added earlier");
+    if (s.used && s.started && s.start > g.start_time) {
+      throw Error(where + "starts before the head gesture that runs began");
+    }
   }
   auto free = std::find_if(slots_.begin(), slots_.end(), [](const Slot& s) { return !s.used; });
   if (free == slots_.end())
@@ -54,7 +93,7 @@ void HeadMcp::add(const HeadGesture& g) {
   for (const HeadKey& k : g.keys) {
     if (!k.gaze.allFinite() || !k.head.coeffs().allFinite() || k.head.norm() < 1e-6f)
       throw Error(where + "invalid key");
-    key_angles(k, a);
+    key_angles(k, g.influence, a);
     if (!free->track.add_key(k.time, std::span<const float>(a.data(), channels_.channels()))) {
       throw Error(where + "key times must increase");
     }

@@ -1,9 +1,11 @@
 // The motor control program of the neck and eyes (Kopp & Wachsmuth 2004, Figure 4: planning modules for the
 // neck and the eyes): an LMP per head gesture with keys of gaze direction and head movement, in joint space
-// (parametric keyframing of vc4, skullbase and the eyeballs). The head follows a share of the rotation to
-// the gaze, split between neck and skull base, and the eyes turn the rest of the way; every angle within its
+// (parametric keyframing of the torso's turning joints, vc4, skullbase and the eyeballs). By the gesture's
+// influence level (MotorParams::gaze) the torso takes a share of the gaze's yaw, the head follows a share of
+// the rest, split between neck and skull base, and the eyes turn the rest of the way; every angle within its
 // joint's limits. A gesture activates at its start time from the joints' current angles and rates (C1) and
-// cuts off the one before it.
+// cuts off the one before it. It runs before the torso is posed (Agent::update), so the arms move with a
+// turned torso.
 #pragma once
 
 #include <array>
@@ -27,6 +29,7 @@ struct HeadGesture {
   int id = 0;
   double start_time = 0.0;  // the LMP's activation (at most the first key's time)
   std::span<const HeadKey> keys;
+  GazeInfluence influence = GazeInfluence::kNeck;  // how much of the body turns to the gaze
 };
 
 class HeadMcp {
@@ -35,14 +38,16 @@ class HeadMcp {
 
   HeadMcp(const body::Skeleton& skeleton, const MotorParams& params);
 
-  // Set-up: throws coverbal::Error for invalid keys, a start after the first key, a start not after the
-  // previous gesture's, or when all slots are in use.
+  // Set-up: throws coverbal::Error for invalid keys, a start after the first key, a start before that of
+  // the gesture that runs, or when all slots are in use. Gestures not yet begun may be added in any order.
   void add(const HeadGesture& gesture);
-  // One frame: writes vc4, skullbase and the eyeball joints of `local` while a gesture is active.
+  // One frame: writes the torso's turning joints, vc4, skullbase and the eyeball joints of `local` while a
+  // gesture is active.
   void update(double t, std::span<body::Quat> local, EventQueue& events);
 
-  // The joint angles a key puts the head in (vc4, skullbase, left eye, right eye channels).
-  void key_angles(const HeadKey& key, std::span<float> out) const;
+  // The joint angles a key puts the torso and head in at an influence level (the torso joints', then vc4,
+  // skullbase, left eye, right eye channels).
+  void key_angles(const HeadKey& key, GazeInfluence influence, std::span<float> out) const;
   const JointChannels& channels() const { return channels_; }
   bool active() const { return current_ >= 0; }
 
@@ -58,6 +63,7 @@ class HeadMcp {
   const body::Skeleton& skeleton_;
   MotorParams params_;
   JointChannels channels_;
+  int torso_ = 0;  // the torso's turning joints: the first channels' joints
   std::array<Slot, kMaxGestures> slots_;
   int current_ = -1;
   bool initialized_ = false;

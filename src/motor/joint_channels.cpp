@@ -69,23 +69,25 @@ void JointChannels::clamp(std::span<float> angles) const {
   for (int c = 0; c < channels_; ++c) angles[c] = ranges_[c].clamp(angles[c]);
 }
 
-void JointChannels::write(std::span<const float> angles, std::span<body::Quat> local) const {
-  for (const Joint& joint : joints_) {
-    if (joint.kind == body::LimitKind::kHinge) {
-      const auto& h = skeleton_->hinge(joint.index);
-      float s, c;
-      sincos_half(0.5f * ranges_[joint.first].clamp(angles[joint.first]), &s, &c);
-      local[joint.index] = body::Quat(c, s * h.axis.x(), s * h.axis.y(), s * h.axis.z());
-      continue;
-    }
-    // As EulerLimit::rotation: R = R_axis[0](a0) R_axis[1](a1) R_axis[2](a2), the free angles first.
-    const auto& e = skeleton_->euler(joint.index);
-    body::Quat q = basis_rotation(e.axis[0], ranges_[joint.first].clamp(angles[joint.first]));
-    for (int k = 1; k < joint.count; ++k) {
-      q = q * basis_rotation(e.axis[k], ranges_[joint.first + k].clamp(angles[joint.first + k]));
-    }
-    local[joint.index] = q;
+body::Quat JointChannels::rotation(int j, std::span<const float> angles) const {
+  const Joint& joint = joints_[j];
+  if (joint.kind == body::LimitKind::kHinge) {
+    const auto& h = skeleton_->hinge(joint.index);
+    float s, c;
+    sincos_half(0.5f * ranges_[joint.first].clamp(angles[joint.first]), &s, &c);
+    return body::Quat(c, s * h.axis.x(), s * h.axis.y(), s * h.axis.z());
   }
+  // As EulerLimit::rotation: R = R_axis[0](a0) R_axis[1](a1) R_axis[2](a2), the free angles first.
+  const auto& e = skeleton_->euler(joint.index);
+  body::Quat q = basis_rotation(e.axis[0], ranges_[joint.first].clamp(angles[joint.first]));
+  for (int k = 1; k < joint.count; ++k) {
+    q = q * basis_rotation(e.axis[k], ranges_[joint.first + k].clamp(angles[joint.first + k]));
+  }
+  return q;
+}
+
+void JointChannels::write(std::span<const float> angles, std::span<body::Quat> local) const {
+  for (int j = 0; j < static_cast<int>(joints_.size()); ++j) local[joints_[j].index] = rotation(j, angles);
 }
 
 }  // namespace coverbal::motor

@@ -35,6 +35,8 @@ class JointChannels {
   void angles(std::span<const body::Quat> local, std::span<float> out) const;
   // Clamps every channel into its joint's range.
   void clamp(std::span<float> angles) const;
+  // Joint j's local rotation from (clamped) angles.
+  body::Quat rotation(int j, std::span<const float> angles) const;
   // Writes the local rotations of every joint from (clamped) angles into a whole pose's local rotations.
   void write(std::span<const float> angles, std::span<body::Quat> local) const;
 

@@ -8,6 +8,20 @@
 
 namespace coverbal::motor {
 
+namespace {
+constexpr std::array<std::string_view, kGazeInfluences> kInfluenceNames = {"EYES",     "HEAD",  "NECK",
+                                                                           "SHOULDER", "WAIST", "WHOLE"};
+}  // namespace
+
+std::string_view to_string(GazeInfluence i) { return kInfluenceNames[static_cast<int>(i)]; }
+
+std::optional<GazeInfluence> gaze_influence(std::string_view name) {
+  for (int i = 0; i < kGazeInfluences; ++i) {
+    if (kInfluenceNames[i] == name) return static_cast<GazeInfluence>(i);
+  }
+  return std::nullopt;
+}
+
 MotorParams MotorParams::from_json(std::string_view text, std::string_view source) {
   return data::read_json(text, source, [](const data::JsonObject& root) {
     // A wrist position in the body frame, metres.
@@ -29,8 +43,21 @@ MotorParams MotorParams::from_json(std::string_view text, std::string_view sourc
     p.max_swivel_rate = swivel.number("max_rate", 1.0, 10000.0) * (3.14159265358979323846 / 180.0);
     const auto head = root.object("head");
     head.comment("description");
-    p.head_share = head.number("head_share", 0.0, 1.0);
-    p.neck_share = head.number("neck_share", 0.0, 1.0);
+    p.torso_joints = head.at("torso_joints").strings();
+    if (p.torso_joints.size() > kMaxTorsoJoints) {
+      head.at("torso_joints").fail("at most " + std::to_string(kMaxTorsoJoints) + " joints");
+    }
+    const auto influence = head.object("influence");
+    for (int i = 0; i < kGazeInfluences; ++i) {
+      const auto o = influence.object(kInfluenceNames[i]);
+      GazeShares& g = p.gaze[i];
+      g.torso_joints = o.integer("torso_joints", 0, static_cast<int>(p.torso_joints.size()));
+      g.torso_share = o.number("torso_share", 0.0, 1.0);
+      g.head_share = o.number("head_share", 0.0, 1.0);
+      g.neck_share = o.number("neck_share", 0.0, 1.0);
+      o.finish();
+    }
+    influence.finish();
     return p;
   });
 }

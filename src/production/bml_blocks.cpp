@@ -250,6 +250,30 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
 
   bml::Translation t = bml::translate(b, p.schedule, lp, lexicon);
   for (const bml::ScheduleWarning& w : t.warnings) warn(w.id, w.type, w.text, w.where);
+  for (const bml::GazeBehavior& g : t.gazes) {
+    const bml::Behavior& behavior = b.behaviors[g.behavior];
+    const std::string id = b.id + ":" + behavior.id;
+    const bml::Target* target = targets_.find(g.target);
+    if (target == nullptr) {
+      const bml::Attribute* a = behavior.attribute("target");
+      warn(id, bml::WarningType::kNoSuchTarget,
+           "unknown target '" + g.target + "': the scene has " + targets_.names() +
+               " (Engine::set_target adds one); the " + std::string(bml::to_string(behavior.kind)) +
+               " is left out, its sync points follow its schedule",
+           a != nullptr ? a->where : behavior.where);
+      continue;
+    }
+    GazeProgram program;
+    program.id = behavior.id;
+    program.target = target->position;
+    program.influence = motor::gaze_influence(g.influence).value_or(motor::GazeInfluence::kNeck);
+    program.shift = g.shift;
+    program.start = g.start;
+    program.ready = g.ready;
+    program.relax = g.relax;
+    program.end = g.end;
+    p.gazes.push_back(std::move(program));
+  }
   p.diagnostics.insert(p.diagnostics.end(), t.notes.begin(), t.notes.end());
   p.utterance = std::move(t.utterance);
   p.speech_start = t.speech_start;
@@ -302,13 +326,15 @@ void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& va
     f.global_time = t;
     log.push(event_of(f, utterance));
   }
-  active_.push_back(
-      {utterance, bml::BlockFeedback(std::move(block.block), std::move(block.schedule),
-                                     std::move(block.tracking), model_.production.stroke_offset)});
+  for (GazeProgram& g : block.gazes) g.utterance = utterance;
+  active_.push_back({utterance,
+                     bml::BlockFeedback(std::move(block.block), std::move(block.schedule),
+                                        std::move(block.tracking), model_.production.stroke_offset),
+                     std::move(block.gazes)});
   log.observe(true);
 }
 
-void BmlBlocks::frame(double t, PerformanceLog& log) {
+void BmlBlocks::frame(double t, PerformanceLog& log, MotorDispatch& dispatch) {
   if (active_.empty()) return;
   log.take_observed(events_);
   out_.clear();
@@ -325,6 +351,16 @@ void BmlBlocks::frame(double t, PerformanceLog& log) {
         done.kind = Event::Kind::kUtteranceDone;
         a.feedback.on_event(done, out_);
         continue;
+      }
+      if (e.kind == Event::Kind::kUtteranceStart) {
+        // The block begins: its gazes go to the head, on the engine's clock.
+        for (GazeProgram g : a.gazes) {
+          g.start += e.time;
+          g.ready += e.time;
+          g.relax += e.time;
+          g.end += e.time;
+          dispatch.queue_gaze(g, t, log);
+        }
       }
       // What fell due before this event goes first: the stream stays in time order.
       a.feedback.on_time(e.time, out_);

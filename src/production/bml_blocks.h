@@ -20,6 +20,7 @@
 #include "motor/agent.h"
 #include "production/gesture_planner.h"
 #include "production/model_parts.h"
+#include "production/motor_dispatch.h"
 #include "production/performance_log.h"
 #include "production/validation.h"
 
@@ -37,11 +38,15 @@ struct PreparedBlock {
   bml::Schedule schedule;
   std::vector<bml::Tracking> tracking;
   std::vector<std::optional<GesturePlan>> plans;  // per behaviour: its movement as planned, if it is one
+  std::vector<GazeProgram> gazes;                 // times from the block's start
 };
 
 class BmlBlocks {
  public:
-  explicit BmlBlocks(const Model::Parts& model) : model_(model) {}
+  explicit BmlBlocks(const Model::Parts& model) : model_(model), targets_(model.targets) {}
+
+  // The scene's targets that gaze and pointing name: the model's, as the engine's caller changed them.
+  bml::Targets& targets() { return targets_; }
 
   // Reads and translates a block. Its speech is synthesized once here (`voice`, `rate` in words per minute)
   // for the timing of its marks; `busy`: something is still performed, which a MERGE block waits for.
@@ -55,16 +60,18 @@ class BmlBlocks {
   void refuse(PreparedBlock block, const std::vector<spec::Diagnostic>& diagnostics, double t,
               PerformanceLog& log) const;
   // The frame at time t: the events pushed since the last frame are read and the feedback they make is
-  // pushed. Allocates nothing when no block is followed.
-  void frame(double t, PerformanceLog& log);
+  // pushed; a block that began hands its gazes to `dispatch`. Allocates nothing when no block is followed.
+  void frame(double t, PerformanceLog& log, MotorDispatch& dispatch);
   bool empty() const { return active_.empty(); }
 
  private:
   struct Active {
     int utterance = -1;
     bml::BlockFeedback feedback;
+    std::vector<GazeProgram> gazes;  // handed to the head as the block begins
   };
   const Model::Parts& model_;
+  bml::Targets targets_;
   std::vector<Active> active_;
   std::vector<Event> events_;
   std::vector<bml::Feedback> out_;

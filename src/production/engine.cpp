@@ -184,7 +184,7 @@ struct Engine::Impl {
     scheduler.start_chunkless(t, board, log);
     start_planning();
     board.retire(t, FaceMixer::kTail, log);
-    bml.frame(t, log);
+    bml.frame(t, log, dispatch);
     write_outputs();
   }
 
@@ -283,6 +283,10 @@ bool Engine::update() {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - impl_->wall_start).count();
   impl_->step(std::max(impl_->now, t));
   return true;
+}
+
+bool Engine::set_target(std::string_view name, const std::array<float, 3>& position) {
+  return impl_->bml.targets().set(name, body::Vec3(position[0], position[1], position[2]));
 }
 
 double Engine::time() const { return impl_->now; }

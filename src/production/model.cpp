@@ -18,12 +18,12 @@ namespace coverbal {
 
 namespace {
 
-constexpr std::array<std::string_view, 11> kFiles = {"skeleton.json",         "ik/arm.json",
+constexpr std::array<std::string_view, 12> kFiles = {"skeleton.json",         "ik/arm.json",
                                                      "motor/mcp.json",        "motor/trajectory.json",
                                                      "murml/vocabulary.json", "murml/handshapes.json",
                                                      "face/channels.json",    "face/visemes.json",
                                                      "face/face.json",        "production/production.json",
-                                                     "bml/gestuary.xml"};
+                                                     "bml/gestuary.xml",      "bml/targets.json"};
 
 bool is_model_file(std::string_view path) {
   return std::find(kFiles.begin(), kFiles.end(), path) != kFiles.end();
@@ -70,6 +70,10 @@ Model::Parts::Parts(const std::function<File(std::string_view)>& file)
       gestuary([&] {
         const File f = file("bml/gestuary.xml");
         return bml::Gestuary::from_xml(f.text, f.name, vocabulary);
+      }()),
+      targets([&] {
+        const File f = file("bml/targets.json");
+        return bml::Targets::from_json(f.text, f.name);
       }()) {
   for (int j = 0; j < skeleton.size(); ++j) joint_names.push_back(skeleton.name(j));
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bml/gestuary.h"
+#include "bml/targets.h"
 #include "body/skeleton.h"
 #include "face/face_model.h"
 #include "ik/arm_ik.h"
@@ -31,6 +32,7 @@ struct Model::Parts {
   face::FaceModel face;
   production::ProductionParams production;
   bml::Gestuary gestuary;  // BML's lexemes as MURML templates on the vocabulary
+  bml::Targets targets;    // the scene's targets an engine starts with
   std::vector<std::string> joint_names;
 
   // A model file's text and the name errors give it ("skeleton.json", or the caller's path).

@@ -117,17 +117,55 @@ void MotorDispatch::queue_head(GestureEntry& g, double now, PerformanceLog& log)
   }
   motor::HeadKey back;
   back.time = std::max(g.hold_end, head_keys_.back().time) + 0.5;
+  back.gaze = rest_gaze_;
   head_keys_.push_back(back);
   head_until_ = std::max(head_until_, back.time);
   motor::HeadGesture hg;
   hg.id = g.id;
   hg.start_time = std::max(now, head_keys_.front().time - 0.4);
   hg.keys = head_keys_;
+  hg.influence = rest_influence_;
   try {
     agent_.head().add(hg);
   } catch (const Error& e) {
     log.warn(now, g.utterance, g.chunk, g.record.id,
              "gesture '" + g.record.id + "': its gaze is left out: " + e.what());
+  }
+}
+
+void MotorDispatch::queue_gaze(const GazeProgram& gaze, double now, PerformanceLog& log) {
+  const body::Vec3 at = gaze.target - eyes_;
+  head_keys_.clear();
+  const auto key = [&](double t, const body::Vec3& direction) {
+    if (!head_keys_.empty() && t <= head_keys_.back().time + 1e-6) return;
+    motor::HeadKey k;
+    k.time = t;
+    k.gaze = direction;
+    head_keys_.push_back(k);
+  };
+  const double start = std::max(now, gaze.start);
+  // The turn takes at least a frame's worth of time: a key at the activation would be a jump.
+  const double ready = std::max(gaze.ready, start + 1e-3);
+  key(ready, at);
+  if (!gaze.shift) {
+    key(std::max(gaze.relax, ready), at);
+    key(std::max(gaze.end, ready + 1e-3), rest_gaze_);
+  }
+  motor::HeadGesture hg;
+  hg.id = next_gaze_id_--;
+  hg.start_time = start;
+  hg.keys = head_keys_;
+  hg.influence = gaze.influence;
+  try {
+    agent_.head().add(hg);
+  } catch (const Error& e) {
+    log.warn(now, gaze.utterance, -1, gaze.id, "gaze '" + gaze.id + "' is left out: " + e.what());
+    return;
+  }
+  head_until_ = std::max(head_until_, head_keys_.back().time);
+  if (gaze.shift) {
+    rest_gaze_ = at;
+    rest_influence_ = gaze.influence;
   }
 }
 

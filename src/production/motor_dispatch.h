@@ -15,6 +15,18 @@
 
 namespace coverbal::production {
 
+// A gaze for the head's MCP (a BML gaze or gazeShift, bml/translate.h) on the engine's clock: turning to
+// `target` from start to ready, looking at it until relax, back at the rest gaze by end; a shift turns from
+// start to end and its target becomes the rest gaze.
+struct GazeProgram {
+  int utterance = -1;                      // for warnings
+  std::string id;                          // the behaviour, for warnings
+  body::Vec3 target = body::Vec3::Zero();  // body frame, metres
+  motor::GazeInfluence influence = motor::GazeInfluence::kNeck;
+  bool shift = false;
+  double start = 0.0, ready = 0.0, relax = 0.0, end = 0.0;
+};
+
 class MotorDispatch {
  public:
   MotorDispatch(const Model::Parts& model, motor::Agent& agent);
@@ -26,6 +38,9 @@ class MotorDispatch {
   // cut a retraction off (it blends into it).
   void queue(const std::vector<int>& batch, bool more_to_come, double now, Blackboard& board,
              PerformanceLog& log);
+
+  // Hands a gaze to the head's MCP at time `now` (its times not before now).
+  void queue_gaze(const GazeProgram& gaze, double now, PerformanceLog& log);
 
   // The motor layer's events since the last frame, onto the blackboard.
   void drain(Blackboard& board, PerformanceLog& log);
@@ -48,6 +63,11 @@ class MotorDispatch {
   std::vector<motor::HandShapeKey> shapes_;
   std::vector<motor::HeadKey> head_keys_;
   double head_until_ = 0.0;
+  // Where the eyes look when no gesture turns them (straight ahead, at the listener, until a gaze shift),
+  // and how much of the body turned to it.
+  body::Vec3 rest_gaze_ = body::Vec3::UnitZ();
+  motor::GazeInfluence rest_influence_ = motor::GazeInfluence::kNeck;
+  int next_gaze_id_ = -1;  // head gestures of gazes count down (gestures count up from 0)
 };
 
 }  // namespace coverbal::production

@@ -76,16 +76,16 @@ TEST(Cli, CheckReadsBmlAsRenderPerformsIt) {
   const auto r = run_coverbal("check " + bad.string());
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find(bad.string() + ":3:3: error: unknown BML behaviour"), std::string::npos) << r.out;
-  // A reference to nothing and a behaviour not performed yet: warnings at their place, the block valid.
+  // A reference to nothing and a target the scene lacks: warnings at their place, the block valid.
   const auto warned = dir / "warned.xml";
   std::ofstream(warned) << "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"b1\">\n"
                            "  <speech id=\"s\"><text>Hi <sync id=\"m\"/> there.</text></speech>\n"
                            "  <gesture id=\"g\" lexeme=\"BEAT\" stroke=\"s:nowhere\"/>\n"
-                           "  <gaze id=\"z\" target=\"listener\"/>\n"
+                           "  <gaze id=\"z\" target=\"moon\"/>\n"
                            "</bml>\n";
   const auto w = run_coverbal("check " + warned.string());
   EXPECT_EQ(w.status, 0) << w.out;
-  EXPECT_NE(w.out.find(warned.string() + ":4:3: warning: coverbal does not perform <gaze> yet"),
+  EXPECT_NE(w.out.find(warned.string() + ":4:24: warning: unknown target 'moon': the scene has listener"),
             std::string::npos)
       << w.out;
   EXPECT_NE(w.out.find("nowhere"), std::string::npos) << w.out;

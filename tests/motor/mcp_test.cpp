@@ -495,7 +495,6 @@ TEST(HeadMcp, GazeKeysWithinLimits) {
                                      {2.2, Vec3(0, 0, 1), body::axis_angle(Vec3::UnitX(), 0.25f)}};
   HeadGesture g{5, 0.6, keys};
   agent.head().add(g);
-  EXPECT_THROW(agent.head().add(HeadGesture{6, 0.5, keys}), Error);  // not after the one before
   EXPECT_THROW(agent.head().add(HeadGesture{6, 1.5, keys}), Error);  // after its first key
   EXPECT_THROW(agent.head().add(HeadGesture{6, 3.0, {}}), Error);
   const int l_eye = s.require("l_eyeball_joint");
@@ -520,6 +519,70 @@ TEST(HeadMcp, GazeKeysWithinLimits) {
     if (e.limb == Limb::kHead) phases.push_back(std::string(to_string(e.phase)) + (e.start ? "+" : "-"));
   }
   EXPECT_EQ(phases, (std::vector<std::string>{"preparation+", "preparation-", "stroke+", "stroke-"}));
+}
+
+TEST(HeadMcp, GesturesNotBegunMayBeAddedInAnyOrderButNoneBeforeTheOneRunning) {
+  Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+              builtin::arm_parameters());
+  const std::vector<HeadKey> late = {{2.0, Vec3(-0.3f, 0.0f, 1.0f)}};
+  const std::vector<HeadKey> early = {{1.0, Vec3(0.3f, 0.0f, 1.0f)}};
+  agent.head().add(HeadGesture{1, 1.5, late});
+  EXPECT_NO_THROW(agent.head().add(HeadGesture{2, 0.5, early}));  // due first, added second
+  agent.update(0.0);
+  agent.update(0.6);
+  EXPECT_THROW(agent.head().add(HeadGesture{3, 0.4, early}), Error);  // before the one running began
+  std::vector<int> started;
+  for (double t = 0.6; t <= 2.5; t += kDt) agent.update(t);
+  MotorEvent e;
+  while (agent.events().pop(&e)) {
+    if (e.limb == Limb::kHead && e.start && e.phase == Phase::kPreparation) started.push_back(e.gesture);
+  }
+  EXPECT_EQ(started, (std::vector<int>{2, 1}));
+}
+
+// The model direction of a joint's z axis (an eye's line of sight) and a joint's yaw in the body frame.
+Vec3 forward_of(const Agent& agent, int joint) { return agent.model()[joint].rotation * Vec3::UnitZ(); }
+float yaw_of(const Agent& agent, int joint) {
+  const Vec3 f = forward_of(agent, joint);
+  return std::atan2(f.x(), f.z());
+}
+
+TEST(HeadMcp, EachInfluenceLevelTurnsMoreOfTheBodyAndTheEyesStillLookAtTheGaze) {
+  const auto& s = builtin::skeleton();
+  const int l_eye = s.require("l_eyeball_joint"), skull = s.require("skullbase"), chest = s.require("vt1"),
+            pelvis_up = s.require("vl3");
+  const Vec3 gaze = Vec3(0.7f, -0.15f, 1.0f).normalized();  // to the agent's left, a little down: 35 degrees
+  struct Turn {
+    float eye_error, head, chest, lumbar;
+  };
+  std::vector<Turn> turns;
+  for (int i = 0; i < kGazeInfluences; ++i) {
+    Agent agent(builtin::skeleton(), builtin::motor_params(), builtin::trajectory_params(),
+                builtin::arm_parameters());
+    const std::vector<HeadKey> keys = {{1.0, gaze}};
+    agent.head().add(HeadGesture{1, 0.2, keys, static_cast<GazeInfluence>(i)});
+    float worst = 0.0f;
+    for (double t = 0.0; t <= 1.2; t += kDt) {
+      agent.update(t);
+      worst = std::max(worst, body::worst_violation(s, agent.pose().local).radians);
+    }
+    EXPECT_LE(worst, 1e-3f) << i;
+    turns.push_back({body::angle_between(forward_of(agent, l_eye), gaze), yaw_of(agent, skull),
+                     yaw_of(agent, chest), yaw_of(agent, pelvis_up)});
+  }
+  const auto at = [&](GazeInfluence i) { return turns[static_cast<int>(i)]; };
+  for (int i = 0; i < kGazeInfluences; ++i) EXPECT_LT(turns[i].eye_error, 0.03f) << i;
+  // EYES: nothing else turns; HEAD and NECK: the head, not the torso; SHOULDER: the chest, not the lumbar
+  // spine; WAIST and WHOLE: both, WHOLE the most.
+  EXPECT_NEAR(at(GazeInfluence::kEyes).head, 0.0f, 1e-4f);
+  EXPECT_GT(at(GazeInfluence::kHead).head, 0.2f);
+  EXPECT_NEAR(at(GazeInfluence::kNeck).chest, 0.0f, 1e-4f);
+  EXPECT_GT(at(GazeInfluence::kShoulder).chest, 0.05f);
+  EXPECT_NEAR(at(GazeInfluence::kShoulder).lumbar, 0.0f, 1e-4f);
+  EXPECT_GT(at(GazeInfluence::kWaist).lumbar, 0.05f);
+  EXPECT_GT(at(GazeInfluence::kWaist).chest, at(GazeInfluence::kShoulder).chest);
+  EXPECT_GE(at(GazeInfluence::kWhole).chest, at(GazeInfluence::kWaist).chest);
+  EXPECT_GT(at(GazeInfluence::kWhole).head, at(GazeInfluence::kNeck).head - 1e-4f);
 }
 
 TEST(HeadMcp, LateActivationKeepsItsEventsInOrder) {

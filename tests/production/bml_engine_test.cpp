@@ -124,8 +124,8 @@ TEST(EngineBml, AGestureOnAMarkStrokesWithTheWordAndReportsEverySyncPointInOrder
 TEST(EngineBml, WhatCannotBeDoneIsAWarningAndTheBlockStillStartsAndEnds) {
   Engine e;
   const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
-    <gaze id="z" target="listener"/></bml>)",
-                                      "gaze.xml");
+    <locomotion id="z" target="listener"/></bml>)",
+                                      "walk.xml");
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].severity, spec::Severity::kWarning);
@@ -333,6 +333,126 @@ TEST(EngineBml, AMarkNamedLikeADefaultSyncPointIsAnError) {
   ASSERT_FALSE(r.diagnostics.empty());
   EXPECT_EQ(r.diagnostics[0].where.line, 2);
   EXPECT_NE(r.diagnostics[0].message.find("'end'"), std::string::npos) << r.diagnostics[0].message;
+}
+
+}  // namespace
+}  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+// Gaze, gazeShift at the scene's targets.
+int joint_index(const Engine& e, std::string_view name) {
+  const auto names = e.joint_names();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == name) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+// The yaw (degrees, positive to the agent's left) of a joint's local rotation.
+double yaw(const Engine& e, std::string_view joint) {
+  const JointRotation q = e.joint_rotations()[static_cast<std::size_t>(joint_index(e, joint))];
+  // The rotated z axis: (2(xz + wy), ., 1 - 2(x^2 + y^2)).
+  const double x = 2.0 * (q.x * q.z + q.w * q.y), z = 1.0 - 2.0 * (q.x * q.x + q.y * q.y);
+  return std::atan2(x, z) * 180.0 / 3.14159265358979;
+}
+
+// Runs to `t` on the simulated clock, keeping the events.
+void run_until(Engine& e, double t, std::vector<Event>& events) {
+  while (e.time() < t - 1e-9) {
+    e.advance(1.0 / 60.0);
+    for (auto& ev : e.poll_events()) events.push_back(ev);
+  }
+}
+
+TEST(EngineBml, AGazeTurnsAsMuchOfTheBodyAsItsInfluenceSaysAndReturnsToTheListener) {
+  for (const char* influence : {"EYES", "NECK", "WAIST"}) {
+    Engine e;
+    const std::string block = std::string(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+      <gaze id="g" target="bluebox" start="0.5" ready="1" relax="2" end="2.5" influence=")") +
+                              influence + R"("/></bml>)";
+    const SubmitResult r = e.submit_bml(block, "gaze.xml");
+    ASSERT_TRUE(r.ok());
+    for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
+    std::vector<Event> events;
+    run_until(e, 1.5, events);
+    // bluebox is at the agent's left: the eyes turn left, and by the influence the neck and the waist.
+    EXPECT_GT(yaw(e, "l_eyeball_joint"), 5.0) << influence;
+    const bool neck = std::string(influence) != "EYES", waist = std::string(influence) == "WAIST";
+    EXPECT_EQ(yaw(e, "vc4") > 2.0, neck) << influence << " " << yaw(e, "vc4");
+    EXPECT_EQ(yaw(e, "vl3") > 1.0, waist) << influence << " " << yaw(e, "vl3");
+    for (const Event& x : events) {
+      if (x.kind == Event::Kind::kBmlFeedback) {
+        EXPECT_EQ(x.text.find("warningFeedback"), std::string::npos);
+      }
+    }
+    run_until(e, 3.0, events);
+    EXPECT_NEAR(yaw(e, "l_eyeball_joint"), 0.0, 0.5) << influence;
+    EXPECT_NEAR(yaw(e, "vc4"), 0.0, 0.5) << influence;
+    EXPECT_NEAR(yaw(e, "vl3"), 0.0, 0.5) << influence;
+    const auto f = feedback(events);
+    ASSERT_NE(find(f, "b:g:end"), nullptr);
+    EXPECT_NEAR(find(f, "b:g:ready")->time - find(f, "b:start")->time, 1.0, 1e-9);
+  }
+}
+
+TEST(EngineBml, AGazeShiftKeepsLookingThereAndTheNextGazeReturnsToIt) {
+  Engine e;
+  ASSERT_TRUE(e.set_target("window", {-1.0f, 1.8f, 1.0f}));  // high up at the agent's right
+  ASSERT_TRUE(e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+      <gazeShift id="s" target="window" influence="NECK" start="0" end="0.5"/>
+      <gaze id="g" target="bluebox" start="2" ready="2.3" relax="3" end="3.5"/></bml>)",
+                           "shift.xml")
+                  .ok());
+  std::vector<Event> events;
+  run_until(e, 1.8, events);
+  const double away = yaw(e, "vc4");
+  EXPECT_LT(away, -5.0);  // to the right, and it stays there
+  run_until(e, 2.8, events);
+  EXPECT_GT(yaw(e, "vc4"), 0.0);  // to bluebox, at the left
+  run_until(e, 5.0, events);
+  EXPECT_NEAR(yaw(e, "vc4"), away, 0.5);  // back to where the shift looks
+  EXPECT_FALSE(e.set_target("", {0, 0, 0}));
+  EXPECT_FALSE(e.set_target("x", {0, std::nanf(""), 0}));
+}
+
+TEST(EngineBml, AGazeAtAnUnknownTargetIsANoSuchTargetWarningAndTheBlockStillRuns) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+      <gaze id="g" target="moon" start="0" end="1"/></bml>)",
+                                      "moon.xml");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_NE(r.diagnostics[0].message.find("unknown target 'moon': the scene has listener, bluebox"),
+            std::string::npos)
+      << r.diagnostics[0].message;
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  const Event* w = find(f, "b:g");
+  ASSERT_NE(w, nullptr);
+  EXPECT_NE(w->text.find("type=\"NO_SUCH_TARGET\""), std::string::npos) << w->text;
+  EXPECT_NE(find(f, "b:g:end"), nullptr);
+  EXPECT_EQ(f.back()->bml_id, "b:end");
+  EXPECT_NEAR(yaw(e, "l_eyeball_joint"), 0.0, 1e-3);
+}
+
+TEST(EngineBml, OfTwoGazesStartingTogetherTheLaterIsLeftOutAndOneStartingLaterCutsTheFirstOff) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+      <gaze id="g1" target="bluebox" start="0" end="3"/>
+      <gaze id="g2" target="listener" start="0" end="3"/>
+      <gaze id="g3" target="listener" start="1" end="2"/></bml>)",
+                                      "overlap.xml");
+  ASSERT_TRUE(r.ok());
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  std::vector<std::string> warned;
+  for (const Event* x : f) {
+    if (x->text.rfind("<warningFeedback", 0) == 0) warned.push_back(x->bml_id);
+  }
+  EXPECT_EQ(warned, (std::vector<std::string>{"b:g2", "b:g1"}));
+  EXPECT_NE(find(f, "b:g1")->text.find("BEHAVIOR_INTERRUPTED"), std::string::npos);
 }
 
 }  // namespace
