@@ -49,10 +49,11 @@ Layout estimated_layout(const Behavior& behavior, const LayoutParams& p) {
     case BehaviorKind::kGaze:
     case BehaviorKind::kFaceLexeme:
     case BehaviorKind::kFaceFacs:
+    case BehaviorKind::kMurmlFace:
       // start, ready/attackPeak, relax, end.
       l.segments = {{p.attack, p.attack / 3.0, 2.0 * p.attack},
-                    {0.0, 0.0, kUnbounded},
-                    {p.attack, p.attack / 3.0, 2.0 * p.attack}};
+                    {p.sustain, 0.0, kUnbounded},
+                    {p.decay, p.decay / 3.0, 2.0 * p.decay}};
       break;
     case BehaviorKind::kGazeShift:
     case BehaviorKind::kFaceShift:

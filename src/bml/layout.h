@@ -19,7 +19,9 @@ struct LayoutParams {
   double stroke = 0.4;              // s from strokeStart to strokeEnd, squeezable to half
   double stroke_offset = 0.3;       // s from strokeStart to stroke (at most the stroke)
   double retraction = 0.5;          // s, squeezable to half
-  double attack = 0.3;              // s (gaze, face, posture), squeezable to a third
+  double attack = 0.3;              // s (gaze, face, posture), squeezable to a third, stretchable to twice
+  double sustain = 0.0;             // s a face expression holds when nothing times it
+  double decay = 0.3;               // s (gaze, face), as the attack
 };
 
 Layout estimated_layout(const Behavior& behavior, const LayoutParams& params);

@@ -50,7 +50,7 @@ std::string tag_after_next_word(std::vector<spec::Token>& tokens, const std::str
 
 bool is_movement(BehaviorKind k) {
   return k == BehaviorKind::kGesture || k == BehaviorKind::kHead || k == BehaviorKind::kFaceLexeme ||
-         k == BehaviorKind::kMurmlGesture || k == BehaviorKind::kMurmlFace;
+         k == BehaviorKind::kFaceShift || k == BehaviorKind::kMurmlGesture || k == BehaviorKind::kMurmlFace;
 }
 
 // A gaze of the block at its scheduled times.
@@ -92,6 +92,73 @@ void settle_gazes(const Block& block, std::vector<GazeBehavior> all, Translation
                               where(*previous)});
     }
     out.gazes.push_back(std::move(g));
+  }
+}
+
+// Every keyframing of a constraint tree.
+void keyframings(spec::Constraint& c, std::vector<spec::Keyframing*>& out) {
+  if (c.keyframing) out.push_back(&*c.keyframing);
+  for (spec::Constraint& child : c.children) keyframings(child, out);
+}
+
+// A face lexeme's keyframes moved onto its schedule (seconds after its start): its first frame at 0, its
+// first frame at full strength at `peak`, its last one at full strength at `relax`, its last frame at `end`,
+// the frames between them in proportion. A shift (no relax: relax = end = peak) keeps the expression: the
+// frames after the first at full strength are left out. Each keyframing becomes one phase.
+void retime_lexeme(spec::Gesture& g, double peak, double relax, double end, bool shift) {
+  if (!g.constraints) return;
+  std::vector<spec::Keyframing*> all;
+  keyframings(*g.constraints, all);
+  for (spec::Keyframing* k : all) {
+    std::vector<spec::Frame> frames;
+    double offset = 0.0;
+    for (spec::Phase& p : k->phases) {
+      for (spec::Frame& f : p.frames) {
+        f.time += offset;
+        frames.push_back(std::move(f));
+      }
+      if (!p.frames.empty()) offset = frames.back().time;
+    }
+    if (frames.empty()) continue;
+    std::vector<double> strength;
+    double full = 0.0;
+    for (const spec::Frame& f : frames) {
+      double m = 0.0;
+      for (const spec::PostureEntry& e : f.posture) {
+        for (const double v : e.values) m = std::max(m, std::abs(v));
+      }
+      strength.push_back(m);
+      full = std::max(full, m);
+    }
+    // The first and the last frame at full strength.
+    std::size_t first = frames.size(), last = 0;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (strength[i] < full - 1e-9) continue;
+      first = std::min(first, i);
+      last = i;
+    }
+    const double t0 = frames.front().time, tp = frames[first].time, tr = frames[last].time,
+                 te = frames.back().time;
+    if (shift) frames.resize(first + 1);
+    const auto map = [](double t, double a, double b, double x, double y) {
+      return b > a ? x + (t - a) / (b - a) * (y - x) : x;
+    };
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const double t = frames[i].time;
+      double m = 0.0;
+      if (i <= first) {
+        m = map(t, t0, tp, 0.0, peak);
+      } else if (!shift && i <= last) {
+        m = map(t, tp, tr, peak, relax);
+      } else {
+        m = map(t, tr, te, relax, end);
+      }
+      // Frames stay in order and apart (one at the same time as another would be dropped).
+      if (i > 0) m = std::max(m, frames[i - 1].time + 1e-4);
+      frames[i].time = m;
+    }
+    k->phases.assign(1, spec::Phase{});
+    k->phases.front().frames = std::move(frames);
   }
 }
 
@@ -194,7 +261,19 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
       };
       const double onset = at("strokeStart", s.times.front());
       const double relax = at("relax", s.times.back());
-      g->timing = spec::Timing{onset, std::max(relax, onset + params.stroke * 0.5), b.where};
+      if (b.kind == BehaviorKind::kFaceLexeme || b.kind == BehaviorKind::kFaceShift ||
+          b.kind == BehaviorKind::kMurmlFace) {
+        // An expression: its keyframes from its start to its end (a lexeme's moved onto the schedule).
+        const double start = s.times.front(), end = s.times.back();
+        if (!b.murml) {
+          const bool shift = b.kind == BehaviorKind::kFaceShift;
+          retime_lexeme(*g, (shift ? end : at("attackPeak", end)) - start, (shift ? end : relax) - start,
+                        end - start, shift);
+        }
+        g->timing = spec::Timing{start, std::max(end, start + 1e-3), b.where};
+      } else {
+        g->timing = spec::Timing{onset, std::max(relax, onset + params.stroke * 0.5), b.where};
+      }
     }
     out.tracking[i] = Tracking::kMovement;
     out.gesture[i] = static_cast<int>(out.utterance.gestures.size());

@@ -11,7 +11,8 @@ Agent::Agent(const body::Skeleton& skeleton, const MotorParams& params, const Tr
       model_(static_cast<std::size_t>(skeleton.size())),
       right_(skeleton, spec::Arm::kRight, params, trajectory, ik),
       left_(skeleton, spec::Arm::kLeft, params, trajectory, ik),
-      head_(skeleton, params) {
+      head_(skeleton, params),
+      keyframes_(skeleton) {
   // The torso must be posed before the arms' IK: the first arm or head joint bounds it (depth-first order).
   torso_end_ = std::min({right_.arm().clavicle, left_.arm().clavicle, skeleton.require("vc4")});
   if (right_.arm().torso >= torso_end_ || left_.arm().torso >= torso_end_) torso_end_ = skeleton.size();
@@ -19,13 +20,15 @@ Agent::Agent(const body::Skeleton& skeleton, const MotorParams& params, const Tr
 }
 
 void Agent::update(double t) {
-  // The head first: a gaze may turn the torso, which the arms' IK then starts from.
+  // The head first: a gaze may turn the torso, which the arms' IK then starts from. Keyframed postures
+  // last, over what the others wrote; the forward kinematics of the rest from the lowest joint they moved.
   head_.update(t, pose_.local, events_);
   body::local_to_model_range(skeleton_, pose_.local, pose_.root_translation, model_, 0, torso_end_);
   right_.update(t, model_[right_.arm().torso], pose_.local, events_);
   left_.update(t, model_[left_.arm().torso], pose_.local, events_);
-  body::local_to_model_range(skeleton_, pose_.local, pose_.root_translation, model_, torso_end_,
-                             skeleton_.size());
+  const int keyframed = keyframes_.update(t, pose_.local);
+  body::local_to_model_range(skeleton_, pose_.local, pose_.root_translation, model_,
+                             std::min(torso_end_, keyframed), skeleton_.size());
 }
 
 Vec3d Agent::wrist_position(spec::Arm side) const {

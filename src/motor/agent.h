@@ -1,6 +1,7 @@
-// One agent's motor layer: the MCPs of both arms and of the head over one pose, and the frame that runs them
-// (Kopp & Wachsmuth 2004, Figure 4): forward kinematics of the torso, each arm's external LMPs and IK, the
-// joint-angle LMPs, the head, forward kinematics of the rest of the 57 joints. Per-agent data; the skeleton
+// One agent's motor layer: the MCPs of both arms, of the head and of keyframed postures over one pose, and
+// the frame that runs them (Kopp & Wachsmuth 2004, Figure 4): the head (its gaze may turn the torso), forward
+// kinematics of the torso, each arm's external LMPs, IK and joint-angle LMPs, keyframed postures over them,
+// forward kinematics of the rest of the 57 joints. Per-agent data; the skeleton
 // and parameters are shared. Nothing is allocated per frame.
 #pragma once
 
@@ -11,6 +12,7 @@
 #include "motor/arm_mcp.h"
 #include "motor/events.h"
 #include "motor/head_mcp.h"
+#include "motor/keyframe_mcp.h"
 
 namespace coverbal::motor {
 
@@ -25,6 +27,8 @@ class Agent {
   ArmMcp& arm(spec::Arm side) { return side == spec::Arm::kRight ? right_ : left_; }
   const ArmMcp& arm(spec::Arm side) const { return side == spec::Arm::kRight ? right_ : left_; }
   HeadMcp& head() { return head_; }
+  KeyframeMcp& keyframes() { return keyframes_; }
+  const KeyframeMcp& keyframes() const { return keyframes_; }
 
   // The frame at time t (seconds, non-decreasing): every MCP, then the model transforms of all joints.
   void update(double t);
@@ -45,6 +49,7 @@ class Agent {
   std::vector<body::Transform> model_;
   ArmMcp right_, left_;
   HeadMcp head_;
+  KeyframeMcp keyframes_;
   EventQueue events_;
   int torso_end_ = 0;  // joints [0, torso_end_) hold both arms' torso joints and none of the arms or neck
 };

@@ -86,13 +86,13 @@ struct ArmContext {
 
 // A movement's phases as the model will perform them: the preparation the log law gives from each hand's
 // place to the stroke's start (the slower arm), the planned stroke, the retraction from the stroke's start
-// to where it goes; a head movement's lead of 0.4 s and return of 0.5 s (motor_dispatch.cpp).
+// to where it goes; a movement without arms its lead and return (kLead, kReturn: motor_dispatch.h).
 bml::LayoutParams movement_params(const GesturePlan& plan, const Model::Parts& model,
                                   const motor::Agent& agent, const ArmContext& context, bml::LayoutParams p) {
   if (plan.stroke_duration > 0.0) p.stroke = plan.stroke_duration;
   if (plan.arms.empty()) {
-    p.preparation = 0.4;
-    p.retraction = 0.5;
+    p.preparation = kLead;
+    p.retraction = kReturn;
     return p;
   }
   double preparation = 0.0, retraction = 0.0;
@@ -108,6 +108,33 @@ bml::LayoutParams movement_params(const GesturePlan& plan, const Model::Parts& m
   }
   p.preparation = preparation;
   p.retraction = retraction;
+  return p;
+}
+
+// An expression's attack, sustain and decay from its keyframed face weights (the strongest frame first
+// reached, last held, the last frame), as the engine will play them; `p` unchanged without face keyframes.
+bml::LayoutParams expression_params(const GesturePlan& plan, bml::LayoutParams p) {
+  for (const KeyframeTrack& track : plan.keyframes) {
+    const std::size_t n = track.channels.size();
+    if (n == 0) continue;
+    std::vector<float> strength(track.times.size(), 0.0f);
+    float full = 0.0f;
+    for (std::size_t f = 0; f < track.times.size(); ++f) {
+      for (std::size_t c = 0; c < n; ++c) strength[f] = std::max(strength[f], track.weights[f * n + c]);
+      full = std::max(full, strength[f]);
+    }
+    if (full <= 0.0f) continue;
+    std::size_t first = track.times.size(), last = 0;
+    for (std::size_t f = 0; f < track.times.size(); ++f) {
+      if (strength[f] < full - 1e-6f) continue;
+      first = std::min(first, f);
+      last = f;
+    }
+    p.attack = track.times[first];
+    p.sustain = track.times[last] - track.times[first];
+    p.decay = track.end() - track.times[last];
+    return p;
+  }
   return p;
 }
 
@@ -205,7 +232,10 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
     layouts.clear();
     for (std::size_t i = 0; i < n; ++i) {
       bml::LayoutParams own = lp;
-      if (plans[i]) own = movement_params(*plans[i], model_, agent, contexts[i], lp);
+      if (plans[i]) {
+        own = movement_params(*plans[i], model_, agent, contexts[i], lp);
+        own = expression_params(*plans[i], own);
+      }
       layouts.push_back(fixed[i] ? *fixed[i] : bml::estimated_layout(b.behaviors[i], own));
     }
     p.schedule = bml::schedule(b, layouts);
@@ -299,9 +329,9 @@ void BmlBlocks::refuse(PreparedBlock block, const std::vector<spec::Diagnostic>&
 
 void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& valid, double t,
                     PerformanceLog& log) {
-  // A movement without arms (a head movement) has no motor phases: the clock follows it. One the motor
-  // layer has nothing for (keyframes, a face's form: not performed yet), or bound to words without arms
-  // (the chunk's synchrony places arm movements only), is a warning.
+  // A movement without arms (a head movement, keyframes of the face or the body) has no motor phases: the
+  // clock follows it. One the motor layer has nothing for, or bound to words without arms (the chunk's
+  // synchrony places arm movements only), is a warning.
   for (std::size_t i = 0; i < block.tracking.size(); ++i) {
     if (block.tracking[i] != bml::Tracking::kMovement) continue;
     const bml::Behavior& b = block.block.behaviors[i];
@@ -311,14 +341,12 @@ void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& va
       const std::optional<GesturePlan>& plan = block.plans[i];
       if (plan && !plan->arms.empty()) continue;
       block.tracking[i] = bml::Tracking::kClock;
-      if (!plan || plan->gaze.empty() || valid.spec.gestures[g].affiliate) {
-        block.warnings.push_back(
-            warning(block.block.id + ":" + b.id, bml::WarningType::kCannotCreateBehavior,
-                    "<" + std::string(bml::to_string(b.kind)) +
-                        "> is not performed: coverbal's motor layer has no program yet "
-                        "for its form (keyframes, face controls); its sync points follow "
-                        "its schedule",
-                    block.block.character));
+      if (!plan || (plan->gaze.empty() && plan->keyframes.empty()) || valid.spec.gestures[g].affiliate) {
+        block.warnings.push_back(warning(block.block.id + ":" + b.id, bml::WarningType::kCannotCreateBehavior,
+                                         "<" + std::string(bml::to_string(b.kind)) +
+                                             "> is not performed: coverbal's motor layer has no program for "
+                                             "its form; its sync points follow its schedule",
+                                         block.block.character));
       }
     }
   }

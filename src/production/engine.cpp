@@ -56,9 +56,9 @@ struct Engine::Impl {
         agent(model.skeleton, model.motor, model.trajectory, model.arm),
         log(options.max_events, options.record_timeline),
         planner(model),
-        dispatch(model, agent),
-        scheduler(model, agent, dispatch),
         face(model),
+        dispatch(model, agent, face),
+        scheduler(model, agent, dispatch),
         rotations(model.skeleton.size()) {
     agent.update(0.0);
     dispatch.drain(board, log);
@@ -236,9 +236,9 @@ struct Engine::Impl {
   Blackboard board;
   PerformanceLog log;
   Planner planner;
+  FaceMixer face;
   MotorDispatch dispatch;
   Scheduler scheduler;
-  FaceMixer face;
   BmlBlocks bml{model};
   std::vector<JointRotation> rotations;
   std::vector<std::shared_ptr<PlanJob>> awaited;

@@ -41,6 +41,7 @@ class Planner {
       plan.arms.push_back(std::move(s));
     }
     plan_gaze(plan);
+    plan_keyframes(plan);
     for (auto& a : plan.arms) a.duration = plan.stroke_duration;
     std::sort(plan.breakpoints.begin(), plan.breakpoints.end());
     plan.breakpoints.erase(std::unique(plan.breakpoints.begin(), plan.breakpoints.end(),
@@ -61,6 +62,11 @@ class Planner {
   // beside them (0 here), static constraints hold throughout (0).
   double leaf_natural(const ResolvedConstraint& c) const {
     if (!c.dynamic) return 0.0;
+    if (!c.keyframes.empty()) {
+      double t = 0.0;  // keyframes take the time their frames give
+      for (const murml::Keyframes& k : c.keyframes) t = std::max(t, keyframes_duration(k));
+      return t;
+    }
     if (c.slot == spec::Slot::kHandLocation) {
       double t = 0.0;
       for (const auto& s : c.locations) {
@@ -370,6 +376,67 @@ class Planner {
     }
   }
 
+  static double keyframes_duration(const murml::Keyframes& k) {
+    double t = 0.0;
+    for (const murml::KeyframePhase& p : k.phases) {
+      if (!p.frames.empty()) t += p.frames.back().time;
+    }
+    return t;
+  }
+
+  // Each keyframed constraint as a track from its place on the stroke's clock: its frames in time order,
+  // every joint and channel it names in every frame.
+  void plan_keyframes(GesturePlan& plan) const {
+    for (std::size_t i = 0; i < g_.constraints.size(); ++i) {
+      for (const murml::Keyframes& k : g_.constraints[i].keyframes) {
+        KeyframeTrack track;
+        track.mode = k.mode;
+        for (const murml::KeyframePhase& p : k.phases) {
+          for (const murml::Keyframe& f : p.frames) {
+            for (const murml::JointRotation& j : f.joints) {
+              if (std::find(track.joints.begin(), track.joints.end(), j.joint) == track.joints.end())
+                track.joints.push_back(j.joint);
+            }
+            for (const murml::FaceWeight& w : f.face) {
+              if (std::find(track.channels.begin(), track.channels.end(), w.channel) == track.channels.end())
+                track.channels.push_back(w.channel);
+            }
+          }
+        }
+        const std::size_t nj = track.joints.size(), nc = track.channels.size();
+        std::vector<Quat> rotation(nj, Quat::Identity());
+        std::vector<float> weight(nc, 0.0f);
+        double phase_start = place_[i].begin;
+        for (const murml::KeyframePhase& p : k.phases) {
+          for (const murml::Keyframe& f : p.frames) {
+            for (const murml::JointRotation& j : f.joints) {
+              const auto at = std::find(track.joints.begin(), track.joints.end(), j.joint);
+              rotation[static_cast<std::size_t>(at - track.joints.begin())] = j.rotation;
+            }
+            for (const murml::FaceWeight& w : f.face) {
+              const auto at = std::find(track.channels.begin(), track.channels.end(), w.channel);
+              weight[static_cast<std::size_t>(at - track.channels.begin())] = w.weight;
+            }
+            const double t = phase_start + f.time;
+            if (!track.times.empty() && t <= track.times.back() + 1e-6) {
+              // Frames at one time: the last one counts.
+              std::copy(rotation.begin(), rotation.end(), track.rotations.end() - static_cast<long>(nj));
+              std::copy(weight.begin(), weight.end(), track.weights.end() - static_cast<long>(nc));
+              continue;
+            }
+            track.times.push_back(t);
+            track.rotations.insert(track.rotations.end(), rotation.begin(), rotation.end());
+            track.weights.insert(track.weights.end(), weight.begin(), weight.end());
+          }
+          if (!p.frames.empty()) phase_start += p.frames.back().time;
+        }
+        if (track.times.empty() || (nj == 0 && nc == 0)) continue;
+        plan.stroke_duration = std::max(plan.stroke_duration, track.end());
+        plan.keyframes.push_back(std::move(track));
+      }
+    }
+  }
+
   const murml::ResolvedGesture& g_;
   const ProductionParams& p_;
   const murml::BodyVocabulary& v_;
@@ -386,6 +453,9 @@ void scale_stroke(GesturePlan& plan, double factor) {
     a.duration *= factor;
   }
   for (auto& k : plan.gaze) k.time *= factor;
+  for (auto& track : plan.keyframes) {
+    for (double& t : track.times) t *= factor;
+  }
   for (auto& b : plan.breakpoints) b *= factor;
   plan.stroke_duration *= factor;
 }

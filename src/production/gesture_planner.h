@@ -51,12 +51,27 @@ struct GazeKey {
   body::Vec3 direction = body::Vec3::UnitZ();
 };
 
+// A keyframed posture (MURML <keyframing>): joint rotations and face channel weights at frame times from the
+// stroke's onset, its phases one after the other. Every frame gives every joint and channel of the track (a
+// frame that leaves one out keeps its previous value; before the first that names it, its rest: identity,
+// weight 0).
+struct KeyframeTrack {
+  spec::KeyframeMode mode = spec::KeyframeMode::kSpline;
+  std::vector<int> joints;            // skeleton indices
+  std::vector<std::string> channels;  // face channels (brow_up, blink, ...)
+  std::vector<double> times;          // per frame, increasing
+  std::vector<body::Quat> rotations;  // frame-major: times.size() x joints.size()
+  std::vector<float> weights;         // frame-major: times.size() x channels.size()
+  double end() const { return times.empty() ? 0.0 : times.back(); }
+};
+
 struct GesturePlan {
   std::string id;
   int gesture = -1;  // index into the utterance's gestures
   std::vector<ArmStroke> arms;
   std::vector<GazeKey> gaze;
   bool gaze_point_to = false;
+  std::vector<KeyframeTrack> keyframes;
   double stroke_duration = 0.0;     // the longest arm's
   std::vector<double> breakpoints;  // stroke-relative times of the movement's segmentation points
   bool uses(spec::Arm arm) const;

@@ -138,8 +138,8 @@ std::shared_ptr<const Model> Model::build(const std::vector<ModelFile>& files,
   // a model that loads can drive any number of engines.
   try {
     motor::Agent agent(parts->skeleton, parts->motor, parts->trajectory, parts->arm);
-    const production::MotorDispatch dispatch(*parts, agent);
-    const production::FaceMixer face(*parts);
+    production::FaceMixer face(*parts);
+    const production::MotorDispatch dispatch(*parts, agent, face);
   } catch (const std::exception& e) {
     const std::string source = folder.empty() ? std::string("the model files") : folder.string();
     throw Error(source + ": this model cannot drive an engine: " + e.what());

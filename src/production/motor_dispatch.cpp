@@ -15,7 +15,8 @@ int side_index(spec::Arm a) { return a == spec::Arm::kRight ? 0 : 1; }
 
 }  // namespace
 
-MotorDispatch::MotorDispatch(const Model::Parts& model, motor::Agent& agent) : model_(model), agent_(agent) {
+MotorDispatch::MotorDispatch(const Model::Parts& model, motor::Agent& agent, FaceMixer& face)
+    : model_(model), agent_(agent), face_(face) {
   const body::Skeleton& s = model.skeleton;
   eyes_ = 0.5f * (s.rest_positions()[s.require("l_eyeball_joint")] +
                   s.rest_positions()[s.require("r_eyeball_joint")]);
@@ -34,6 +35,26 @@ void MotorDispatch::queue(const std::vector<int>& batch, bool more_to_come, doub
       queue_arm(g, a, next, more_to_come, now, log);
     }
     queue_head(g, now, log);
+    queue_keyframes(g, now, log);
+  }
+}
+
+// Keyframed postures from the stroke's onset: the joints to their MCP, the face channels to the face.
+void MotorDispatch::queue_keyframes(GestureEntry& g, double now, PerformanceLog& log) {
+  for (const KeyframeTrack& track : g.plan->keyframes) {
+    face_.play(track, g.stroke_onset, now);
+    if (track.joints.empty()) continue;
+    key_times_.clear();
+    for (const double t : track.times) key_times_.push_back(g.stroke_onset + t);
+    // It blends in before its first frame, as far as the time left allows, and out after its last.
+    const double blend_in = std::clamp(key_times_.front() - now, 0.0, kLead);
+    try {
+      agent_.keyframes().add(
+          {g.id, track.mode, track.joints, key_times_, track.rotations, blend_in, kReturn});
+    } catch (const Error& e) {
+      log.warn(now, g.utterance, g.chunk, g.record.id,
+               "gesture '" + g.record.id + "': its keyframed posture is left out: " + e.what());
+    }
   }
 }
 
@@ -116,13 +137,13 @@ void MotorDispatch::queue_head(GestureEntry& g, double now, PerformanceLog& log)
     if (head_keys_.empty() || hk.time > head_keys_.back().time + 1e-6) head_keys_.push_back(hk);
   }
   motor::HeadKey back;
-  back.time = std::max(g.hold_end, head_keys_.back().time) + 0.5;
+  back.time = std::max(g.hold_end, head_keys_.back().time) + kReturn;
   back.gaze = rest_gaze_;
   head_keys_.push_back(back);
   head_until_ = std::max(head_until_, back.time);
   motor::HeadGesture hg;
   hg.id = g.id;
-  hg.start_time = std::max(now, head_keys_.front().time - 0.4);
+  hg.start_time = std::max(now, head_keys_.front().time - kLead);
   hg.keys = head_keys_;
   hg.influence = rest_influence_;
   try {

@@ -1,8 +1,8 @@
 // Between the scheduler and the motor layer: planned gestures handed to the motor control programs of the
-// arms and the head (absolute times, repetitions laid out, how each arm's movement ends), and the motor
-// layer's feedback — the start and end of every movement phase — brought back to the blackboard (the
-// gestures' phases, how their movements ended, a chunk's InExec when its first preparation begins).
-// Set-up work only: nothing here runs per frame except draining the motor events.
+// arms, the head, keyframed postures and the face's expressions (absolute times, repetitions laid out, how
+// each arm's movement ends), and the motor layer's feedback — the start and end of every movement phase —
+// brought back to the blackboard (the gestures' phases, how their movements ended, a chunk's InExec when its
+// first preparation begins). Set-up work only: nothing here runs per frame except draining the motor events.
 #pragma once
 
 #include <string>
@@ -10,10 +10,16 @@
 
 #include "motor/agent.h"
 #include "production/blackboard.h"
+#include "production/face_mixer.h"
 #include "production/model_parts.h"
 #include "production/performance_log.h"
 
 namespace coverbal::production {
+
+// A movement without arms (a head movement, a keyframed posture) begins this long before its stroke (the
+// head turns, a posture blends in) and ends this long after its hold (back to the rest gaze, blended out).
+inline constexpr double kLead = 0.4;
+inline constexpr double kReturn = 0.5;
 
 // A gaze for the head's MCP (a BML gaze or gazeShift, bml/translate.h) on the engine's clock: turning to
 // `target` from start to ready, looking at it until relax, back at the rest gaze by end; a shift turns from
@@ -29,7 +35,7 @@ struct GazeProgram {
 
 class MotorDispatch {
  public:
-  MotorDispatch(const Model::Parts& model, motor::Agent& agent);
+  MotorDispatch(const Model::Parts& model, motor::Agent& agent, FaceMixer& face);
 
   // Hands gestures (ids, in stroke order) to the MCPs at time `now`. How each arm's movement ends: straight
   // on when the arm's next gesture in the batch must begin preparing within the direct threshold of this
@@ -51,17 +57,20 @@ class MotorDispatch {
   void queue_arm(GestureEntry& g, const ArmStroke& a, const GestureEntry* next, bool more_to_come, double now,
                  PerformanceLog& log);
   void queue_head(GestureEntry& g, double now, PerformanceLog& log);
+  void queue_keyframes(GestureEntry& g, double now, PerformanceLog& log);
   void on_event(const motor::MotorEvent& e, Blackboard& board, PerformanceLog& log);
   void arm_finished(GestureEntry& g, int side, Transition transition);
 
   const Model::Parts& model_;
   motor::Agent& agent_;
+  FaceMixer& face_;
   body::Vec3 eyes_ = body::Vec3::Zero();  // between the eyeballs, at rest
   // Scratch for handing gestures over (set-up path, reused).
   std::vector<motor::GuidingStroke> strokes_;
   std::vector<motor::OrientationKey> orientation_;
   std::vector<motor::HandShapeKey> shapes_;
   std::vector<motor::HeadKey> head_keys_;
+  std::vector<double> key_times_;
   double head_until_ = 0.0;
   // Where the eyes look when no gesture turns them (straight ahead, at the listener, until a gaze shift),
   // and how much of the body turned to it.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "../support/alloc_counter.h"
@@ -38,6 +39,30 @@ const Event* find(const std::vector<const Event*>& f, const std::string& id) {
     if (e->bml_id == id) return e;
   }
   return nullptr;
+}
+
+int joint_index(const Engine& e, std::string_view name) {
+  const auto names = e.joint_names();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == name) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+// The yaw (degrees, positive to the agent's left) of a joint's local rotation.
+double yaw(const Engine& e, std::string_view joint) {
+  const JointRotation q = e.joint_rotations()[static_cast<std::size_t>(joint_index(e, joint))];
+  // The rotated z axis: (2(xz + wy), ., 1 - 2(x^2 + y^2)).
+  const double x = 2.0 * (q.x * q.z + q.w * q.y), z = 1.0 - 2.0 * (q.x * q.x + q.y * q.y);
+  return std::atan2(x, z) * 180.0 / 3.14159265358979;
+}
+
+// Runs to `t` on the simulated clock, keeping the events.
+void run_until(Engine& e, double t, std::vector<Event>& events) {
+  while (e.time() < t - 1e-9) {
+    e.advance(1.0 / 60.0);
+    for (auto& ev : e.poll_events()) events.push_back(ev);
+  }
 }
 
 constexpr const char* kSpeech = R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1">
@@ -264,19 +289,98 @@ TEST(EngineBml, LexemesFromTheGestuaryArePerformed) {
 namespace coverbal {
 namespace {
 
-TEST(EngineBml, AFormTheMotorLayerCannotPerformIsAWarning) {
-  // Keyframes are not performed yet (docs/bml.md): said, not silently skipped.
+// The weight of a face channel now.
+float channel(const Engine& e, std::string_view name) {
+  const auto names = e.face_channels();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == name) return e.face_weights()[k];
+  }
+  ADD_FAILURE() << "no face channel " << name;
+  return 0.0f;
+}
+
+TEST(EngineBml, AFaceLexemeRisesToItsAmountByItsAttackPeakHoldsAndIsGoneByItsEnd) {
   Engine e;
   const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
-    <faceLexeme id="f1" lexeme="SMILE" start="0.2"/></bml>)",
+    <faceLexeme id="f1" lexeme="SMILE" amount="0.6" start="0.5" attackPeak="1" relax="2" end="2.5"/></bml>)",
                                       "face.xml");
   ASSERT_TRUE(r.ok());
-  const auto events = run_to_idle(e);
+  for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
+  std::vector<Event> events;
+  run_until(e, 0.4, events);
+  EXPECT_NEAR(channel(e, "happy"), 0.0f, 1e-3f);
+  const double start = feedback(events).empty() ? 0.0 : find(feedback(events), "b:start")->time;
+  run_until(e, start + 0.75, events);
+  const float rising = channel(e, "happy");
+  EXPECT_GT(rising, 0.05f);
+  EXPECT_LT(rising, 0.55f);
+  run_until(e, start + 1.5, events);
+  EXPECT_NEAR(channel(e, "happy"), 0.6f, 0.02f);  // SMILE's grin at amount 0.6
+  run_until(e, start + 2.7, events);
+  EXPECT_NEAR(channel(e, "happy"), 0.0f, 1e-3f);
   const auto f = feedback(events);
-  ASSERT_FALSE(f.empty());
-  EXPECT_EQ(f[0]->bml_id, "b:f1");
-  EXPECT_NE(f[0]->text.find("CANNOT_CREATE_BEHAVIOR"), std::string::npos);
-  EXPECT_NE(find(f, "b:f1:end"), nullptr);
+  for (const Event* x : f) EXPECT_EQ(x->text.find("warningFeedback"), std::string::npos) << x->text;
+  ASSERT_NE(find(f, "b:f1:attackPeak"), nullptr);
+  EXPECT_NEAR(find(f, "b:f1:attackPeak")->time - find(f, "b:start")->time, 1.0, 1e-9);
+}
+
+TEST(EngineBml, AnUntimedFaceLexemeTakesItsTemplatesTimingAndAFaceShiftKeepsItsExpression) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <faceLexeme id="f1" lexeme="RAISE_LEFT_BROW"/>
+    <faceShift id="f2" lexeme="SMILE" start="1"/></bml>)",
+                           "face.xml")
+                  .ok());
+  std::vector<Event> events;
+  run_until(e, 3.0, events);
+  const auto f = feedback(events);
+  const double start = find(f, "b:start")->time;
+  // The template: rise 0.3 s, hold 0.5 s, fall 0.3 s.
+  EXPECT_NEAR(find(f, "b:f1:attackPeak")->time - start, 0.3, 1e-6);
+  EXPECT_NEAR(find(f, "b:f1:relax")->time - start, 0.8, 1e-6);
+  EXPECT_NEAR(find(f, "b:f1:end")->time - start, 1.1, 1e-6);
+  EXPECT_NEAR(channel(e, "happy"), 1.0f, 1e-3f);      // still smiling, long after the shift's end
+  EXPECT_GT(find(f, "b:f2:end")->time - start, 1.1);  // 1 + SMILE's attack
+  EXPECT_LT(find(f, "b:f2:end")->time - start, 2.0);
+}
+
+TEST(EngineBml, MurmlKeyframesMoveTheBodyAndTheFace) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+<murmlgesture xmlns="http://www.techfak.uni-bielefeld.de/ags/soa/murml" id="g1" start="0">
+<murml-description><dynamic><keyframing mode="linear"><phase>
+  <frame ftime="0"><posture>Humanoid (l_shoulder 3 0 0 0)</posture></frame>
+  <frame ftime="1"><posture>Humanoid (l_shoulder 3 40 0 0)</posture></frame>
+  <frame ftime="2"><posture>Humanoid (l_shoulder 3 0 0 0)</posture></frame>
+</phase></keyframing></dynamic></murml-description></murmlgesture>
+<murmlface xmlns="http://www.techfak.uni-bielefeld.de/ags/soa/murml" id="f1" start="0">
+<murml-description><dynamic><keyframing><phase>
+  <frame ftime="0"><posture>Humanoid (MUSCLE_BRAUE_LINKS 0)</posture></frame>
+  <frame ftime="1"><posture>Humanoid (MUSCLE_BRAUE_LINKS 1)</posture></frame>
+  <frame ftime="2"><posture>Humanoid (MUSCLE_BRAUE_LINKS 0)</posture></frame>
+</phase></keyframing></dynamic></murml-description></murmlface></bml>)",
+                                      "keyframes.xml");
+  ASSERT_TRUE(r.ok());
+  for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
+  std::vector<Event> events;
+  double shoulder = 0.0, brow = 0.0;
+  const int l_shoulder = joint_index(e, "l_shoulder");
+  e.advance(0.0);
+  const JointRotation before = e.joint_rotations()[static_cast<std::size_t>(l_shoulder)];
+  while (!e.idle() && e.time() < 10.0) {
+    e.advance(1.0 / 60.0);
+    for (auto& ev : e.poll_events()) events.push_back(ev);
+    const JointRotation q = e.joint_rotations()[static_cast<std::size_t>(l_shoulder)];
+    shoulder = std::max(shoulder, 2.0 * std::acos(std::min(1.0f, std::abs(q.w))) * 180.0 / 3.14159265358979);
+    brow = std::max(brow, static_cast<double>(channel(e, "brow_up")));
+  }
+  EXPECT_NEAR(shoulder, 40.0, 2.0);
+  EXPECT_GT(brow, 0.95);
+  // Blended out: back where the arm's own program holds it.
+  const JointRotation q = e.joint_rotations()[static_cast<std::size_t>(l_shoulder)];
+  EXPECT_NEAR(std::abs(q.w * before.w + q.x * before.x + q.y * before.y + q.z * before.z), 1.0f, 1e-4f);
+  for (const Event* x : feedback(events))
+    EXPECT_EQ(x->text.find("warningFeedback"), std::string::npos) << x->text;
 }
 
 }  // namespace
@@ -342,30 +446,6 @@ namespace coverbal {
 namespace {
 
 // Gaze, gazeShift at the scene's targets.
-int joint_index(const Engine& e, std::string_view name) {
-  const auto names = e.joint_names();
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    if (names[k] == name) return static_cast<int>(k);
-  }
-  return -1;
-}
-
-// The yaw (degrees, positive to the agent's left) of a joint's local rotation.
-double yaw(const Engine& e, std::string_view joint) {
-  const JointRotation q = e.joint_rotations()[static_cast<std::size_t>(joint_index(e, joint))];
-  // The rotated z axis: (2(xz + wy), ., 1 - 2(x^2 + y^2)).
-  const double x = 2.0 * (q.x * q.z + q.w * q.y), z = 1.0 - 2.0 * (q.x * q.x + q.y * q.y);
-  return std::atan2(x, z) * 180.0 / 3.14159265358979;
-}
-
-// Runs to `t` on the simulated clock, keeping the events.
-void run_until(Engine& e, double t, std::vector<Event>& events) {
-  while (e.time() < t - 1e-9) {
-    e.advance(1.0 / 60.0);
-    for (auto& ev : e.poll_events()) events.push_back(ev);
-  }
-}
-
 TEST(EngineBml, AGazeTurnsAsMuchOfTheBodyAsItsInfluenceSaysAndReturnsToTheListener) {
   for (const char* influence : {"EYES", "NECK", "WAIST"}) {
     Engine e;
