@@ -49,8 +49,9 @@ std::string tag_after_next_word(std::vector<spec::Token>& tokens, const std::str
 }
 
 bool is_movement(BehaviorKind k) {
-  return k == BehaviorKind::kGesture || k == BehaviorKind::kHead || k == BehaviorKind::kFaceLexeme ||
-         k == BehaviorKind::kFaceShift || k == BehaviorKind::kMurmlGesture || k == BehaviorKind::kMurmlFace;
+  return k == BehaviorKind::kGesture || k == BehaviorKind::kPointing || k == BehaviorKind::kHead ||
+         k == BehaviorKind::kFaceLexeme || k == BehaviorKind::kFaceShift ||
+         k == BehaviorKind::kMurmlGesture || k == BehaviorKind::kMurmlFace;
 }
 
 // A gaze of the block at its scheduled times.
@@ -195,7 +196,7 @@ std::optional<spec::Gesture> movement_form(const Behavior& b, const Lexicon& lex
 }
 
 Translation translate(const Block& block, const Schedule& schedule, const LayoutParams& params,
-                      const Lexicon& lexicon) {
+                      const Lexicon& lexicon, const Targets* targets) {
   Translation out;
   out.utterance.file = block.file;
   out.utterance.kind = spec::DocumentKind::kBml;
@@ -234,6 +235,17 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     const Behavior& b = block.behaviors[i];
     if (b.kind == BehaviorKind::kSpeech) continue;
     if (b.kind == BehaviorKind::kWait) continue;  // nothing to move: its sync points are the clock's
+    const bool aims = b.kind == BehaviorKind::kGaze || b.kind == BehaviorKind::kGazeShift ||
+                      b.kind == BehaviorKind::kPointing;
+    if (const Attribute* target = aims && targets ? b.attribute("target") : nullptr;
+        target != nullptr && targets->find(target->value) == nullptr) {
+      out.warnings.push_back({WarningType::kNoSuchTarget, block.id + ":" + b.id,
+                              "unknown target '" + target->value + "': the scene has " + targets->names() +
+                                  " (Engine::set_target adds one); the " + std::string(to_string(b.kind)) +
+                                  " is left out, its sync points follow its schedule",
+                              target->where});
+      continue;
+    }
     if (b.kind == BehaviorKind::kGaze || b.kind == BehaviorKind::kGazeShift) {
       gazes.push_back(gaze_of(block, i, schedule.behaviors[i]));
       continue;
@@ -246,7 +258,8 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     }
     const ScheduledBehavior& s = schedule.behaviors[i];
     // Arms only: the paper's synchrony of a chunk places arm movements; head and face follow the schedule.
-    const bool arms = b.kind == BehaviorKind::kGesture || b.kind == BehaviorKind::kMurmlGesture;
+    const bool arms = b.kind == BehaviorKind::kGesture || b.kind == BehaviorKind::kPointing ||
+                      b.kind == BehaviorKind::kMurmlGesture;
     const SyncRef* mark = speech != nullptr && arms ? stroke_mark(b, *speech) : nullptr;
     std::string end;
     if (mark != nullptr) end = tag_after_next_word(out.utterance.tokens, mark->sync);

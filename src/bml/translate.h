@@ -20,6 +20,7 @@
 #include "bml/block.h"
 #include "bml/layout.h"
 #include "bml/schedule.h"
+#include "bml/targets.h"
 
 namespace coverbal::bml {
 
@@ -62,7 +63,9 @@ using Lexicon = std::function<std::optional<spec::Gesture>(const Behavior&, std:
 std::optional<spec::Gesture> movement_form(const Behavior& behavior, const Lexicon& lexicon,
                                            std::vector<spec::Diagnostic>& notes, std::string& why);
 
+// With `targets`, a gaze, gazeShift or pointing at a target the scene lacks is a NO_SUCH_TARGET warning
+// and left out (its sync points follow its schedule).
 Translation translate(const Block& block, const Schedule& schedule, const LayoutParams& params,
-                      const Lexicon& lexicon = {});
+                      const Lexicon& lexicon = {}, const Targets* targets = nullptr);
 
 }  // namespace coverbal::bml

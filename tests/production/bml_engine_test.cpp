@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "../support/alloc_counter.h"
+#include "../support/builtin.h"
+#include "body/pose.h"
 
 namespace coverbal {
 namespace {
@@ -497,13 +500,14 @@ TEST(EngineBml, AGazeShiftKeepsLookingThereAndTheNextGazeReturnsToIt) {
   EXPECT_FALSE(e.set_target("x", {0, std::nanf(""), 0}));
 }
 
-TEST(EngineBml, AGazeAtAnUnknownTargetIsANoSuchTargetWarningAndTheBlockStillRuns) {
+TEST(EngineBml, AGazeOrPointingAtAnUnknownTargetIsANoSuchTargetWarningAndTheBlockStillRuns) {
   Engine e;
   const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
-      <gaze id="g" target="moon" start="0" end="1"/></bml>)",
+      <gaze id="g" target="moon" start="0" end="1"/>
+      <pointing id="p" target="moon" start="0"/></bml>)",
                                       "moon.xml");
   ASSERT_TRUE(r.ok());
-  ASSERT_EQ(r.diagnostics.size(), 1u);
+  ASSERT_EQ(r.diagnostics.size(), 2u);
   EXPECT_NE(r.diagnostics[0].message.find("unknown target 'moon': the scene has listener, bluebox"),
             std::string::npos)
       << r.diagnostics[0].message;
@@ -512,6 +516,9 @@ TEST(EngineBml, AGazeAtAnUnknownTargetIsANoSuchTargetWarningAndTheBlockStillRuns
   const Event* w = find(f, "b:g");
   ASSERT_NE(w, nullptr);
   EXPECT_NE(w->text.find("type=\"NO_SUCH_TARGET\""), std::string::npos) << w->text;
+  ASSERT_NE(find(f, "b:p"), nullptr);
+  EXPECT_NE(find(f, "b:p")->text.find("type=\"NO_SUCH_TARGET\""), std::string::npos);
+  EXPECT_NE(find(f, "b:p:relax"), nullptr);
   EXPECT_NE(find(f, "b:g:end"), nullptr);
   EXPECT_EQ(f.back()->bml_id, "b:end");
   EXPECT_NEAR(yaw(e, "l_eyeball_joint"), 0.0, 1e-3);
@@ -533,6 +540,78 @@ TEST(EngineBml, OfTwoGazesStartingTogetherTheLaterIsLeftOutAndOneStartingLaterCu
   }
   EXPECT_EQ(warned, (std::vector<std::string>{"b:g2", "b:g1"}));
   EXPECT_NE(find(f, "b:g1")->text.find("BEHAVIOR_INTERRUPTED"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+// The model-space position of every joint in the engine's pose now (its own forward kinematics).
+std::vector<body::Transform> model_pose(const Engine& e) {
+  const body::Skeleton& s = builtin::skeleton();
+  std::vector<body::Quat> local;
+  for (const JointRotation& q : e.joint_rotations()) local.emplace_back(q.w, q.x, q.y, q.z);
+  std::vector<body::Transform> model(static_cast<std::size_t>(s.size()));
+  const auto r = e.root_translation();
+  body::local_to_model(s, local, body::Vec3(r[0], r[1], r[2]), model);
+  return model;
+}
+
+// How far (degrees) the index finger's line misses `target` at the stroke's end, and the hand that points
+// (the one whose finger comes nearest).
+struct Aim {
+  double miss = 180.0;
+  std::string hand;
+};
+
+Aim aim_at(const std::string& block, const body::Vec3& target, const std::array<float, 3>* custom = nullptr) {
+  Engine e;
+  if (custom != nullptr) {
+    EXPECT_TRUE(e.set_target("custom", *custom));
+  }
+  const SubmitResult r = e.submit_bml(block, "point.xml");
+  EXPECT_TRUE(r.ok());
+  for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
+  std::vector<Event> events;
+  double stroke = -1.0;
+  while (stroke < 0.0 && e.time() < 10.0) {
+    e.advance(1.0 / 60.0);
+    for (auto& ev : e.poll_events()) {
+      if (ev.kind == Event::Kind::kBmlFeedback && ev.bml_id == "b:p:strokeEnd") stroke = ev.time;
+    }
+  }
+  EXPECT_GT(stroke, 0.0);
+  const body::Skeleton& s = builtin::skeleton();
+  const auto model = model_pose(e);
+  Aim best;
+  for (const char* side : {"l", "r"}) {
+    const std::string base = std::string(side) + "_index1", tip = std::string(side) + "_index3";
+    const body::Vec3 a = model[s.require(base)].translation, b = model[s.require(tip)].translation;
+    const double miss = body::angle_between(b - a, target - b) * 180.0 / 3.14159265358979;
+    if (miss < best.miss) best = {miss, side};
+  }
+  return best;
+}
+
+TEST(EngineBml, PointingAimsTheIndexFingerAtItsTargetWithTheHandOnItsSide) {
+  const std::string at_box = R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+      <pointing id="p" target="bluebox" start="0"/></bml>)";
+  const Aim box = aim_at(at_box, body::Vec3(0.8f, 1.0f, 0.9f));
+  EXPECT_EQ(box.hand, "l");  // bluebox is at the agent's left
+  EXPECT_LT(box.miss, 15.0);
+  const std::array<float, 3> right = {-0.9f, 1.5f, 1.2f};
+  const Aim custom = aim_at(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+      <pointing id="p" target="custom" start="0"/></bml>)",
+                            body::Vec3(right[0], right[1], right[2]), &right);
+  EXPECT_EQ(custom.hand, "r");
+  EXPECT_LT(custom.miss, 15.0);
+  const Aim forced = aim_at(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+      <pointing id="p" target="bluebox" mode="RIGHT_HAND" start="0"/></bml>)",
+                            body::Vec3(0.8f, 1.0f, 0.9f));
+  EXPECT_EQ(forced.hand, "r");
+  EXPECT_LT(forced.miss, 15.0);
 }
 
 }  // namespace

@@ -40,6 +40,7 @@ const std::vector<std::string> kPassing = {
     "core/testgazeshift.xml",
     "core/testgazewaist.xml",
     "core/testnodlong.xml",
+    "core/testpoint.xml",
     "core/testspeech.xml",
     "core/testspeech2.xml",
     "core/testspeechgestures.xml",
