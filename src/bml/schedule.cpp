@@ -98,11 +98,25 @@ class Classes {
     return *anchor_[idx(r)] + d;
   }
 
+  // Marks the classes timed now as fixed: by the block's numbers (and the context), before any behaviour
+  // is placed.
+  void fix() {
+    fixed_.assign(parent_.size(), false);
+    for (std::size_t n = 0; n < parent_.size(); ++n) {
+      if (parent_[n] == static_cast<int>(n) && anchor_[n]) fixed_[n] = true;
+    }
+  }
+  bool fixed(int n) {
+    const int r = find(n).first;
+    return idx(r) < fixed_.size() && fixed_[idx(r)];
+  }
+
  private:
   static std::size_t idx(int n) { return static_cast<std::size_t>(n); }
   std::vector<int> parent_;
   std::vector<double> offset_;
   std::vector<std::optional<double>> anchor_;
+  std::vector<bool> fixed_;
 };
 
 std::string qualified(const Block& block, std::string_view behavior) {
@@ -248,6 +262,7 @@ class Scheduler {
   int priority(int b) const { return rigid(b) ? b : b + static_cast<int>(block_.behaviors.size()); }
 
   void place_all() {
+    classes_.fix();
     const int n = static_cast<int>(block_.behaviors.size());
     result_.behaviors.resize(static_cast<std::size_t>(n));
     std::vector<bool> placed(static_cast<std::size_t>(n), false);
@@ -342,8 +357,10 @@ class Scheduler {
     out.times.assign(names.size(), 0.0);
 
     std::vector<std::pair<std::size_t, double>> pins;
+    std::vector<bool> fixed;  // per pin: timed by the block's numbers
     for (std::size_t k = 0; k < names.size(); ++k) {
-      const auto t = classes_.time(nodes_.first[static_cast<std::size_t>(b)] + static_cast<int>(k));
+      const int node = nodes_.first[static_cast<std::size_t>(b)] + static_cast<int>(k);
+      const auto t = classes_.time(node);
       if (!t) continue;
       if (!pins.empty() && *t < pins.back().second - kEpsilon) {
         warn(WarningType::kImpossibleToSchedule, behavior.id,
@@ -353,6 +370,7 @@ class Scheduler {
         continue;
       }
       pins.emplace_back(k, *t);
+      fixed.push_back(classes_.fixed(node));
     }
     std::vector<double> durations(segments.size());
     for (std::size_t i = 0; i < segments.size(); ++i) durations[i] = segments[i].preferred;
@@ -366,7 +384,24 @@ class Scheduler {
       double from_time = anchor_time;
       for (std::size_t i = anchor; i < from; ++i) from_time += durations[i];
       const std::span<const Segment> between(segments.data() + from, to - from);
-      if (!fit(between, at - from_time, std::span<double>(durations.data() + from, to - from))) {
+      const std::span<double> out_between(durations.data() + from, to - from);
+      const double span = at - from_time;
+      if (!fit(between, span, out_between) && fixed[p - 1] && fixed[p] && span >= 0.0 &&
+          std::abs(from_time - pins[p - 1].second) <= kEpsilon) {
+        // Two numbers of the block: both are met, the behaviour squeezed between them is not performed.
+        double low = 0.0;
+        for (const Segment& sg : between) low += sg.min;
+        for (std::size_t i = 0; i < between.size(); ++i) {
+          out_between[i] =
+              low > 0.0 ? between[i].min * span / low : span / static_cast<double>(between.size());
+        }
+        out.too_short = true;
+        warn(WarningType::kImpossibleToSchedule, behavior.id,
+             "its " + names[from] + " and " + names[to] + " are " + std::to_string(span) +
+                 " s apart, too close for it to be performed (at least " + std::to_string(low) +
+                 " s): it is left out, and its sync points come at the times given",
+             behavior.where);
+      } else if (!fit(between, span, out_between)) {
         warn(WarningType::kImpossibleToSchedule, behavior.id,
              "its " + names[from] + " and " + names[to] + " cannot be " + std::to_string(at - from_time) +
                  " s apart; they are placed as near to it as the behaviour allows",

@@ -14,7 +14,10 @@
 //   within their ranges (stretched where they can be stretched without limit first: a gesture's hold); before
 //   the first pin and after the last they keep their preferred durations. A pin that cannot be met (pins out
 //   of order, or farther apart or closer than the segments allow) is a warning, and the behaviour takes the
-//   nearest timing it can: the segments at their limit, the earlier pin met.
+//   nearest timing it can: the segments at their limit, the earlier pin met — except that two sync points
+//   the block's own numbers time (start="0" end="0.1", not references) are both met: closer than the
+//   behaviour can be performed, its segments are squeezed in proportion and it is marked too_short (the
+//   warning says it is not performed).
 // - Last, if any sync point lies before 0, the whole block is shifted later so that the earliest is at 0.
 #pragma once
 
@@ -53,6 +56,9 @@ struct ScheduleWarning {
 struct ScheduledBehavior {
   std::vector<std::string> sync_points;  // Behavior::sync_points()
   std::vector<double> times;             // seconds from the block's start, one per sync point
+  // Its sync points are where the block's numbers put them, closer than the behaviour can be performed:
+  // it is not performed (a warning said so), its sync points come at those times.
+  bool too_short = false;
 };
 
 struct Schedule {

@@ -234,7 +234,8 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
   for (std::size_t i = 0; i < n; ++i) {
     const Behavior& b = block.behaviors[i];
     if (b.kind == BehaviorKind::kSpeech) continue;
-    if (b.kind == BehaviorKind::kWait) continue;  // nothing to move: its sync points are the clock's
+    if (b.kind == BehaviorKind::kWait) continue;    // nothing to move: its sync points are the clock's
+    if (schedule.behaviors[i].too_short) continue;  // the schedule's warning says it is not performed
     const bool aims = b.kind == BehaviorKind::kGaze || b.kind == BehaviorKind::kGazeShift ||
                       b.kind == BehaviorKind::kPointing;
     if (const Attribute* target = aims && targets ? b.attribute("target") : nullptr;

@@ -204,14 +204,35 @@ TEST(Schedule, AnotherBlocksSyncPointPlacesThisOne) {
   EXPECT_DOUBLE_EQ(t(s, block, "g1", "start"), 2.0);
 }
 
-TEST(Schedule, PinsTooCloseGiveAWarningAndTheNearestTiming) {
+TEST(Schedule, NumbersTooCloseAreMetAndTheBehaviourIsNotPerformed) {
   Block block = named("bml1");
-  // The preparation, stroke and retraction need at least 0.2 + 0.3 + 0.3 = 0.8 s.
+  // The preparation, stroke and retraction need at least 0.2 + 0.3 + 0.3 = 0.8 s; the block's numbers say
+  // 0.1 s: they are the author's, so both hold, and the gesture is marked too short to be performed.
   block.behaviors.push_back(motion(BehaviorKind::kGesture, "g1", {{"start", at(1.0)}, {"end", at(1.1)}}));
   const std::vector<Layout> layouts = {gesture_layout()};
   const Schedule s = schedule(block, layouts);
   ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].text.find("too close for it to be performed"), std::string::npos)
+      << s.warnings[0].text;
+  EXPECT_TRUE(s.behaviors[0].too_short);
+  EXPECT_DOUBLE_EQ(t(s, block, "g1", "start"), 1.0);
+  EXPECT_NEAR(t(s, block, "g1", "end"), 1.1, 1e-12);
+  const auto& times = s.behaviors[0].times;
+  EXPECT_TRUE(std::is_sorted(times.begin(), times.end()));
+}
+
+TEST(Schedule, PinsTooCloseThroughReferencesGiveAWarningAndTheNearestTiming) {
+  Block block = named("bml1");
+  // The end is tied to the end of a speech, which its synthesis times, not a number: the nearest timing
+  // the gesture allows, the earlier pin met.
+  block.behaviors.push_back(speech("s", {}, {{"start", at(0.0)}}));
+  block.behaviors.push_back(
+      motion(BehaviorKind::kGesture, "g1", {{"start", at(1.0)}, {"end", ref("s", "end")}}));
+  const std::vector<Layout> layouts = {speech_layout({}, 1.1), gesture_layout()};
+  const Schedule s = schedule(block, layouts);
+  ASSERT_EQ(s.warnings.size(), 1u);
   EXPECT_NE(s.warnings[0].text.find("cannot be"), std::string::npos);
+  EXPECT_FALSE(s.behaviors[1].too_short);
   EXPECT_DOUBLE_EQ(t(s, block, "g1", "start"), 1.0);
   EXPECT_NEAR(t(s, block, "g1", "end"), 1.8, 1e-12);
 }

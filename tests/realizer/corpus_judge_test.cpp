@@ -41,6 +41,7 @@ const std::vector<std::string> kPassing = {
     "core/testgazewaist.xml",
     "core/testnodlong.xml",
     "core/testpoint.xml",
+    "core/testshortbeh.xml",
     "core/testspeech.xml",
     "core/testspeech2.xml",
     "core/testspeechgestures.xml",
