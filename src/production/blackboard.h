@@ -36,6 +36,9 @@ struct UtteranceEntry {
   int chunk_count = 0;
   bool started = false;
   bool done = false;
+  // It begins as the one before it subsides, not once it is over (the paper's next chunk, co-articulated
+  // with it: BMLA chunkAfter).
+  bool co_articulated = false;
   double start = 0.0;         // when it started, on the engine's clock
   std::vector<int> gestures;  // gesture ids
 };

@@ -99,6 +99,8 @@ struct Engine::Impl {
     }
     r.diagnostics = std::move(block.diagnostics);
     if (r.ok()) {
+      // chunkAfter: the paper's next chunk, begun as the one before subsides.
+      board.utterance(r.utterance)->co_articulated = !block.block.chunk_after.empty();
       bml.add(r.utterance, std::move(block), *queued, now, log);
     } else {
       bml.refuse(std::move(block), r.diagnostics, now, log);

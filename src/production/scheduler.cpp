@@ -34,12 +34,31 @@ GestureTiming timed_synchrony(GesturePlan& plan, const spec::Timing& timing, con
   return t;
 }
 
-bool Scheduler::previous_over(const UtteranceEntry& u, Blackboard& board) const {
+namespace {
+
+// Its strokes are done and what still moves retracts: every chunk uttered (its phrase may still be
+// ending: the next one's speech waits for it, place()), every gesture past its hold.
+bool subsiding(const UtteranceEntry& u, double t, Blackboard& board) {
+  if (!u.started) return false;
+  for (int k = 0; k < u.chunk_count; ++k) {
+    const ChunkEntry* c = board.chunk(u.first_chunk + k);
+    if (c != nullptr && !c->dropped && c->state < ChunkState::kInExec) return false;
+  }
+  for (const int id : u.gestures) {
+    const GestureEntry* g = board.gesture(id);
+    if (g != nullptr && !g->finished && t < g->hold_end) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool Scheduler::previous_over(const UtteranceEntry& u, double t, Blackboard& board) const {
   // Every one before it (retired ones are over): an utterance that failed before it began is done at once,
-  // while the one before it may still perform.
+  // while the one before it may still perform. A co-articulated one needs them subsiding only.
   for (const UtteranceEntry& earlier : board.utterances()) {
     if (earlier.id >= u.id) break;
-    if (!earlier.done) return false;
+    if (!earlier.done && !(u.co_articulated && subsiding(earlier, t, board))) return false;
   }
   return true;
 }
@@ -48,10 +67,15 @@ void Scheduler::run(double t, Blackboard& board, PerformanceLog& log) {
   for (ChunkEntry& c : board.chunks()) {
     if (c.state != ChunkState::kPending) continue;
     const ChunkEntry* previous = board.chunk(c.id - 1);
-    if (previous && previous->state != ChunkState::kSubsiding && previous->state != ChunkState::kDone) break;
     UtteranceEntry& u = *board.utterance(c.utterance);
+    // The first chunk of a co-articulated utterance: the utterances before it decide (previous_over).
+    const bool co_articulated = u.co_articulated && previous != nullptr && previous->utterance != u.id;
+    if (previous && !co_articulated && previous->state != ChunkState::kSubsiding &&
+        previous->state != ChunkState::kDone) {
+      break;
+    }
     if (!u.started) {
-      if (!previous_over(u, board)) break;
+      if (!previous_over(u, t, board)) break;
       start_utterance(u, t, board, log);
     }
     place(c, t, board, log);
@@ -61,7 +85,7 @@ void Scheduler::run(double t, Blackboard& board, PerformanceLog& log) {
 void Scheduler::start_chunkless(double t, Blackboard& board, PerformanceLog& log) {
   for (UtteranceEntry& u : board.utterances()) {
     if (u.started || u.chunk_count > 0) continue;
-    if (!previous_over(u, board)) break;
+    if (!previous_over(u, t, board)) break;
     start_utterance(u, t, board, log);
   }
 }
@@ -95,8 +119,12 @@ void Scheduler::place(ChunkEntry& c, double t, Blackboard& board, PerformanceLog
   const bool scheduled = c.local == 0 && u.data->speech_start.has_value();
   const double earliest =
       c.local > 0 ? t : std::max(t, u.start + u.data->speech_start.value_or(model_.production.lead_in));
-  const PhraseOnset onset =
-      phrase_onset(plan, t, earliest, scheduled ? -1e300 : previous_end, agent_, model_.production);
+  // A scheduled one begins where its block says, but a co-articulated one not before the phrase before it
+  // has ended (no pause: the blocks are one utterance's chunks).
+  const double after = !scheduled                                  ? previous_end
+                       : u.co_articulated && previous_end > -1e299 ? previous_end - model_.production.pause
+                                                                   : -1e300;
+  const PhraseOnset onset = phrase_onset(plan, t, earliest, after, agent_, model_.production);
   const double start = onset.start;
   c.speech_start = start;
   c.speech_end = start + plan.speech_duration();

@@ -49,7 +49,7 @@ class Scheduler {
   // Puts a gesture on the blackboard with its timing (on a clock starting at `origin`).
   int add_gesture(UtteranceEntry& u, int chunk, const GesturePlan& plan, const GestureTiming& timing,
                   double origin, Blackboard& board);
-  bool previous_over(const UtteranceEntry& u, Blackboard& board) const;
+  bool previous_over(const UtteranceEntry& u, double t, Blackboard& board) const;
 
   const Model::Parts& model_;
   motor::Agent& agent_;

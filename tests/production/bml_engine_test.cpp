@@ -412,6 +412,47 @@ TEST(EngineBml, TheNextBlockWaitsUntilTheBlockBeforeHasEnded) {
   EXPECT_GE(find(f, "b:start")->time, find(f, "a:end")->time);
 }
 
+TEST(EngineBml, AChunkAfterBlockBeginsAsThePreviousGesturesRelaxAndSpeaksOnceThePreviousPhraseEnds) {
+  // The paper's next chunk: co-articulated with the one before it, not appended after its retraction.
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="a">
+    <speech id="s"><text>This is the first chunk<sync id="c"/></text></speech>
+    <gesture id="g" lexeme="BEAT" mode="LEFT_HAND" stroke="s:c"/></bml>)",
+                           "a.xml")
+                  .ok());
+  ASSERT_TRUE(e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b"
+    xmlns:bmla="http://www.asap-project.org/bmla" bmla:chunkAfter="a">
+    <speech id="s"><text><sync id="t"/>and this the second.</text></speech>
+    <gesture id="g" lexeme="BEAT" mode="RIGHT_HAND" stroke="s:t"/></bml>)",
+                           "b.xml")
+                  .ok());
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  for (const char* id : {"a:g:relax", "a:end", "a:s:end", "b:start", "b:g:start", "b:s:start"}) {
+    ASSERT_NE(find(f, id), nullptr) << id;
+  }
+  EXPECT_NEAR(find(f, "b:g:start")->time, find(f, "a:g:relax")->time, 0.1);
+  EXPECT_LT(find(f, "b:start")->time, find(f, "a:end")->time);      // before the first block ended
+  EXPECT_GE(find(f, "b:s:start")->time, find(f, "a:s:end")->time);  // one voice at a time
+  // Without chunkAfter the same block waits for the first one's end.
+  Engine appended;
+  ASSERT_TRUE(appended
+                  .submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="a">
+    <speech id="s"><text>This is the first chunk<sync id="c"/></text></speech>
+    <gesture id="g" lexeme="BEAT" mode="LEFT_HAND" stroke="s:c"/></bml>)",
+                              "a.xml")
+                  .ok());
+  ASSERT_TRUE(
+      appended
+          .submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b" composition="APPEND">
+    <speech id="s"><text><sync id="t"/>and this the second.</text></speech></bml>)",
+                      "b.xml")
+          .ok());
+  const auto appended_events = run_to_idle(appended);  // kept: the feedback points into them
+  const auto later = feedback(appended_events);
+  EXPECT_GE(find(later, "b:start")->time, find(later, "a:end")->time);
+}
+
 TEST(EngineBml, ABlockScheduledBeyondTheLimitIsRefused) {
   Engine e;
   const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">

@@ -29,6 +29,7 @@ const fs::path kCorpus = fs::path(COVERBAL_SHARED_DIR) / "corpus/bml-realizer-te
 // What passes today (docs/bml.md says what the others still need).
 const std::vector<std::string> kPassing = {
     "asap/appendafter",
+    "asap/chunking",
     "asap/chunkspeech",
     "bmlis/filler.xml",
     "core/bmlnoid.xml",
