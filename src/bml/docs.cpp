@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "bml/behaviors.h"
+#include "bml/translate.h"
 #include "murml/text.h"
 
 namespace coverbal::bml {
@@ -30,8 +31,8 @@ std::string attribute_text(const AttributeSpec& a) {
 
 std::string behaviors_markdown() {
   std::ostringstream md;
-  md << "| element | namespace | sync points, in order | attributes | what it is |\n";
-  md << "| --- | --- | --- | --- | --- |\n";
+  md << "| element | namespace | sync points, in order | attributes | what it is | what coverbal does |\n";
+  md << "| --- | --- | --- | --- | --- | --- |\n";
   for (const BehaviorSpec& s : behavior_specs()) {
     md << "| " << (s.element.empty() ? std::string("any") : "`<" + std::string(s.element) + ">`") << " | "
        << namespace_name(s.element_namespace) << " | ";
@@ -45,7 +46,7 @@ std::string behaviors_markdown() {
     for (std::size_t i = 0; i < s.attributes.size(); ++i) {
       md << (i > 0 ? "; " : "") << attribute_text(s.attributes[i]);
     }
-    md << " | " << s.meaning << " |\n";
+    md << " | " << s.meaning << " | " << describe(performance(s.kind)) << " |\n";
   }
   return md.str();
 }

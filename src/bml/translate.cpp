@@ -48,12 +48,6 @@ std::string tag_after_next_word(std::vector<spec::Token>& tokens, const std::str
   return t.text;
 }
 
-bool is_movement(BehaviorKind k) {
-  return k == BehaviorKind::kGesture || k == BehaviorKind::kPointing || k == BehaviorKind::kHead ||
-         k == BehaviorKind::kFaceLexeme || k == BehaviorKind::kFaceShift ||
-         k == BehaviorKind::kMurmlGesture || k == BehaviorKind::kMurmlFace;
-}
-
 // A gaze of the block at its scheduled times.
 GazeBehavior gaze_of(const Block& block, std::size_t i, const ScheduledBehavior& s) {
   const Behavior& b = block.behaviors[i];
@@ -165,9 +159,49 @@ void retime_lexeme(spec::Gesture& g, double peak, double relax, double end, bool
 
 }  // namespace
 
+Performance performance(BehaviorKind k) {
+  switch (k) {
+    case BehaviorKind::kSpeech:
+      return Performance::kSpeech;
+    case BehaviorKind::kGesture:
+    case BehaviorKind::kPointing:
+    case BehaviorKind::kHead:
+    case BehaviorKind::kFaceLexeme:
+    case BehaviorKind::kFaceShift:
+    case BehaviorKind::kMurmlGesture:
+    case BehaviorKind::kMurmlFace:
+      return Performance::kMovement;
+    case BehaviorKind::kGaze:
+    case BehaviorKind::kGazeShift:
+      return Performance::kGaze;
+    case BehaviorKind::kWait:
+      return Performance::kClock;
+    default:
+      return Performance::kNotPerformed;
+  }
+}
+
+std::string_view describe(Performance p) {
+  switch (p) {
+    case Performance::kSpeech:
+      return "spoken, its `<sync>` marks sample-exact (the first speech of a block; another is a warning)";
+    case Performance::kMovement:
+      return "performed by the motor layer as a MURML gesture: a lexeme of the gestuary, its own MURML, or "
+             "pointing's form (arms, head, keyframed postures, the face's expressions)";
+    case Performance::kGaze:
+      return "a gaze program of the head at a scene target, turning as much of the body as its influence "
+             "says";
+    case Performance::kClock:
+      return "nothing moves: its sync points come on the clock";
+    case Performance::kNotPerformed:
+      break;
+  }
+  return "not performed yet: a warning (CANNOT_CREATE_BEHAVIOR), its sync points follow its schedule";
+}
+
 std::optional<spec::Gesture> movement_form(const Behavior& b, const Lexicon& lexicon,
                                            std::vector<spec::Diagnostic>& notes, std::string& why) {
-  if (!is_movement(b.kind)) {
+  if (performance(b.kind) != Performance::kMovement) {
     why = "coverbal does not perform <" + std::string(to_string(b.kind)) +
           "> yet; its sync points follow its schedule";
     return std::nullopt;
@@ -211,7 +245,7 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
   const Behavior* speech = nullptr;
   for (std::size_t i = 0; i < n; ++i) {
     const Behavior& b = block.behaviors[i];
-    if (b.kind != BehaviorKind::kSpeech) continue;
+    if (performance(b.kind) != Performance::kSpeech) continue;
     if (speech != nullptr) {
       leave_out(b, "coverbal speaks one speech behaviour per block; '" + b.id +
                        "' is not spoken (its sync points follow its schedule)");
@@ -233,11 +267,10 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
   std::vector<GazeBehavior> gazes;
   for (std::size_t i = 0; i < n; ++i) {
     const Behavior& b = block.behaviors[i];
-    if (b.kind == BehaviorKind::kSpeech) continue;
-    if (b.kind == BehaviorKind::kWait) continue;    // nothing to move: its sync points are the clock's
+    const Performance how = performance(b.kind);
+    if (how == Performance::kSpeech || how == Performance::kClock) continue;
     if (schedule.behaviors[i].too_short) continue;  // the schedule's warning says it is not performed
-    const bool aims = b.kind == BehaviorKind::kGaze || b.kind == BehaviorKind::kGazeShift ||
-                      b.kind == BehaviorKind::kPointing;
+    const bool aims = how == Performance::kGaze || b.kind == BehaviorKind::kPointing;
     if (const Attribute* target = aims && targets ? b.attribute("target") : nullptr;
         target != nullptr && targets->find(target->value) == nullptr) {
       out.warnings.push_back({WarningType::kNoSuchTarget, block.id + ":" + b.id,
@@ -247,7 +280,7 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
                               target->where});
       continue;
     }
-    if (b.kind == BehaviorKind::kGaze || b.kind == BehaviorKind::kGazeShift) {
+    if (how == Performance::kGaze) {
       gazes.push_back(gaze_of(block, i, schedule.behaviors[i]));
       continue;
     }

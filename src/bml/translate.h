@@ -24,6 +24,19 @@
 
 namespace coverbal::bml {
 
+// How coverbal performs a behaviour of each kind: translate() acts by it and docs/bml.md's behaviour table
+// is generated from it (bml/docs.h), so the two cannot drift.
+enum class Performance : std::uint8_t {
+  kSpeech,        // spoken: the utterance's words, its marks time tags
+  kMovement,      // a MURML gesture for the motor layer: a gestuary lexeme, its own MURML, pointing's form
+  kGaze,          // a gaze program of the head at a scene target
+  kClock,         // nothing moves: its sync points are the clock's (wait)
+  kNotPerformed,  // a CANNOT_CREATE_BEHAVIOR warning; its sync points follow its schedule
+};
+Performance performance(BehaviorKind kind);
+// What coverbal does for a behaviour performed so, for the docs.
+std::string_view describe(Performance p);
+
 // How a behaviour's progress is known while it is performed.
 enum class Tracking : std::uint8_t {
   kSpeech,    // the phrase's start, its marks and its last sample

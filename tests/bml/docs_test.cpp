@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,6 +13,8 @@ namespace coverbal::bml {
 namespace {
 
 TEST(BmlDocs, TheBehaviourTableIsUpToDate) {
+  // COVERBAL_PRINT_BEHAVIORS=1 prints the table, to paste into docs/bml.md.
+  if (std::getenv("COVERBAL_PRINT_BEHAVIORS") != nullptr) std::fputs(behaviors_markdown().c_str(), stdout);
   std::ifstream in(std::filesystem::path(COVERBAL_SOURCE_DIR) / "docs" / "bml.md");
   std::ostringstream s;
   s << in.rdbuf();
