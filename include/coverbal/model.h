@@ -32,7 +32,7 @@ class Model {
   // The files a model is built from, relative to data/: skeleton.json, ik/arm.json, motor/mcp.json,
   // motor/trajectory.json, murml/vocabulary.json, murml/handshapes.json, face/channels.json,
   // face/visemes.json, face/face.json, production/production.json, bml/gestuary.xml (BML's lexemes),
-  // bml/targets.json (the scene BML behaviours name).
+  // bml/targets.json (the scene BML behaviours name), bml/postures.json (postureShift's stances).
   static std::span<const std::string_view> file_paths();
 
   // The model of the data compiled into the library; the same object on every call (built on the first).

@@ -174,6 +174,8 @@ Performance performance(BehaviorKind k) {
     case BehaviorKind::kGaze:
     case BehaviorKind::kGazeShift:
       return Performance::kGaze;
+    case BehaviorKind::kPostureShift:
+      return Performance::kStance;
     case BehaviorKind::kWait:
       return Performance::kClock;
     default:
@@ -191,6 +193,9 @@ std::string_view describe(Performance p) {
     case Performance::kGaze:
       return "a gaze program of the head at a scene target, turning as much of the body as its influence "
              "says";
+    case Performance::kStance:
+      return "the body blends from start to end into its `<stance>` (STANDING, SITTING, CROUCHING: "
+             "data/bml/postures.json) and holds it; `<pose>` is not performed (a warning)";
     case Performance::kClock:
       return "nothing moves: its sync points come on the clock";
     case Performance::kNotPerformed:
@@ -278,6 +283,17 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
                                   " (Engine::set_target adds one); the " + std::string(to_string(b.kind)) +
                                   " is left out, its sync points follow its schedule",
                               target->where});
+      continue;
+    }
+    if (how == Performance::kStance) {
+      const ScheduledBehavior& sb = schedule.behaviors[i];
+      if (b.attribute("pose.part") != nullptr || b.attribute("pose.lexeme") != nullptr) {
+        out.warnings.push_back({WarningType::kCannotCreateBehavior, block.id + ":" + b.id,
+                                "its <pose> is not performed (coverbal takes stances only)", b.where});
+      }
+      const Attribute* stance = b.attribute("stance.type");
+      if (stance == nullptr) continue;
+      out.stances.push_back({i, stance->value, sb.times.front(), sb.times.back()});
       continue;
     }
     if (how == Performance::kGaze) {

@@ -30,6 +30,7 @@ enum class Performance : std::uint8_t {
   kSpeech,        // spoken: the utterance's words, its marks time tags
   kMovement,      // a MURML gesture for the motor layer: a gestuary lexeme, its own MURML, pointing's form
   kGaze,          // a gaze program of the head at a scene target
+  kStance,        // a stance the body takes and holds (postureShift)
   kClock,         // nothing moves: its sync points are the clock's (wait)
   kNotPerformed,  // a CANNOT_CREATE_BEHAVIOR warning; its sync points follow its schedule
 };
@@ -55,12 +56,20 @@ struct GazeBehavior {
   double start = 0.0, ready = 0.0, relax = 0.0, end = 0.0;  // s after the block's start (a shift: start, end)
 };
 
+// A postureShift's stance: the body blends into it from start to end and holds it.
+struct StanceBehavior {
+  std::size_t behavior = 0;       // its index in Block::behaviors
+  std::string stance;             // <stance type>: STANDING, SITTING, ...
+  double start = 0.0, end = 0.0;  // s after the block's start
+};
+
 struct Translation {
   spec::Utterance utterance;
   double speech_start = 0.0;              // s after the block's start, when the utterance has words
   std::vector<Tracking> tracking;         // per Block::behaviors
   std::vector<int> gesture;               // per behaviour: its index in utterance.gestures, or -1
   std::vector<GazeBehavior> gazes;        // the gazes and gaze shifts performed, in start order
+  std::vector<StanceBehavior> stances;    // the posture shifts' stances, in the block's order
   std::vector<ScheduleWarning> warnings;  // behaviours left out, and why
   std::vector<spec::Diagnostic> notes;    // what the lexicon resolved as documented (a value clamped)
 };

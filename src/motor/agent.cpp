@@ -24,9 +24,9 @@ void Agent::update(double t) {
   // last, over what the others wrote; the forward kinematics of the rest from the lowest joint they moved.
   head_.update(t, pose_.local, events_);
   body::local_to_model_range(skeleton_, pose_.local, pose_.root_translation, model_, 0, torso_end_);
-  right_.update(t, model_[right_.arm().torso], pose_.local, events_);
-  left_.update(t, model_[left_.arm().torso], pose_.local, events_);
-  const int keyframed = keyframes_.update(t, pose_.local);
+  right_.update(t, model_[right_.arm().torso], pose_.local, events_, pose_.root_translation);
+  left_.update(t, model_[left_.arm().torso], pose_.local, events_, pose_.root_translation);
+  const int keyframed = keyframes_.update(t, pose_.local, pose_.root_translation);
   body::local_to_model_range(skeleton_, pose_.local, pose_.root_translation, model_,
                              std::min(torso_end_, keyframed), skeleton_.size());
 }

@@ -365,7 +365,8 @@ void ArmMcp::start_retraction(Slot& s, double t, EventQueue& events) {
                std::span<const float>(finger_rates_.data(), fingers_.channels()));
 }
 
-void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> local, EventQueue& events) {
+void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> local, EventQueue& events,
+                    const body::Vec3& body_origin) {
   if (static_cast<int>(local.size()) != skeleton_.size()) return;
   if (!started_) {
     // The arm starts in its rest posture, held by the IK like the end of a retraction, so that every LMP
@@ -428,7 +429,7 @@ void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> loca
   Slot* g = source_ == Source::kGesture ? &slots_[current_] : nullptr;
   if (source_ != Source::kNone) {
     ik::ArmGoal goal;
-    goal.wrist_position = position_.cast<float>();
+    goal.wrist_position = position_.cast<float>() + body_origin;
     if (g && g->has_orientation) goal.has_orientation = g->orientation.evaluate(t, &goal.hand_orientation);
     if (g && g->has_swivel) g->swivel.evaluate(t, std::span<float>(&goal.swivel, 1));
     if (ik_ran_) {

@@ -97,7 +97,10 @@ class ArmMcp {
 
   // One frame at time t (non-decreasing). `torso` is the model transform of the arm's torso joint (the
   // clavicle's parent) this frame; `local` all joints' local rotations, of which this arm's are rewritten.
-  void update(double t, const body::Transform& torso, std::span<body::Quat> local, EventQueue& events);
+  // Wrist positions are in the body frame, whose origin lies at `body_origin` in model space (the root's
+  // translation from its rest: a stance lowers it, and the gestures go with it).
+  void update(double t, const body::Transform& torso, std::span<body::Quat> local, EventQueue& events,
+              const body::Vec3& body_origin = body::Vec3::Zero());
 
   spec::Arm side() const { return arm_.side; }
   Limb limb() const { return limb_of(arm_.side); }

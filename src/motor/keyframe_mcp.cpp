@@ -86,6 +86,7 @@ void KeyframeMcp::add(const KeyframedPosture& p) {
     if (!q.coeffs().allFinite() || q.norm() < 1e-6f) throw Error(where + "invalid rotation");
   }
   if (!std::isfinite(p.blend_in) || !std::isfinite(p.blend_out)) throw Error(where + "invalid blend time");
+  if (p.root && !p.root->allFinite()) throw Error(where + "invalid root translation");
   auto free = std::find_if(slots_.begin(), slots_.end(), [](const Slot& s) { return !s.used; });
   if (free == slots_.end()) throw Error(where + "all " + std::to_string(kMaxPostures) + " slots are in use");
   free->used = true;
@@ -96,10 +97,13 @@ void KeyframeMcp::add(const KeyframedPosture& p) {
   free->rotations.assign(p.rotations.begin(), p.rotations.end());
   free->blend_in = std::max(0.0, p.blend_in);
   free->blend_out = std::max(0.0, p.blend_out);
+  free->hold = p.hold;
+  free->root = p.root;
+  free->began = false;
   added_[static_cast<std::size_t>(free - slots_.begin())] = order_++;
 }
 
-int KeyframeMcp::update(double t, std::span<Quat> local) {
+int KeyframeMcp::update(double t, std::span<Quat> local, body::Vec3& root_translation) {
   int lowest = skeleton_.size();
   if (static_cast<int>(local.size()) != skeleton_.size()) return lowest;
   // In the order added: a later posture writes over an earlier one.
@@ -121,7 +125,7 @@ int KeyframeMcp::update(double t, std::span<Quat> local) {
     // How much of the posture shows: blending in before its first frame, out after its last.
     float weight = 1.0f;
     if (t < first) weight = s.blend_in > 0.0 ? smooth((t - (first - s.blend_in)) / s.blend_in) : 1.0f;
-    if (t > last) weight = s.blend_out > 0.0 ? 1.0f - smooth((t - last) / s.blend_out) : 0.0f;
+    if (t > last && !s.hold) weight = s.blend_out > 0.0 ? 1.0f - smooth((t - last) / s.blend_out) : 0.0f;
     const KeyframeSample at = sample_keyframes(s.times, t);
     const std::size_t nj = s.joints.size();
     for (std::size_t j = 0; j < nj; ++j) {
@@ -134,7 +138,20 @@ int KeyframeMcp::update(double t, std::span<Quat> local) {
       local[joint] = skeleton_.clamp(joint, q);
       lowest = std::min(lowest, joint);
     }
-    if (t >= last + s.blend_out) s.used = false;
+    if (s.root) {
+      // From where the root was as the posture began (nothing else moves the root).
+      if (!s.began) s.root_from = root_translation;
+      root_translation = s.root_from + (*s.root - s.root_from) * weight;
+      lowest = 0;
+    }
+    s.began = true;
+    if (!s.hold && t >= last + s.blend_out) s.used = false;
+    if (s.hold && t >= first) {
+      // In full: the holding postures added before it are over.
+      for (int i = 0; i < kMaxPostures; ++i) {
+        if (slots_[i].used && slots_[i].hold && added_[i] < added_[order[k]]) slots_[i].used = false;
+      }
+    }
   }
   return lowest;
 }

@@ -10,6 +10,8 @@
 
 #include <coverbal/spec.h>
 
+#include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -40,6 +42,10 @@ struct KeyframedPosture {
   std::span<const double> times;           // the frames' times on the engine's clock, increasing
   std::span<const body::Quat> rotations;   // frame-major: times x joints
   double blend_in = 0.0, blend_out = 0.0;  // s before the first frame and after the last
+  // A posture that holds (a stance): after its last frame it stays, until a later holding posture is in
+  // full (reached its first frame); blend_out is not used.
+  bool hold = false;
+  std::optional<body::Vec3> root;  // the root's translation it holds the body at (metres), if it moves it
 };
 
 class KeyframeMcp {
@@ -51,11 +57,12 @@ class KeyframeMcp {
   // Set-up: throws coverbal::Error for a posture without frames or joints, unknown joints, times that do
   // not increase, sizes that do not match, or when kMaxPostures postures are still to come or running.
   void add(const KeyframedPosture& posture);
-  // One frame: every posture from its blend-in to the end of its blend-out writes its joints of `local`
-  // over what is there (a later-added one over an earlier one); one past its blend-out is done. Returns the
-  // lowest joint index written (skeleton.size() when none), from which the pose's forward kinematics must
-  // run again.
-  int update(double t, std::span<body::Quat> local);
+  // One frame: every posture from its blend-in to the end of its blend-out (a holding one: until a later
+  // holding one is in full) writes its joints of `local` and its root translation over what is there (a
+  // later-added one over an earlier one); one past its blend-out is done. Returns the lowest joint index
+  // written (0 when the root moved; skeleton.size() when nothing), from which the pose's forward kinematics
+  // must run again.
+  int update(double t, std::span<body::Quat> local, body::Vec3& root_translation);
   bool active() const;
 
  private:
@@ -67,6 +74,10 @@ class KeyframeMcp {
     std::vector<double> times;
     std::vector<body::Quat> rotations;
     double blend_in = 0.0, blend_out = 0.0;
+    bool hold = false;
+    std::optional<body::Vec3> root;
+    bool began = false;
+    body::Vec3 root_from = body::Vec3::Zero();  // the root's translation as the posture began
   };
   const body::Skeleton& skeleton_;
   std::array<Slot, kMaxPostures> slots_;

@@ -366,6 +366,19 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
     program.end = g.end;
     p.gazes.push_back(std::move(program));
   }
+  for (const bml::StanceBehavior& st : t.stances) {
+    const bml::Behavior& behavior = b.behaviors[st.behavior];
+    const bml::Stance* stance = model_.postures.find(st.stance);
+    if (stance == nullptr) {
+      const bml::Attribute* a = behavior.attribute("stance.type");
+      warn(b.id + ":" + behavior.id, bml::WarningType::kCannotCreateBehavior,
+           "coverbal has no stance " + st.stance + " (it takes " + model_.postures.names() +
+               "): it is not performed, its sync points follow its schedule",
+           a != nullptr ? a->where : behavior.where);
+      continue;
+    }
+    p.stances.push_back({-1, behavior.id, stance, st.start, st.end});
+  }
   p.diagnostics.insert(p.diagnostics.end(), t.notes.begin(), t.notes.end());
   p.utterance = std::move(t.utterance);
   p.speech_start = t.speech_start;
@@ -417,10 +430,11 @@ void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& va
     log.push(event_of(f, utterance));
   }
   for (GazeProgram& g : block.gazes) g.utterance = utterance;
+  for (StanceProgram& s : block.stances) s.utterance = utterance;
   active_.push_back({utterance,
                      bml::BlockFeedback(std::move(block.block), std::move(block.schedule),
                                         std::move(block.tracking), model_.production.stroke_offset),
-                     std::move(block.gazes)});
+                     std::move(block.gazes), std::move(block.stances)});
   log.observe(true);
 }
 
@@ -450,6 +464,11 @@ void BmlBlocks::frame(double t, PerformanceLog& log, MotorDispatch& dispatch) {
           g.relax += e.time;
           g.end += e.time;
           dispatch.queue_gaze(g, t, log);
+        }
+        for (StanceProgram s : a.stances) {
+          s.start += e.time;
+          s.end += e.time;
+          dispatch.queue_stance(s, t, log);
         }
       }
       // What fell due before this event goes first: the stream stays in time order.

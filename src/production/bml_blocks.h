@@ -39,6 +39,7 @@ struct PreparedBlock {
   std::vector<bml::Tracking> tracking;
   std::vector<std::optional<GesturePlan>> plans;  // per behaviour: its movement as planned, if it is one
   std::vector<GazeProgram> gazes;                 // times from the block's start
+  std::vector<StanceProgram> stances;             // times from the block's start
 };
 
 class BmlBlocks {
@@ -60,7 +61,8 @@ class BmlBlocks {
   void refuse(PreparedBlock block, const std::vector<spec::Diagnostic>& diagnostics, double t,
               PerformanceLog& log) const;
   // The frame at time t: the events pushed since the last frame are read and the feedback they make is
-  // pushed; a block that began hands its gazes to `dispatch`. Allocates nothing when no block is followed.
+  // pushed; a block that began hands its gazes and stances to `dispatch`. Allocates nothing when no block is
+  // followed.
   void frame(double t, PerformanceLog& log, MotorDispatch& dispatch);
   bool empty() const { return active_.empty(); }
 
@@ -68,7 +70,8 @@ class BmlBlocks {
   struct Active {
     int utterance = -1;
     bml::BlockFeedback feedback;
-    std::vector<GazeProgram> gazes;  // handed to the head as the block begins
+    std::vector<GazeProgram> gazes;      // handed to the head as the block begins
+    std::vector<StanceProgram> stances;  // handed to the keyframed-posture MCP as it begins
   };
   const Model::Parts& model_;
   bml::Targets targets_;

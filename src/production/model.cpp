@@ -18,12 +18,13 @@ namespace coverbal {
 
 namespace {
 
-constexpr std::array<std::string_view, 12> kFiles = {"skeleton.json",         "ik/arm.json",
+constexpr std::array<std::string_view, 13> kFiles = {"skeleton.json",         "ik/arm.json",
                                                      "motor/mcp.json",        "motor/trajectory.json",
                                                      "murml/vocabulary.json", "murml/handshapes.json",
                                                      "face/channels.json",    "face/visemes.json",
                                                      "face/face.json",        "production/production.json",
-                                                     "bml/gestuary.xml",      "bml/targets.json"};
+                                                     "bml/gestuary.xml",      "bml/targets.json",
+                                                     "bml/postures.json"};
 
 bool is_model_file(std::string_view path) {
   return std::find(kFiles.begin(), kFiles.end(), path) != kFiles.end();
@@ -74,6 +75,10 @@ Model::Parts::Parts(const std::function<File(std::string_view)>& file)
       targets([&] {
         const File f = file("bml/targets.json");
         return bml::Targets::from_json(f.text, f.name);
+      }()),
+      postures([&] {
+        const File f = file("bml/postures.json");
+        return bml::Postures::from_json(f.text, skeleton, f.name);
       }()) {
   for (int j = 0; j < skeleton.size(); ++j) joint_names.push_back(skeleton.name(j));
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bml/gestuary.h"
+#include "bml/postures.h"
 #include "bml/targets.h"
 #include "body/skeleton.h"
 #include "face/face_model.h"
@@ -33,6 +34,7 @@ struct Model::Parts {
   production::ProductionParams production;
   bml::Gestuary gestuary;  // BML's lexemes as MURML templates on the vocabulary
   bml::Targets targets;    // the scene's targets an engine starts with
+  bml::Postures postures;  // the stances of postureShift on the skeleton
   std::vector<std::string> joint_names;
 
   // A model file's text and the name errors give it ("skeleton.json", or the caller's path).

@@ -49,8 +49,15 @@ void MotorDispatch::queue_keyframes(GestureEntry& g, double now, PerformanceLog&
     // It blends in before its first frame, as far as the time left allows, and out after its last.
     const double blend_in = std::clamp(key_times_.front() - now, 0.0, kLead);
     try {
-      agent_.keyframes().add(
-          {g.id, track.mode, track.joints, key_times_, track.rotations, blend_in, kReturn});
+      motor::KeyframedPosture posture;
+      posture.id = g.id;
+      posture.mode = track.mode;
+      posture.joints = track.joints;
+      posture.times = key_times_;
+      posture.rotations = track.rotations;
+      posture.blend_in = blend_in;
+      posture.blend_out = kReturn;
+      agent_.keyframes().add(posture);
     } catch (const Error& e) {
       log.warn(now, g.utterance, g.chunk, g.record.id,
                "gesture '" + g.record.id + "': its keyframed posture is left out: " + e.what());
@@ -187,6 +194,25 @@ void MotorDispatch::queue_gaze(const GazeProgram& gaze, double now, PerformanceL
   if (gaze.shift) {
     rest_gaze_ = at;
     rest_influence_ = gaze.influence;
+  }
+}
+
+void MotorDispatch::queue_stance(const StanceProgram& stance, double now, PerformanceLog& log) {
+  key_times_.assign(1, std::max(stance.end, now + 1e-3));
+  motor::KeyframedPosture posture;
+  posture.id = next_gaze_id_--;
+  posture.mode = spec::KeyframeMode::kSpline;
+  posture.joints = stance.stance->joints;
+  posture.times = key_times_;
+  posture.rotations = stance.stance->rotations;
+  posture.blend_in = key_times_.front() - std::max(now, stance.start);
+  posture.hold = true;
+  posture.root = stance.stance->root;
+  try {
+    agent_.keyframes().add(posture);
+  } catch (const Error& e) {
+    log.warn(now, stance.utterance, -1, stance.id,
+             "posture shift '" + stance.id + "' is left out: " + e.what());
   }
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bml/postures.h"
 #include "motor/agent.h"
 #include "production/blackboard.h"
 #include "production/face_mixer.h"
@@ -33,6 +34,14 @@ struct GazeProgram {
   double start = 0.0, ready = 0.0, relax = 0.0, end = 0.0;
 };
 
+// A stance to take (a BML postureShift): the body blends into it from start to end and holds it.
+struct StanceProgram {
+  int utterance = -1;
+  std::string id;
+  const bml::Stance* stance = nullptr;  // in the model's postures
+  double start = 0.0, end = 0.0;
+};
+
 class MotorDispatch {
  public:
   MotorDispatch(const Model::Parts& model, motor::Agent& agent, FaceMixer& face);
@@ -47,6 +56,8 @@ class MotorDispatch {
 
   // Hands a gaze to the head's MCP at time `now` (its times not before now).
   void queue_gaze(const GazeProgram& gaze, double now, PerformanceLog& log);
+  // Hands a stance to the keyframed-posture MCP at time `now`.
+  void queue_stance(const StanceProgram& stance, double now, PerformanceLog& log);
 
   // The motor layer's events since the last frame, onto the blackboard.
   void drain(Blackboard& board, PerformanceLog& log);
@@ -76,7 +87,7 @@ class MotorDispatch {
   // and how much of the body turned to it.
   body::Vec3 rest_gaze_ = body::Vec3::UnitZ();
   motor::GazeInfluence rest_influence_ = motor::GazeInfluence::kNeck;
-  int next_gaze_id_ = -1;  // head gestures of gazes count down (gestures count up from 0)
+  int next_gaze_id_ = -1;  // motor programs of gazes and stances count down (gestures count up from 0)
 };
 
 }  // namespace coverbal::production

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <span>
 #include <vector>
 
 #include "../support/alloc_counter.h"
@@ -15,6 +16,20 @@ namespace {
 
 using body::Quat;
 using body::Vec3;
+
+KeyframedPosture posture(int id, spec::KeyframeMode mode, std::span<const int> joints,
+                         std::span<const double> times, std::span<const Quat> rotations, double in = 0.0,
+                         double out = 0.0) {
+  KeyframedPosture p;
+  p.id = id;
+  p.mode = mode;
+  p.joints = joints;
+  p.times = times;
+  p.rotations = rotations;
+  p.blend_in = in;
+  p.blend_out = out;
+  return p;
+}
 
 float value_at(spec::KeyframeMode mode, const std::vector<double>& times, const std::vector<float>& v,
                double t) {
@@ -72,12 +87,13 @@ TEST(KeyframeMcp, BlendsInFromWhereTheJointsArePlaysItsFramesAndBlendsOut) {
   const std::vector<int> joints = {elbow};
   const std::vector<double> times = {1.0, 2.0};
   const std::vector<Quat> rotations = {held, Quat::Identity()};
-  mcp.add({7, spec::KeyframeMode::kLinear, joints, times, rotations, 0.5, 0.5});
+  mcp.add(posture(7, spec::KeyframeMode::kLinear, joints, times, rotations, 0.5, 0.5));
   std::vector<Quat> local(static_cast<std::size_t>(s.size()), Quat::Identity());
   const Quat start = s.clamp(elbow, body::axis_angle(Vec3::UnitX(), -0.3f));
+  body::Vec3 root = Vec3::Zero();
   const auto at = [&](double t) {
     local[static_cast<std::size_t>(elbow)] = start;  // what the arm's own program writes every frame
-    return mcp.update(t, local);
+    return mcp.update(t, local, root);
   };
   EXPECT_EQ(at(0.4), s.size());  // not yet: nothing written
   EXPECT_LT(body::rotation_distance(local[elbow], start), 1e-6f);
@@ -101,19 +117,22 @@ TEST(KeyframeMcp, RefusesWhatItCannotPlayAndAllocatesNothingPerFrame) {
   const std::vector<int> joints = {s.require("r_elbow")};
   const std::vector<double> times = {1.0, 0.5};
   const std::vector<Quat> two = {Quat::Identity(), Quat::Identity()};
-  EXPECT_THROW(mcp.add({1, spec::KeyframeMode::kLinear, joints, times, two}), Error);  // times decrease
+  EXPECT_THROW(mcp.add(posture(1, spec::KeyframeMode::kLinear, joints, times, two)),
+               Error);  // times decrease
   const std::vector<double> one_time = {1.0};
-  EXPECT_THROW(mcp.add({1, spec::KeyframeMode::kLinear, joints, one_time, two}), Error);  // sizes
+  EXPECT_THROW(mcp.add(posture(1, spec::KeyframeMode::kLinear, joints, one_time, two)), Error);  // sizes
   const std::vector<int> unknown = {999};
   const std::vector<Quat> one = {Quat::Identity()};
-  EXPECT_THROW(mcp.add({1, spec::KeyframeMode::kLinear, unknown, one_time, one}), Error);
+  EXPECT_THROW(mcp.add(posture(1, spec::KeyframeMode::kLinear, unknown, one_time, one)), Error);
   for (int i = 0; i < KeyframeMcp::kMaxPostures; ++i)
-    mcp.add({i, spec::KeyframeMode::kSpline, joints, one_time, one});
-  EXPECT_THROW(mcp.add({9, spec::KeyframeMode::kSpline, joints, one_time, one}), Error);  // all slots used
+    mcp.add(posture(i, spec::KeyframeMode::kSpline, joints, one_time, one));
+  EXPECT_THROW(mcp.add(posture(9, spec::KeyframeMode::kSpline, joints, one_time, one)),
+               Error);  // all slots used
   std::vector<Quat> local(static_cast<std::size_t>(s.size()), Quat::Identity());
-  mcp.update(0.5, local);
+  Vec3 root = Vec3::Zero();
+  mcp.update(0.5, local, root);
   const coverbal::testing::AllocationCounter frames;
-  for (double t = 0.5; t < 1.5; t += 1.0 / 60.0) mcp.update(t, local);
+  for (double t = 0.5; t < 1.5; t += 1.0 / 60.0) mcp.update(t, local, root);
   EXPECT_EQ(frames.count(), 0u);
 }
 

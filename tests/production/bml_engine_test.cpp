@@ -657,3 +657,75 @@ TEST(EngineBml, PointingAimsTheIndexFingerAtItsTargetWithTheHandOnItsSide) {
 
 }  // namespace
 }  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+TEST(EngineBml, APostureShiftSitsTheBodyDownWithItsFeetWhereTheyStoodAndHoldsIt) {
+  Engine e;
+  const body::Skeleton& s = builtin::skeleton();
+  e.advance(0.0);
+  const auto standing = model_pose(e);
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <postureShift id="p" start="0.5" end="2"><stance type="SITTING"/></postureShift></bml>)",
+                                      "sit.xml");
+  ASSERT_TRUE(r.ok());
+  for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
+  std::vector<Event> events;
+  run_until(e, 1.2, events);
+  const auto halfway = model_pose(e);
+  run_until(e, 6.0, events);  // long after its end: still sitting
+  const auto sitting = model_pose(e);
+  for (const char* side : {"l", "r"}) {
+    const int ankle = s.require(std::string(side) + "_ankle"), knee = s.require(std::string(side) + "_knee"),
+              hip = s.require(std::string(side) + "_hip");
+    EXPECT_NEAR((sitting[ankle].translation - standing[ankle].translation).norm(), 0.0, 0.05) << side;
+    EXPECT_NEAR(sitting[knee].translation.y(), sitting[hip].translation.y(), 0.05) << side;  // thighs level
+    EXPECT_LT(sitting[hip].translation.y(), standing[hip].translation.y() - 0.35) << side;
+    EXPECT_LT(halfway[hip].translation.y(), standing[hip].translation.y() - 0.02) << side;  // on its way
+    EXPECT_GT(halfway[hip].translation.y(), sitting[hip].translation.y() + 0.02) << side;
+  }
+  EXPECT_TRUE(e.idle());
+  // The arms' places are the body's: they go down with it, their joints as they were.
+  const auto rest = [&](const char* joint) {
+    const auto& sh = sitting[s.require(joint)].translation - sitting[s.require("sacroiliac")].translation;
+    const auto& st = standing[s.require(joint)].translation - standing[s.require("sacroiliac")].translation;
+    return (sh - st).norm();
+  };
+  EXPECT_LT(rest("r_wrist"), 1e-3);
+  EXPECT_LT(rest("l_wrist"), 1e-3);
+  // And up again.
+  ASSERT_TRUE(e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="c">
+    <postureShift id="p" start="0" end="1"><stance type="STANDING"/></postureShift></bml>)",
+                           "stand.xml")
+                  .ok());
+  run_until(e, 8.0, events);
+  const auto again = model_pose(e);
+  const int pelvis = s.require("sacroiliac");
+  EXPECT_NEAR((again[pelvis].translation - standing[pelvis].translation).norm(), 0.0, 1e-3);
+  for (const Event& x : events) {
+    if (x.kind == Event::Kind::kBmlFeedback) {
+      EXPECT_EQ(x.text.find("warningFeedback"), std::string::npos) << x.text;
+    }
+  }
+}
+
+TEST(EngineBml, AStanceCoverbalCannotTakeIsAWarning) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
+    <postureShift id="p"><stance type="LYING"/></postureShift></bml>)",
+                                      "lie.xml");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_NE(
+      r.diagnostics[0].message.find("coverbal has no stance LYING (it takes STANDING, SITTING, CROUCHING)"),
+      std::string::npos)
+      << r.diagnostics[0].message;
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  EXPECT_NE(find(f, "b:p:end"), nullptr);
+  EXPECT_EQ(f.back()->bml_id, "b:end");
+}
+
+}  // namespace
+}  // namespace coverbal

@@ -49,7 +49,7 @@ TEST(Model, TheBuiltInModelIsBuiltOnceAndNamesItsJointsAndChannels) {
   ASSERT_EQ(a->joint_names().size(), 57u);
   EXPECT_EQ(a->joint_names()[0], "humanoid_root");
   EXPECT_EQ(a->face_channels().size(), a->parts().face.channels().size());
-  EXPECT_EQ(Model::file_paths().size(), 12u);
+  EXPECT_EQ(Model::file_paths().size(), 13u);
   for (const std::string_view path : Model::file_paths()) EXPECT_NO_THROW(data::file(path)) << path;
 }
 

@@ -42,6 +42,7 @@ const std::vector<std::string> kPassing = {
     "core/testgazewaist.xml",
     "core/testnodlong.xml",
     "core/testpoint.xml",
+    "core/testpose.xml",
     "core/testshortbeh.xml",
     "core/testspeech.xml",
     "core/testspeech2.xml",
