@@ -1,5 +1,6 @@
 #include "bml/postures.h"
 
+#include "bml/named.h"
 #include "common/error.h"
 #include "common/json_reader.h"
 
@@ -39,17 +40,8 @@ Postures Postures::from_json(std::string_view text, const body::Skeleton& skelet
   });
 }
 
-const Stance* Postures::find(std::string_view name) const {
-  for (const Stance& s : stances_) {
-    if (s.name == name) return &s;
-  }
-  return nullptr;
-}
+const Stance* Postures::find(std::string_view name) const { return find_named(stances_, name); }
 
-std::string Postures::names() const {
-  std::string out;
-  for (const Stance& s : stances_) out += (out.empty() ? "" : ", ") + s.name;
-  return out;
-}
+std::string Postures::names() const { return names_of(stances_); }
 
 }  // namespace coverbal::bml

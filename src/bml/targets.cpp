@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bml/named.h"
 #include "common/error.h"
 #include "common/json_reader.h"
 
@@ -28,12 +29,7 @@ Targets Targets::from_json(std::string_view text, std::string_view source) {
   });
 }
 
-const Target* Targets::find(std::string_view name) const {
-  for (const Target& t : targets_) {
-    if (t.name == name) return &t;
-  }
-  return nullptr;
-}
+const Target* Targets::find(std::string_view name) const { return find_named(targets_, name); }
 
 bool Targets::set(std::string_view name, const body::Vec3& position) {
   if (name.empty() || !position.allFinite()) return false;
@@ -47,10 +43,6 @@ bool Targets::set(std::string_view name, const body::Vec3& position) {
   return true;
 }
 
-std::string Targets::names() const {
-  std::string out;
-  for (const Target& t : targets_) out += (out.empty() ? "" : ", ") + t.name;
-  return out;
-}
+std::string Targets::names() const { return names_of(targets_); }
 
 }  // namespace coverbal::bml
