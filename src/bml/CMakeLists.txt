@@ -4,6 +4,6 @@
 # stances of postureShift (data/bml/postures.json).
 coverbal_module(bml
   SOURCES block.cpp behaviors.cpp reader.cpp docs.cpp schedule.cpp feedback.cpp layout.cpp translate.cpp
-    block_feedback.cpp gestuary.cpp targets.cpp postures.cpp
+    block_feedback.cpp gestuary.cpp targets.cpp postures.cpp pointing.cpp
   DEPS murml
   LIBS pugixml::pugixml)

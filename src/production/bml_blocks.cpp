@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "bml/layout.h"
+#include "bml/pointing.h"
 #include "bml/reader.h"
 #include "bml/schedule.h"
 #include "bml/translate.h"
@@ -111,70 +112,6 @@ bml::LayoutParams movement_params(const GesturePlan& plan, const Model::Parts& m
   return p;
 }
 
-// Centimetres from the shoulder midpoint, as MURML's numeric vectors are written.
-std::string numeric(const body::Vec3& v) {
-  return std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z());
-}
-
-// Every static constraint of a slot in a tree.
-void statics(spec::Constraint& c, spec::Slot slot, std::vector<spec::Constraint*>& out) {
-  if (c.kind == spec::NodeKind::kStatic && c.slot == slot) out.push_back(&c);
-  for (spec::Constraint& child : c.children) statics(child, slot, out);
-}
-
-// Pointing at a target: the gestuary's POINT with the hand on the target's side (or `mode`'s), its wrist
-// reaching kPointReach of the arm's length from the shoulder toward the target, the index finger along the
-// line from the wrist to the target, the palm turned down; nullopt with a warning when POINT is not in the
-// gestuary.
-constexpr float kPointReach = 0.75f;
-
-std::optional<spec::Gesture> pointing_form(const bml::Behavior& behavior, const body::Vec3& target,
-                                           const Model::Parts& model, std::vector<spec::Diagnostic>& notes) {
-  const murml::BodyVocabulary& bv = model.body_vocabulary;
-  spec::Arm arm = target.x() > bv.origin().x() ? spec::Arm::kLeft : spec::Arm::kRight;  // x: the agent's left
-  if (const bml::Attribute* mode = behavior.attribute("mode")) {
-    if (mode->value == "RIGHT_HAND") arm = spec::Arm::kRight;
-    if (mode->value == "LEFT_HAND") arm = spec::Arm::kLeft;
-    if (mode->value == "BOTH_HANDS") {
-      notes.push_back({spec::Severity::kWarning, mode->where,
-                       "pointing with both hands is made with the hand on the target's side"});
-    }
-  }
-  bml::Behavior point;
-  point.kind = bml::BehaviorKind::kGesture;
-  point.id = behavior.id;
-  point.where = behavior.where;
-  point.attributes = {{"lexeme", "POINT", behavior.where},
-                      {"mode", arm == spec::Arm::kRight ? "RIGHT_HAND" : "LEFT_HAND", behavior.where}};
-  bml::Instance instance = model.gestuary.instantiate(point);
-  notes.insert(notes.end(), instance.diagnostics.begin(), instance.diagnostics.end());
-  if (!instance.gesture || !instance.gesture->constraints) return std::nullopt;
-  spec::Gesture g = std::move(*instance.gesture);
-  const body::Vec3 shoulder = bv.shoulder(arm);
-  body::Vec3 toward = target - shoulder;
-  if (toward.norm() < 1e-3f) toward = body::Vec3::UnitZ();
-  const body::Vec3 wrist = shoulder + toward.normalized() * (kPointReach * bv.arm_length(arm));
-  body::Vec3 finger = target - wrist;
-  if (finger.norm() < 1e-3f) finger = toward;
-  finger.normalize();
-  // The palm down, perpendicular to the finger.
-  body::Vec3 palm = -body::Vec3::UnitY() + body::Vec3::UnitY().dot(finger) * finger;
-  if (palm.norm() < 1e-3f) palm = body::Vec3::UnitZ();  // pointing straight up or down: the palm forward
-  palm.normalize();
-  const auto set = [&](spec::Slot slot, const std::string& value) {
-    std::vector<spec::Constraint*> found;
-    statics(*g.constraints, slot, found);
-    for (spec::Constraint* c : found) {
-      c->value = value;
-      c->mode = spec::StaticMode::kDefault;
-    }
-  };
-  set(spec::Slot::kHandLocation, numeric((wrist - bv.origin()) * 100.0f));
-  set(spec::Slot::kExtFingerOrientation, numeric(finger));
-  set(spec::Slot::kPalmOrientation, numeric(palm));
-  return g;
-}
-
 // An expression's attack, sustain and decay from its keyframed face weights (the strongest frame first
 // reached, last held, the last frame), as the engine will play them; `p` unchanged without face keyframes.
 bml::LayoutParams expression_params(const GesturePlan& plan, bml::LayoutParams p) {
@@ -268,7 +205,8 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
       const bml::Attribute* name = behavior.attribute("target");
       const bml::Target* target = name != nullptr ? targets_.find(name->value) : nullptr;
       if (target == nullptr) return std::nullopt;  // NO_SUCH_TARGET (below)
-      return pointing_form(behavior, target->position, model_, diagnostics);
+      return bml::pointing_form(behavior, target->position, model_.gestuary, model_.body_vocabulary,
+                                diagnostics);
     }
     bml::Instance instance = model_.gestuary.instantiate(behavior);
     diagnostics = std::move(instance.diagnostics);

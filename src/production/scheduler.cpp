@@ -36,13 +36,17 @@ GestureTiming timed_synchrony(GesturePlan& plan, const spec::Timing& timing, con
 
 namespace {
 
-// Its strokes are done and what still moves retracts: every chunk uttered (its phrase may still be
-// ending: the next one's speech waits for it, place()), every gesture past its hold.
+// Its words are spoken, its strokes done, and what still moves retracts: every chunk executing or over and
+// past its last word (the phrase's trailing silence may still play: the next one's speech waits for it,
+// place()), every gesture past its hold.
 bool subsiding(const UtteranceEntry& u, double t, Blackboard& board) {
   if (!u.started) return false;
   for (int k = 0; k < u.chunk_count; ++k) {
     const ChunkEntry* c = board.chunk(u.first_chunk + k);
-    if (c != nullptr && !c->dropped && c->state < ChunkState::kInExec) return false;
+    if (c == nullptr || c->dropped) continue;
+    if (c->state < ChunkState::kInExec || c->plan == nullptr) return false;
+    const auto& words = c->plan->phrase.words;
+    if (!words.empty() && t < c->speech_start + c->plan->phrase.seconds(words.back().end)) return false;
   }
   for (const int id : u.gestures) {
     const GestureEntry* g = board.gesture(id);
