@@ -194,8 +194,8 @@ std::string_view describe(Performance p) {
       return "a gaze program of the head at a scene target, turning as much of the body as its influence "
              "says";
     case Performance::kStance:
-      return "the body blends from start to end into its `<stance>` (STANDING, SITTING, CROUCHING: "
-             "data/bml/postures.json) and holds it; `<pose>` is not performed (a warning)";
+      return "the body blends from start to end into its `<stance>` (the stances of data/bml/postures.json) "
+             "and holds it; `<pose>` is not performed (a warning)";
     case Performance::kClock:
       return "nothing moves: its sync points come on the clock";
     case Performance::kNotPerformed:
