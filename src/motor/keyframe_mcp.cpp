@@ -100,6 +100,8 @@ void KeyframeMcp::add(const KeyframedPosture& p) {
   free->hold = p.hold;
   free->root = p.root;
   free->began = false;
+  free->from.assign(p.joints.size(), Quat::Identity());
+  free->wrote.assign(p.joints.size(), Quat::Identity());
   added_[static_cast<std::size_t>(free - slots_.begin())] = order_++;
 }
 
@@ -133,9 +135,13 @@ int KeyframeMcp::update(double t, std::span<Quat> local, body::Vec3& root_transl
         return s.rotations[static_cast<std::size_t>(f) * nj + j];
       };
       const int joint = s.joints[j];
+      // The blend's base: what another program wrote this frame (an arm's IK), else the joint as the
+      // posture began (what this posture wrote last frame is not a base: the blend would run ahead).
+      if (!s.began || !(local[joint].coeffs() == s.wrote[j].coeffs())) s.from[j] = local[joint];
       Quat q = keyframe_rotation(s.mode, at, frame(at.before), frame(at.a), frame(at.b), frame(at.after));
-      if (weight < 1.0f) q = local[joint].slerp(weight, q);
+      if (weight < 1.0f) q = s.from[j].slerp(weight, q);
       local[joint] = skeleton_.clamp(joint, q);
+      s.wrote[j] = local[joint];
       lowest = std::min(lowest, joint);
     }
     if (s.root) {

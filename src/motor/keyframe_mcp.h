@@ -78,6 +78,9 @@ class KeyframeMcp {
     std::optional<body::Vec3> root;
     bool began = false;
     body::Vec3 root_from = body::Vec3::Zero();  // the root's translation as the posture began
+    // Per joint: what a blend starts from (its rotation as the posture began, or what another program
+    // wrote this frame) and what this posture wrote last, to tell the two apart.
+    std::vector<body::Quat> from, wrote;
   };
   const body::Skeleton& skeleton_;
   std::array<Slot, kMaxPostures> slots_;

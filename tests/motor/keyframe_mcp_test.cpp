@@ -111,6 +111,24 @@ TEST(KeyframeMcp, BlendsInFromWhereTheJointsArePlaysItsFramesAndBlendsOut) {
   EXPECT_FALSE(mcp.active());
 }
 
+TEST(KeyframeMcp, ABlendOverAJointNoOtherProgramWritesFollowsItsCurveNotItsOwnLastFrame) {
+  const auto& s = builtin::skeleton();
+  KeyframeMcp mcp(s);
+  const int knee = s.require("l_knee");
+  const Quat bent = s.clamp(knee, body::axis_angle(Vec3::UnitX(), 1.2f));
+  const std::vector<int> joints = {knee};
+  const std::vector<double> times = {2.0};
+  const std::vector<Quat> rotations = {bent};
+  mcp.add(posture(1, spec::KeyframeMode::kLinear, joints, times, rotations, 1.0, 0.0));
+  std::vector<Quat> local(static_cast<std::size_t>(s.size()), Quat::Identity());
+  Vec3 root = Vec3::Zero();
+  // Many frames: each sees the knee as the posture left it. Half way through the blend (smoothstep 0.5),
+  // the knee is half way, as with one frame.
+  for (double t = 0.9; t < 1.5 - 1e-9; t += 1.0 / 240.0) mcp.update(t, local, root);
+  mcp.update(1.5, local, root);
+  EXPECT_NEAR(body::rotation_distance(local[knee], Quat::Identity()), 0.6f, 0.01f);
+}
+
 TEST(KeyframeMcp, RefusesWhatItCannotPlayAndAllocatesNothingPerFrame) {
   const auto& s = builtin::skeleton();
   KeyframeMcp mcp(s);
