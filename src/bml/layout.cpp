@@ -68,4 +68,17 @@ Layout estimated_layout(const Behavior& behavior, const LayoutParams& p) {
   return l;
 }
 
+FullStrength full_strength(std::span<const double> strength, double tolerance) {
+  FullStrength out;
+  for (const double s : strength) out.full = std::max(out.full, s);
+  out.first = strength.size();
+  for (std::size_t i = 0; i < strength.size(); ++i) {
+    if (strength[i] < out.full - tolerance) continue;
+    out.first = std::min(out.first, i);
+    out.last = i;
+  }
+  if (out.first == strength.size()) out.first = 0;
+  return out;
+}
+
 }  // namespace coverbal::bml

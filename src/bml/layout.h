@@ -8,6 +8,9 @@
 // Anything else: start and end, as far apart as asked.
 #pragma once
 
+#include <cstddef>
+#include <span>
+
 #include "bml/block.h"
 #include "bml/schedule.h"
 
@@ -25,5 +28,13 @@ struct LayoutParams {
 };
 
 Layout estimated_layout(const Behavior& behavior, const LayoutParams& params);
+
+// An expression's frames by strength: the largest, and the first and the last frame within `tolerance` of
+// it (its attack peak and its relax). Empty strengths give zeros.
+struct FullStrength {
+  double full = 0.0;
+  std::size_t first = 0, last = 0;
+};
+FullStrength full_strength(std::span<const double> strength, double tolerance);
 
 }  // namespace coverbal::bml

@@ -116,22 +116,15 @@ void retime_lexeme(spec::Gesture& g, double peak, double relax, double end, bool
     }
     if (frames.empty()) continue;
     std::vector<double> strength;
-    double full = 0.0;
     for (const spec::Frame& f : frames) {
       double m = 0.0;
       for (const spec::PostureEntry& e : f.posture) {
         for (const double v : e.values) m = std::max(m, std::abs(v));
       }
       strength.push_back(m);
-      full = std::max(full, m);
     }
-    // The first and the last frame at full strength.
-    std::size_t first = frames.size(), last = 0;
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      if (strength[i] < full - 1e-9) continue;
-      first = std::min(first, i);
-      last = i;
-    }
+    const FullStrength strongest = full_strength(strength, 1e-9);
+    const std::size_t first = strongest.first, last = strongest.last;
     const double t0 = frames.front().time, tp = frames[first].time, tr = frames[last].time,
                  te = frames.back().time;
     if (shift) frames.resize(first + 1);

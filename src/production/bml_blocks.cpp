@@ -118,19 +118,13 @@ bml::LayoutParams expression_params(const GesturePlan& plan, bml::LayoutParams p
   for (const KeyframeTrack& track : plan.keyframes) {
     const std::size_t n = track.channels.size();
     if (n == 0) continue;
-    std::vector<float> strength(track.times.size(), 0.0f);
-    float full = 0.0f;
+    std::vector<double> strength(track.times.size(), 0.0);
     for (std::size_t f = 0; f < track.times.size(); ++f) {
-      for (std::size_t c = 0; c < n; ++c) strength[f] = std::max(strength[f], track.weights[f * n + c]);
-      full = std::max(full, strength[f]);
+      for (std::size_t c = 0; c < n; ++c)
+        strength[f] = std::max<double>(strength[f], track.weights[f * n + c]);
     }
-    if (full <= 0.0f) continue;
-    std::size_t first = track.times.size(), last = 0;
-    for (std::size_t f = 0; f < track.times.size(); ++f) {
-      if (strength[f] < full - 1e-6f) continue;
-      first = std::min(first, f);
-      last = f;
-    }
+    const auto [full, first, last] = bml::full_strength(strength, 1e-6);
+    if (full <= 0.0) continue;
     p.attack = track.times[first];
     p.sustain = track.times[last] - track.times[first];
     p.decay = track.end() - track.times[last];
