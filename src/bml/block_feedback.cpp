@@ -13,6 +13,9 @@ BlockFeedback::BlockFeedback(Block block, Schedule schedule, std::vector<Trackin
       stroke_offset_(stroke_offset) {
   progress_.resize(block_.behaviors.size());
   for (std::size_t i = 0; i < progress_.size(); ++i) progress_[i].points = block_.behaviors[i].sync_points();
+  for (const std::size_t i : speech_order(block_, schedule_)) {
+    if (tracking_[i] == Tracking::kSpeech) speeches_.push_back(i);
+  }
 }
 
 int BlockFeedback::movement(const std::string& gesture) const {
@@ -78,21 +81,25 @@ void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
       on_time(e.time, out);
       return;
     }
-    case Event::Kind::kSpeechStart:
-      for (std::size_t i = 0; i < tracking_.size(); ++i) {
-        if (tracking_[i] != Tracking::kSpeech) continue;
-        reach(i, std::size_t{0}, e.time, out);
-        if (e.speech && e.speech->sample_rate > 0) {
-          progress_[i].due = e.speech->end();
-          progress_[i].due_point = progress_[i].points.size() - 1;
-        }
+    case Event::Kind::kSpeechStart: {
+      // The utterance's phrases are its speeches, in the order they are spoken.
+      if (phrases_ >= speeches_.size()) return;
+      const std::size_t i = speeches_[phrases_++];
+      reach(i, std::size_t{0}, e.time, out);
+      if (e.speech && e.speech->sample_rate > 0) {
+        progress_[i].due = e.speech->end();
+        progress_[i].due_point = progress_[i].points.size() - 1;
       }
       return;
-    case Event::Kind::kMark:
-      for (std::size_t i = 0; i < tracking_.size(); ++i) {
-        if (tracking_[i] == Tracking::kSpeech) reach(i, e.text, e.time, out);
+    }
+    case Event::Kind::kMark: {
+      const std::optional<SpeechMark> mark = speech_mark_of(e.text);
+      if (!mark) return;
+      for (const std::size_t i : speeches_) {
+        if (block_.behaviors[i].id == mark->speech) reach(i, mark->sync, e.time, out);
       }
       return;
+    }
     case Event::Kind::kPhaseStart:
     case Event::Kind::kPhaseEnd: {
       const int b = movement(e.gesture);

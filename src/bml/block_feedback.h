@@ -18,6 +18,7 @@
 #include <coverbal/engine.h>
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "bml/block.h"
@@ -66,6 +67,8 @@ class BlockFeedback {
   std::vector<Tracking> tracking_;
   double stroke_offset_;
   std::vector<Progress> progress_;
+  std::vector<std::size_t> speeches_;  // the spoken speeches, in the order of the utterance's phrases
+  std::size_t phrases_ = 0;            // phrases begun so far
   double origin_ = 0.0;
   bool started_ = false;
   bool performed_ = false;  // the utterance is done: the block ends once the clock has passed the rest

@@ -9,19 +9,23 @@ namespace coverbal::bml {
 
 namespace {
 
-// The speech mark a movement's stroke is tied to, if its `stroke` attribute names one of the performed
-// speech's marks in this block with no offset.
-const SyncRef* stroke_mark(const Behavior& b, const Behavior& speech) {
+// The time tag of the speech mark a movement's stroke is tied to, if its `stroke` attribute names a mark of
+// one of the spoken speeches of this block with no offset; "" otherwise.
+std::string stroke_mark(const Behavior& b, const Block& block, const std::vector<std::size_t>& spoken) {
   for (const SyncAttribute& a : b.timing) {
     if (a.sync != "stroke") continue;
     const SyncRef& r = a.ref;
-    if (!r.block.empty() || r.behavior != speech.id || r.offset != 0.0) return nullptr;
-    for (const TextItem& t : speech.text) {
-      if (t.kind == TextItem::Kind::kSync && t.text == r.sync) return &r;
+    if (!r.block.empty() || r.offset != 0.0) return "";
+    for (const std::size_t i : spoken) {
+      const Behavior& speech = block.behaviors[i];
+      if (speech.id != r.behavior) continue;
+      for (const TextItem& t : speech.text) {
+        if (t.kind == TextItem::Kind::kSync && t.text == r.sync) return speech_mark(speech.id, r.sync);
+      }
     }
-    return nullptr;
+    return "";
   }
-  return nullptr;
+  return "";
 }
 
 // Index of the time tag `id` among the utterance's tokens.
@@ -33,19 +37,27 @@ std::size_t tag_index(const std::vector<spec::Token>& tokens, const std::string&
 }
 
 // A time tag closing the first word after tag `onset`, inserted if none is there; its id, or "" when no word
-// follows the mark.
+// follows the mark in its phrase.
 std::string tag_after_next_word(std::vector<spec::Token>& tokens, const std::string& onset) {
   std::size_t k = tag_index(tokens, onset) + 1;
-  while (k < tokens.size() && tokens[k].kind != spec::Token::Kind::kWord) ++k;
+  while (k < tokens.size() && tokens[k].kind != spec::Token::Kind::kWord) {
+    if (tokens[k].chunkborder) return "";  // the mark ends its speech
+    ++k;
+  }
   if (k >= tokens.size()) return "";
   ++k;
-  if (k < tokens.size() && tokens[k].kind == spec::Token::Kind::kTimeTag) return tokens[k].text;
+  if (k < tokens.size() && tokens[k].kind == spec::Token::Kind::kTimeTag && !tokens[k].chunkborder)
+    return tokens[k].text;
   spec::Token t;
   t.kind = spec::Token::Kind::kTimeTag;
   t.text = onset + ".affiliate";
   t.where = tokens[k - 1].where;
   tokens.insert(tokens.begin() + static_cast<std::ptrdiff_t>(k), t);
   return t.text;
+}
+
+bool has_words(const Behavior& b) {
+  return std::any_of(b.text.begin(), b.text.end(), [](const TextItem& t) { return t.kind == TextItem::Kind::kWord; });
 }
 
 // A gaze of the block at its scheduled times.
@@ -152,6 +164,31 @@ void retime_lexeme(spec::Gesture& g, double peak, double relax, double end, bool
 
 }  // namespace
 
+std::vector<std::size_t> speech_order(const Block& block, const Schedule& schedule) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < block.behaviors.size(); ++i) {
+    const Behavior& b = block.behaviors[i];
+    if (performance(b.kind) == Performance::kSpeech && has_words(b)) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return schedule.behaviors[x].times.front() < schedule.behaviors[y].times.front();
+  });
+  return order;
+}
+
+std::string speech_mark(std::string_view speech, std::string_view sync) {
+  std::string tag(speech);
+  tag += ':';
+  tag += sync;
+  return tag;
+}
+
+std::optional<SpeechMark> speech_mark_of(std::string_view tag) {
+  const std::size_t colon = tag.find(':');
+  if (colon == std::string_view::npos) return std::nullopt;
+  return SpeechMark{tag.substr(0, colon), tag.substr(colon + 1)};
+}
+
 Performance performance(BehaviorKind k) {
   switch (k) {
     case BehaviorKind::kSpeech:
@@ -179,7 +216,8 @@ Performance performance(BehaviorKind k) {
 std::string_view describe(Performance p) {
   switch (p) {
     case Performance::kSpeech:
-      return "spoken, its `<sync>` marks sample-exact (the first speech of a block; another is a warning)";
+      return "spoken, its `<sync>` marks sample-exact: each speech of a block its own phrase, where the "
+             "schedule puts it (one voice: a speech that would overlap the one before waits for it, a warning)";
     case Performance::kMovement:
       return "performed by the motor layer as a MURML gesture: a lexeme of the gestuary, its own MURML, or "
              "pointing's form (arms, head, keyframed postures, the face's expressions)";
@@ -240,23 +278,39 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
         {WarningType::kCannotCreateBehavior, block.id + ":" + b.id, std::move(why), b.where});
   };
 
-  const Behavior* speech = nullptr;
-  for (std::size_t i = 0; i < n; ++i) {
+  // Each speech one phrase, in the order they are spoken: a border closes the one before it. A speech
+  // without words says nothing: its sync points are the clock's.
+  const std::vector<std::size_t> spoken = speech_order(block, schedule);
+  for (std::size_t k = 0; k < spoken.size(); ++k) {
+    const std::size_t i = spoken[k];
     const Behavior& b = block.behaviors[i];
-    if (performance(b.kind) != Performance::kSpeech) continue;
-    if (speech != nullptr) {
-      leave_out(b, "coverbal speaks one speech behaviour per block; '" + b.id +
-                       "' is not spoken (its sync points follow its schedule)");
-      continue;
+    const ScheduledBehavior& s = schedule.behaviors[i];
+    if (k > 0) {
+      const std::size_t before = spoken[k - 1];
+      const Behavior& previous = block.behaviors[before];
+      spec::Token border;
+      border.kind = spec::Token::Kind::kTimeTag;
+      border.text = speech_mark(previous.id, "-border");
+      border.chunkborder = true;
+      border.where = previous.where;
+      out.utterance.tokens.push_back(std::move(border));
+      const double previous_end = schedule.behaviors[before].times.back();
+      if (s.times.front() < previous_end - 1e-6) {
+        out.warnings.push_back({WarningType::kImpossibleToSchedule, block.id + ":" + b.id,
+                                "starts " + std::to_string(s.times.front()) + " s into the block, while " +
+                                    previous.id + " speaks (until " + std::to_string(previous_end) +
+                                    " s): one voice says one phrase at a time, so it begins when that one ends",
+                                b.where});
+      }
     }
-    speech = &b;
     out.tracking[i] = Tracking::kSpeech;
     out.utterance.kind = spec::DocumentKind::kUtterance;
-    out.speech_start = schedule.behaviors[i].times.front();
+    out.speech_starts.push_back(s.times.front());
     for (const TextItem& t : b.text) {
       spec::Token token;
-      token.kind = t.kind == TextItem::Kind::kWord ? spec::Token::Kind::kWord : spec::Token::Kind::kTimeTag;
-      token.text = t.text;
+      const bool word = t.kind == TextItem::Kind::kWord;
+      token.kind = word ? spec::Token::Kind::kWord : spec::Token::Kind::kTimeTag;
+      token.text = word ? t.text : speech_mark(b.id, t.text);
       token.where = t.where;
       out.utterance.tokens.push_back(std::move(token));
     }
@@ -303,11 +357,11 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     // Arms only: the paper's synchrony of a chunk places arm movements; head and face follow the schedule.
     const bool arms = b.kind == BehaviorKind::kGesture || b.kind == BehaviorKind::kPointing ||
                       b.kind == BehaviorKind::kMurmlGesture;
-    const SyncRef* mark = speech != nullptr && arms ? stroke_mark(b, *speech) : nullptr;
+    const std::string mark = arms ? stroke_mark(b, block, spoken) : "";
     std::string end;
-    if (mark != nullptr) end = tag_after_next_word(out.utterance.tokens, mark->sync);
+    if (!mark.empty()) end = tag_after_next_word(out.utterance.tokens, mark);
     if (!end.empty()) {
-      g->affiliate = spec::Affiliate{mark->sync, end, "", b.where};
+      g->affiliate = spec::Affiliate{mark, end, "", b.where};
     } else {
       // From strokeStart to relax: the stroke, then its hold.
       const auto at = [&](std::string_view point, double otherwise) {

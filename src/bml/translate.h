@@ -1,7 +1,8 @@
-// A scheduled BML block as the utterance coverbal's production model performs (Kopp & Wachsmuth 2004): the
-// block's speech becomes the utterance's words, its <sync> marks time tags; a movement whose stroke is tied
-// to a mark of that speech is bound to the words after the mark by an affiliate (the paper's synchrony,
-// from the real synthesized timing), every other movement is timed in seconds from the block's start by the
+// A scheduled BML block as the utterance coverbal's production model performs (Kopp & Wachsmuth 2004): each
+// of the block's speeches becomes one chunk of the utterance (its own intonation phrase, begun where the
+// schedule says, in the order they start), its <sync> marks time tags; a movement whose stroke is tied to
+// a mark of a speech is bound to the words after the mark by an affiliate (the paper's synchrony, from the
+// real synthesized timing), every other movement is timed in seconds from the block's start by the
 // schedule; gazes go to the head's motor program with their scheduled times. The eyes look at one target at
 // a time: a gaze that starts while another still runs cuts it off (a warning), and of two that start
 // together the later in the block is left out. What coverbal cannot perform yet is a warning
@@ -15,6 +16,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bml/block.h"
@@ -63,9 +65,21 @@ struct StanceBehavior {
   double start = 0.0, end = 0.0;  // s after the block's start
 };
 
+// The speeches of a block in the order they are spoken (their scheduled starts; the block's order among
+// equal ones): indices into Block::behaviors. The utterance's k-th chunk is the k-th of them.
+std::vector<std::size_t> speech_order(const Block& block, const Schedule& schedule);
+
+// The time tag of a speech's <sync id> in the utterance: "speech:sync" (two speeches may both have an s1);
+// `speech_mark_of` splits one back (nullopt: not a speech's mark).
+std::string speech_mark(std::string_view speech, std::string_view sync);
+struct SpeechMark {
+  std::string_view speech, sync;
+};
+std::optional<SpeechMark> speech_mark_of(std::string_view tag);
+
 struct Translation {
   spec::Utterance utterance;
-  double speech_start = 0.0;              // s after the block's start, when the utterance has words
+  std::vector<double> speech_starts;      // per chunk (speech_order): s after the block's start
   std::vector<Tracking> tracking;         // per Block::behaviors
   std::vector<int> gesture;               // per behaviour: its index in utterance.gestures, or -1
   std::vector<GazeBehavior> gazes;        // the gazes and gaze shifts performed, in start order

@@ -65,8 +65,8 @@ int run() {
       if (block.utterance) {
         tokens = block.utterance->tokens.size();
         gestures = block.utterance->gestures.size();
-        validation = production::validate(std::move(*block.utterance), model->parts(),
-                                          {.rate = rate, .speech_start = block.speech_start});
+        validation =
+            production::validate(std::move(*block.utterance), model->parts(), block.validation(rate));
       }
     } else if (input.ok()) {
       auto read = murml::parse(input.bytes, input.name, model->parts().vocabulary);

@@ -206,20 +206,22 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
     diagnostics = std::move(instance.diagnostics);
     return std::move(instance.gesture);
   };
-  bool spoken = false;  // the first speech is the one spoken (bml/translate.h)
+  bool spoken = false;  // the block speaks
+  double words_said = 0.0;
   const std::size_t n = b.behaviors.size();
   std::vector<std::optional<GesturePlan>>& plans = p.plans;
   plans.assign(n, std::nullopt);
   std::vector<std::optional<bml::Layout>> fixed(n);  // the speech's, from its synthesis
   for (std::size_t i = 0; i < n; ++i) {
     const bml::Behavior& behavior = b.behaviors[i];
-    if (behavior.kind == bml::BehaviorKind::kSpeech && !spoken) {
-      spoken = true;
-      // Not a speech longer than an utterance may be (validation refuses it): no hours of synthesis first.
+    if (bml::performance(behavior.kind) == bml::Performance::kSpeech) {
+      // Not speech longer than an utterance may be (validation refuses it): no hours of synthesis first.
       const auto words =
           std::count_if(behavior.text.begin(), behavior.text.end(),
                         [](const bml::TextItem& x) { return x.kind == bml::TextItem::Kind::kWord; });
-      if (static_cast<double>(words) * lp.seconds_per_word <= kMaxPerformance) {
+      spoken = spoken || words > 0;
+      words_said += static_cast<double>(words);
+      if (words > 0 && words_said * lp.seconds_per_word <= kMaxPerformance) {
         fixed[i] = synthesized_layout(behavior, voice, rate);
       }
     }
@@ -313,7 +315,7 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
   }
   p.diagnostics.insert(p.diagnostics.end(), t.notes.begin(), t.notes.end());
   p.utterance = std::move(t.utterance);
-  p.speech_start = t.speech_start;
+  p.speech_starts = std::move(t.speech_starts);
   p.tracking = std::move(t.tracking);
   return p;
 }

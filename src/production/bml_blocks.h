@@ -32,14 +32,17 @@ struct PreparedBlock {
   std::vector<bml::Feedback> warnings;        // the same warnings as BML feedback
   std::optional<spec::Utterance> utterance;   // none: the block cannot be performed (errors)
   bool readable = false;  // the reader found no error (else one PARSING_FAILURE warning is prepared)
-  double speech_start = 0.0;
-  double lasts = 0.0;  // the block's last scheduled sync point, s after its start
+  std::vector<double> speech_starts;  // per chunk: its speech's scheduled start, s after the block's start
+  double lasts = 0.0;                 // the block's last scheduled sync point, s after its start
   bml::Block block;
   bml::Schedule schedule;
   std::vector<bml::Tracking> tracking;
   std::vector<std::optional<GesturePlan>> plans;  // per behaviour: its movement as planned, if it is one
   std::vector<GazeProgram> gazes;                 // times from the block's start
   std::vector<StanceProgram> stances;             // times from the block's start
+
+  // How its utterance is validated (the engine queues it so; `coverbal check` checks it so).
+  ValidationOptions validation(int rate) const { return {.rate = rate, .speech_starts = speech_starts, .lasts = lasts}; }
 };
 
 class BmlBlocks {

@@ -93,8 +93,7 @@ struct Engine::Impl {
     SubmitResult r;
     std::shared_ptr<const ValidUtterance> queued;
     if (block.utterance) {
-      r = submit(std::move(*block.utterance), {.speech_start = block.speech_start, .lasts = block.lasts},
-                 &queued);
+      r = submit(std::move(*block.utterance), block.validation(options.rate), &queued);
       block.diagnostics.insert(block.diagnostics.end(), r.diagnostics.begin(), r.diagnostics.end());
     }
     r.diagnostics = std::move(block.diagnostics);

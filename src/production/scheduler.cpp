@@ -119,15 +119,19 @@ void Scheduler::place(ChunkEntry& c, double t, Blackboard& board, PerformanceLog
   UtteranceEntry& u = *board.utterance(c.utterance);
   const ChunkPlan& plan = *c.plan;
   const double previous_end = board.previous_speech_end(c);
-  // A BML block's speech starts where its schedule says, not a pause after the previous utterance's.
-  const bool scheduled = c.local == 0 && u.data->speech_start.has_value();
-  const double earliest =
-      c.local > 0 ? t : std::max(t, u.start + u.data->speech_start.value_or(model_.production.lead_in));
-  // A scheduled one begins where its block says, but a co-articulated one not before the phrase before it
-  // has ended (no pause: the blocks are one utterance's chunks).
-  const double after = !scheduled                                  ? previous_end
-                       : u.co_articulated && previous_end > -1e299 ? previous_end - model_.production.pause
-                                                                   : -1e300;
+  // A BML block's speeches start where its schedule says, not a pause after the phrase before.
+  const std::vector<double>& starts = u.data->speech_starts;
+  const auto local = static_cast<std::size_t>(c.local);
+  const bool scheduled = local < starts.size();
+  const double earliest = scheduled     ? std::max(t, u.start + starts[local])
+                          : c.local > 0 ? t
+                                        : std::max(t, u.start + model_.production.lead_in);
+  // A scheduled one begins where its block says, but not before the phrase before it (its block's, or a
+  // co-articulated block's) has ended: one voice, and no pause between one utterance's chunks.
+  const bool follows = c.local > 0 || u.co_articulated;
+  const double after = !scheduled                               ? previous_end
+                       : follows && previous_end > -1e299 ? previous_end - model_.production.pause
+                                                          : -1e300;
   const PhraseOnset onset = phrase_onset(plan, t, earliest, after, agent_, model_.production);
   const double start = onset.start;
   c.speech_start = start;

@@ -92,10 +92,14 @@ Validation validate(spec::Utterance utterance, const Model::Parts& model, const 
   Validation out;
   auto u = std::make_shared<ValidUtterance>();
   u->spec = std::move(utterance);
-  u->speech_start = options.speech_start;
+  u->speech_starts = options.speech_starts;
   u->lasts = options.lasts;
   check_tokens(u->spec, out.diagnostics);
   u->segmentation = segment(u->spec);
+  // A chunk followed by a scheduled phrase ends its own (a BML speech): it falls at its end, not continuing.
+  std::vector<ChunkSpec>& chunks = u->segmentation.chunks;
+  for (std::size_t c = 0; c + 1 < chunks.size() && c + 1 < u->speech_starts.size(); ++c)
+    chunks[c].continues = false;
   out.diagnostics.insert(out.diagnostics.end(), u->segmentation.diagnostics.begin(),
                          u->segmentation.diagnostics.end());
   murml::ResolveResult resolved = murml::resolve(u->spec, model.body_vocabulary);

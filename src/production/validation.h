@@ -26,9 +26,10 @@ inline constexpr double kMaxPerformance = 3600.0;
 struct ValidationOptions {
   int rate = 160;  // words per minute: the speech rate the duration is estimated at
   double max_duration = kMaxPerformance;
-  // s after the utterance's start when its first phrase may begin (a BML block's scheduled speech start);
-  // none: the model's lead_in.
-  std::optional<double> speech_start = std::nullopt;
+  // Per chunk, s after the utterance's start when its phrase may begin (a BML block's scheduled speeches,
+  // each its own phrase); a chunk without one begins the model's lead_in after the start (the first) or a
+  // pause after the phrase before it (continuing it).
+  std::vector<double> speech_starts = {};
   // s after the utterance's start before which it is not over (a BML block's last scheduled sync point);
   // none: it is over when its chunks and movements are.
   std::optional<double> lasts = std::nullopt;
@@ -41,7 +42,7 @@ struct ValidUtterance {
   Segmentation segmentation;
   std::vector<murml::ResolvedGesture> resolved;
   std::vector<const murml::ResolvedGesture*> by_gesture;  // per spec gesture (null: it was not resolved)
-  std::optional<double> speech_start;                     // ValidationOptions::speech_start
+  std::vector<double> speech_starts;                      // ValidationOptions::speech_starts
   std::optional<double> lasts;                            // ValidationOptions::lasts
 };
 

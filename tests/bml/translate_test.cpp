@@ -55,20 +55,21 @@ TEST(Translate, SpeechMarksBecomeTimeTagsAndAStrokeOnAMarkAnAffiliate) {
   for (const spec::Token& t : u.tokens)
     tokens.push_back((t.kind == spec::Token::Kind::kTimeTag ? "#" : "") + t.text);
   // The affiliate ends after the word that follows the mark.
-  EXPECT_EQ(tokens, (std::vector<std::string>{"Look", "over", "there", "#s1", "my", "#s1.affiliate", "friend",
-                                              "please."}));
+  // Its marks are named by the speech (another speech may have an s1 too).
+  EXPECT_EQ(tokens, (std::vector<std::string>{"Look", "over", "there", "#speech1:s1", "my",
+                                              "#speech1:s1.affiliate", "friend", "please."}));
   ASSERT_EQ(u.gestures.size(), 2u);
   EXPECT_EQ(u.gestures[0].id, "g1");
   ASSERT_TRUE(u.gestures[0].affiliate);
-  EXPECT_EQ(u.gestures[0].affiliate->onset, "s1");
-  EXPECT_EQ(u.gestures[0].affiliate->end, "s1.affiliate");
+  EXPECT_EQ(u.gestures[0].affiliate->onset, "speech1:s1");
+  EXPECT_EQ(u.gestures[0].affiliate->end, "speech1:s1.affiliate");
   EXPECT_FALSE(u.gestures[0].timing);
   // g2 is timed by the schedule: its stroke after a preparation from 3 s.
   ASSERT_TRUE(u.gestures[1].timing);
   EXPECT_NEAR(u.gestures[1].timing->onset, *s.schedule.time(s.block, "g2", "strokeStart"), 1e-9);
   EXPECT_GT(u.gestures[1].timing->onset, 3.0);
   EXPECT_GT(u.gestures[1].timing->end, u.gestures[1].timing->onset);
-  EXPECT_NEAR(s.translation.speech_start, 0.0, 1e-9);
+  EXPECT_EQ(s.translation.speech_starts, std::vector<double>{0.0});
 }
 
 TEST(Translate, WhatIsNotPerformedIsAWarningAndFollowsTheClock) {
@@ -85,13 +86,43 @@ TEST(Translate, WhatIsNotPerformedIsAWarningAndFollowsTheClock) {
   EXPECT_GT(s.translation.warnings[0].where.line, 0);
 }
 
-TEST(Translate, ASecondSpeechIsNotSpoken) {
+TEST(Translate, EachSpeechIsAPhraseInTheOrderTheyAreSpoken) {
+  // b2 is written first but spoken second.
+  const Scheduled s = scheduled(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b"
+    xmlns:murml="http://www.techfak.uni-bielefeld.de/ags/soa/murml">
+    <speech id="b2" start="a:end+1"><text>Two <sync id="s1"/> more.</text></speech>
+    <speech id="a"><text>One <sync id="s1"/> it.</text></speech>
+    <murmlgesture id="g" stroke="b2:s1"><murml-description><dynamic><keyframing><phase><frame ftime="0.1">
+    <posture>(r_shoulder 3 30 0 0)</posture></frame></phase></keyframing></dynamic></murml-description>
+    </murmlgesture></bml>)");
+  EXPECT_EQ(speech_order(s.block, s.schedule), (std::vector<std::size_t>{1, 0}));
+  std::vector<std::string> tokens;
+  for (const spec::Token& t : s.translation.utterance.tokens) {
+    tokens.push_back((t.kind == spec::Token::Kind::kTimeTag ? (t.chunkborder ? "|" : "#") : "") + t.text);
+  }
+  EXPECT_EQ(tokens, (std::vector<std::string>{"One", "#a:s1", "it.", "|a:-border", "Two", "#b2:s1", "more.",
+                                              "#b2:s1.affiliate"}));
+  ASSERT_EQ(s.translation.speech_starts.size(), 2u);
+  EXPECT_NEAR(s.translation.speech_starts[1], *s.schedule.time(s.block, "a", "end") + 1.0, 1e-9);
+  EXPECT_EQ(s.translation.tracking[0], Tracking::kSpeech);
+  EXPECT_EQ(s.translation.tracking[1], Tracking::kSpeech);
+  EXPECT_EQ(s.translation.tracking[2], Tracking::kMovement);
+  ASSERT_EQ(s.translation.utterance.gestures.size(), 1u);
+  EXPECT_EQ(s.translation.utterance.gestures[0].affiliate->onset, "b2:s1");  // bound to b2's words
+  EXPECT_TRUE(s.translation.warnings.empty());
+  EXPECT_EQ(speech_mark_of("b2:s1")->speech, "b2");
+  EXPECT_EQ(speech_mark_of("b2:s1")->sync, "s1");
+  EXPECT_FALSE(speech_mark_of("s1"));
+}
+
+TEST(Translate, ASpeechThatWouldOverlapTheOneBeforeWaitsForItWithAWarning) {
   const Scheduled s = scheduled(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
-    <speech id="a"><text>One.</text></speech><speech id="b2" start="a:end"><text>Two.</text></speech></bml>)");
-  EXPECT_EQ(s.translation.utterance.tokens.size(), 1u);
+    <speech id="a"><text>One two three four five.</text></speech>
+    <speech id="b2" start="0.5"><text>Two.</text></speech></bml>)");
   ASSERT_EQ(s.translation.warnings.size(), 1u);
   EXPECT_EQ(s.translation.warnings[0].id, "b:b2");
-  EXPECT_EQ(s.translation.tracking[1], Tracking::kClock);
+  EXPECT_EQ(s.translation.warnings[0].type, WarningType::kImpossibleToSchedule);
+  EXPECT_EQ(s.translation.tracking[1], Tracking::kSpeech);
 }
 
 TEST(Translate, LexemesComeFromTheLexiconWhenOneIsGiven) {
@@ -159,7 +190,7 @@ TEST(BlockFeedback, TheEnginesEventsBecomeProgressInOrderOnTheBlocksClock) {
   fb.on_event(phase(Event::Kind::kPhaseStart, GesturePhase::kPreparation, 10.1, "g1"), out);
   fb.on_time(10.5, out);  // the wait's start (0.5)
   Event mark = event(Event::Kind::kMark, 10.6);
-  mark.text = "s1";
+  mark.text = "speech1:s1";
   fb.on_event(mark, out);
   fb.on_event(phase(Event::Kind::kPhaseEnd, GesturePhase::kPreparation, 10.4, "g1"), out);
   fb.on_event(phase(Event::Kind::kPhaseStart, GesturePhase::kStroke, 10.4, "g1"), out);

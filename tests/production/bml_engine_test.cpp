@@ -93,7 +93,7 @@ TEST(EngineBml, ASpeechBlockReportsItsStartItsMarksAndItsEndAsTheyAreSpoken) {
       speech_start = x.time;
       speech_end = x.speech->end();
     }
-    if (x.kind == Event::Kind::kMark && x.text == "s1") mark = x.time;
+    if (x.kind == Event::Kind::kMark && x.text == "speech1:s1") mark = x.time;  // named by its speech
   }
   EXPECT_DOUBLE_EQ(find(f, "bml1:speech1:start")->time, speech_start);
   EXPECT_DOUBLE_EQ(find(f, "bml1:speech1:s1")->time, mark);
@@ -119,6 +119,39 @@ TEST(EngineBml, ASpeechStartedLaterInTheBlockStartsLater) {
   const auto f = feedback(events);
   ASSERT_NE(find(f, "b:s:start"), nullptr);
   EXPECT_NEAR(find(f, "b:s:start")->time - find(f, "b:start")->time, 1.5, 1e-6);
+}
+
+TEST(EngineBml, EachSpeechOfABlockIsSpokenWhereItsScheduleSaysEachWithItsOwnMarks) {
+  Engine e;
+  // b is written first and spoken second, a second after a ends; both have an s1.
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="k">
+    <speech id="b" start="a:end+1"><text>And <sync id="s1"/> then it rained.</text></speech>
+    <speech id="a"><text>It was <sync id="s1"/> sunny.</text></speech></bml>)",
+                                      "two.xml");
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.diagnostics.empty()) << spec::to_string(r.diagnostics.front());
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  for (const char* id : {"k:a:start", "k:a:s1", "k:a:end", "k:b:start", "k:b:s1", "k:b:end", "k:end"})
+    ASSERT_NE(find(f, id), nullptr) << id;
+  for (const Event* x : f) EXPECT_NE(x->text.rfind("<warningFeedback", 0), 0u) << x->text;
+  // Two phrases, one after the other; b begins a second after a's last sample (within a frame).
+  std::vector<const Event*> phrases;
+  for (const Event& x : events) {
+    if (x.kind == Event::Kind::kSpeechStart) phrases.push_back(&x);
+  }
+  ASSERT_EQ(phrases.size(), 2u);
+  EXPECT_DOUBLE_EQ(find(f, "k:a:end")->time, phrases[0]->speech->end());
+  EXPECT_DOUBLE_EQ(find(f, "k:b:start")->time, phrases[1]->time);
+  EXPECT_NEAR(phrases[1]->time - phrases[0]->speech->end(), 1.0, 1.0 / 60.0 + 1e-9);
+  // Each s1 is its own speech's: inside its phrase.
+  EXPECT_GT(find(f, "k:a:s1")->time, phrases[0]->time);
+  EXPECT_LT(find(f, "k:a:s1")->time, phrases[0]->speech->end());
+  EXPECT_GT(find(f, "k:b:s1")->time, phrases[1]->time);
+  EXPECT_LT(find(f, "k:b:s1")->time, phrases[1]->speech->end());
+  // The prediction said so too, from the synthesized timing (within a frame of the performance).
+  const double block = find(f, "k:start")->time;
+  EXPECT_NEAR(find(f, "k:b:start")->time - block, find(f, "k:a:end")->time - block + 1.0, 0.02);
 }
 
 TEST(EngineBml, AGestureOnAMarkStrokesWithTheWordAndReportsEverySyncPointInOrder) {
