@@ -240,6 +240,9 @@ struct Token {
   std::string text;          // the word as written (UTF-8, punctuation attached), or the time tag's id
   bool chunkborder = false;  // time tags: chunkborder="true"
   SourceLocation where;
+  // A time tag of a BML speech held to its schedule: seconds after its phrase's start when it must come (the
+  // phrase pauses before it as needed); none: where the voice says it.
+  std::optional<double> at = std::nullopt;
 };
 
 enum class DocumentKind : std::uint8_t { kUtterance, kDescription, kBml, kLexicon };

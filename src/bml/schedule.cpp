@@ -386,11 +386,12 @@ class Scheduler {
       const std::span<const Segment> between(segments.data() + from, to - from);
       const std::span<double> out_between(durations.data() + from, to - from);
       const double span = at - from_time;
-      if (!fit(between, span, out_between) && fixed[p - 1] && fixed[p] && span >= 0.0 &&
+      double low = 0.0;
+      for (const Segment& sg : between) low += sg.min;
+      if (!fit(between, span, out_between) && fixed[p - 1] && fixed[p] && span >= 0.0 && span < low &&
           std::abs(from_time - pins[p - 1].second) <= kEpsilon) {
-        // Two numbers of the block: both are met, the behaviour squeezed between them is not performed.
-        double low = 0.0;
-        for (const Segment& sg : between) low += sg.min;
+        // Two numbers of the block too close: both are met, the behaviour squeezed between them is not
+        // performed. (Too far apart, it is performed as near to them as it allows: below.)
         for (std::size_t i = 0; i < between.size(); ++i) {
           out_between[i] =
               low > 0.0 ? between[i].min * span / low : span / static_cast<double>(between.size());

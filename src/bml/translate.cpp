@@ -278,8 +278,8 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
         {WarningType::kCannotCreateBehavior, block.id + ":" + b.id, std::move(why), b.where});
   };
 
-  // Each speech one phrase, in the order they are spoken: a border closes the one before it. A speech
-  // without words says nothing: its sync points are the clock's.
+  // Each speech one phrase, in the order they are spoken, its marks and its end (a tag after its last word,
+  // the border to the next) held to the schedule's times.
   const std::vector<std::size_t> spoken = speech_order(block, schedule);
   for (std::size_t k = 0; k < spoken.size(); ++k) {
     const std::size_t i = spoken[k];
@@ -288,12 +288,6 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     if (k > 0) {
       const std::size_t before = spoken[k - 1];
       const Behavior& previous = block.behaviors[before];
-      spec::Token border;
-      border.kind = spec::Token::Kind::kTimeTag;
-      border.text = speech_mark(previous.id, "-border");
-      border.chunkborder = true;
-      border.where = previous.where;
-      out.utterance.tokens.push_back(std::move(border));
       const double previous_end = schedule.behaviors[before].times.back();
       if (s.times.front() < previous_end - 1e-6) {
         out.warnings.push_back({WarningType::kImpossibleToSchedule, block.id + ":" + b.id,
@@ -306,14 +300,27 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     out.tracking[i] = Tracking::kSpeech;
     out.utterance.kind = spec::DocumentKind::kUtterance;
     out.speech_starts.push_back(s.times.front());
+    const auto from_start = [&](std::string_view point) -> std::optional<double> {
+      const auto it = std::find(s.sync_points.begin(), s.sync_points.end(), point);
+      if (it == s.sync_points.end()) return std::nullopt;
+      return s.times[static_cast<std::size_t>(it - s.sync_points.begin())] - s.times.front();
+    };
     for (const TextItem& t : b.text) {
       spec::Token token;
       const bool word = t.kind == TextItem::Kind::kWord;
       token.kind = word ? spec::Token::Kind::kWord : spec::Token::Kind::kTimeTag;
       token.text = word ? t.text : speech_mark(b.id, t.text);
       token.where = t.where;
+      if (!word) token.at = from_start(t.text);
       out.utterance.tokens.push_back(std::move(token));
     }
+    spec::Token end;
+    end.kind = spec::Token::Kind::kTimeTag;
+    end.text = speech_mark(b.id, kSpeechEnd);
+    end.chunkborder = k + 1 < spoken.size();
+    end.where = b.where;
+    end.at = s.times.back() - s.times.front();
+    out.utterance.tokens.push_back(std::move(end));
   }
 
   std::vector<GazeBehavior> gazes;

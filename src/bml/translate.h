@@ -70,7 +70,9 @@ struct StanceBehavior {
 std::vector<std::size_t> speech_order(const Block& block, const Schedule& schedule);
 
 // The time tag of a speech's <sync id> in the utterance: "speech:sync" (two speeches may both have an s1);
-// `speech_mark_of` splits one back (nullopt: not a speech's mark).
+// `speech_mark_of` splits one back (nullopt: not a speech's mark). Each speech's words are followed by its
+// tag kSpeechEnd (not a BML id: no <sync> has it), the border to the next speech's phrase.
+inline constexpr std::string_view kSpeechEnd = "-end";
 std::string speech_mark(std::string_view speech, std::string_view sync);
 struct SpeechMark {
   std::string_view speech, sync;

@@ -30,15 +30,19 @@ bml::Feedback warning(const std::string& id, bml::WarningType type, const std::s
   return f;
 }
 
-// The speech's layout from its synthesis: rigid, its marks where the voice says them, its end at the last
-// sample (the planner synthesizes the same phrase again; espeak-ng gives the same timing for the same
-// request). Nullopt when it cannot be synthesized: validation says why, or the estimate serves.
-std::optional<bml::Layout> synthesized_layout(const bml::Behavior& b, const std::string& voice, int rate) {
+// The speech's layout from its synthesis: its marks where the voice says them, its end at the last sample,
+// each no earlier, and later by a pause of at most `max_hold` before it (speech/hold.h). The planner
+// synthesizes the same phrase again (its marks and end tag as translate() names them); espeak-ng gives the
+// same timing for the same request. Nullopt when it cannot be synthesized: validation says why, or the
+// estimate serves.
+std::optional<bml::Layout> synthesized_layout(const bml::Behavior& b, const std::string& voice, int rate,
+                                              double max_hold) {
   speech::PhraseRequest request;
   for (const bml::TextItem& t : b.text) {
     request.tokens.push_back(t.kind == bml::TextItem::Kind::kWord ? speech::Token::word(t.text)
-                                                                  : speech::Token::mark(t.text));
+                                                                  : speech::Token::mark(bml::speech_mark(b.id, t.text)));
   }
+  request.tokens.push_back(speech::Token::mark(bml::speech_mark(b.id, bml::kSpeechEnd)));
   request.voice = voice;
   request.rate = rate;
   speech::Phrase phrase;
@@ -53,14 +57,14 @@ std::optional<bml::Layout> synthesized_layout(const bml::Behavior& b, const std:
   double previous = 0.0;
   for (const bml::TextItem& t : b.text) {
     if (t.kind != bml::TextItem::Kind::kSync) continue;
-    const std::optional<std::int64_t> sample = phrase.mark(t.text);
+    const std::optional<std::int64_t> sample = phrase.mark(bml::speech_mark(b.id, t.text));
     if (!sample) return std::nullopt;
     const double at = phrase.seconds(*sample);
-    l.segments.push_back({at - previous, at - previous, at - previous});
+    l.segments.push_back({at - previous, at - previous, at - previous + max_hold});
     previous = at;
   }
   const double rest = std::max(0.0, phrase.duration() - previous);
-  l.segments.push_back({rest, rest, rest});
+  l.segments.push_back({rest, rest, rest + max_hold});
   return l;
 }
 
@@ -222,7 +226,7 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
       spoken = spoken || words > 0;
       words_said += static_cast<double>(words);
       if (words > 0 && words_said * lp.seconds_per_word <= kMaxPerformance) {
-        fixed[i] = synthesized_layout(behavior, voice, rate);
+        fixed[i] = synthesized_layout(behavior, voice, rate, model_.production.max_hold);
       }
     }
     std::vector<spec::Diagnostic> notes;  // translate() reports them

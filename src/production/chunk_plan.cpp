@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "speech/hold.h"
 #include "speech/inventory.h"
 #include "speech/split.h"
 #include "speech/synthesizer.h"
@@ -130,6 +131,12 @@ ChunkPlan plan_chunk(const ChunkSpec& chunk, const Segmentation& seg,
   } else {
     out.phrase = speech::synthesize(request);
   }
+  // A BML speech's marks held to their schedule.
+  std::vector<speech::MarkTime> held;
+  for (const spec::Token& t : chunk.tokens) {
+    if (t.kind == spec::Token::Kind::kTimeTag && t.at) held.push_back({t.text, *t.at});
+  }
+  if (!held.empty()) speech::hold_marks(out.phrase, request.tokens, held);
   for (const int g : chunk.gestures) {
     if (g < 0 || g >= static_cast<int>(resolved.size()) || !resolved[g]) continue;
     PlannedGesture pg;

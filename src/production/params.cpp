@@ -22,6 +22,7 @@ ProductionParams ProductionParams::from_json(std::string_view text, std::string_
     p.stroke_offset = sync.number("stroke_offset", 0.0, 2.0);
     p.pause = pauses.number("between_phrases", 0.0, 5.0);
     p.lead_in = pauses.number("lead_in", 0.0, 5.0);
+    p.max_hold = pauses.number("max_hold", 0.0, 60.0);
     p.stroke_c = strokes.number("c", 0.01, 10.0);
     p.min_segment = strokes.number("min_segment", 0.01, 5.0);
     p.chop_factor = strokes.number("chop_factor", 0.05, 1.0);

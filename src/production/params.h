@@ -11,6 +11,7 @@ struct ProductionParams {
   double stroke_offset = 0.3;  // s the stroke starts before the affiliate (no focus)
   double pause = 0.25;         // s of silence between intonation phrases, unless stretched
   double lead_in = 0.0;        // s before the first phrase may start
+  double max_hold = 2.0;       // s of silence a BML speech may hold before a timed sync point (or its end)
   double stroke_c = 1.3;       // s: a guiding stroke of length L takes stroke_c * ln(1 + L)
   double min_segment = 0.15;   // s
   double chop_factor = 0.6;

@@ -221,6 +221,21 @@ TEST(Schedule, NumbersTooCloseAreMetAndTheBehaviourIsNotPerformed) {
   EXPECT_TRUE(std::is_sorted(times.begin(), times.end()));
 }
 
+TEST(Schedule, NumbersTooFarApartForABehaviourAreAWarningAndItIsPerformedAsNearAsItAllows) {
+  Block block = named("bml1");
+  // A speech of 1.1 s (held by at most 0.5 s) between 1 and 3: it keeps its start and lasts 1.6 s.
+  block.behaviors.push_back(speech("s", {}, {{"start", at(1.0)}, {"end", at(3.0)}}));
+  Layout layout = speech_layout({}, 1.1);
+  layout.segments[0].max += 0.5;
+  const std::vector<Layout> layouts = {layout};
+  const Schedule s = schedule(block, layouts);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].text.find("cannot be"), std::string::npos) << s.warnings[0].text;
+  EXPECT_FALSE(s.behaviors[0].too_short);
+  EXPECT_DOUBLE_EQ(t(s, block, "s", "start"), 1.0);
+  EXPECT_NEAR(t(s, block, "s", "end"), 2.6, 1e-12);
+}
+
 TEST(Schedule, PinsTooCloseThroughReferencesGiveAWarningAndTheNearestTiming) {
   Block block = named("bml1");
   // The end is tied to the end of a speech, which its synthesis times, not a number: the nearest timing

@@ -57,7 +57,12 @@ TEST(Translate, SpeechMarksBecomeTimeTagsAndAStrokeOnAMarkAnAffiliate) {
   // The affiliate ends after the word that follows the mark.
   // Its marks are named by the speech (another speech may have an s1 too).
   EXPECT_EQ(tokens, (std::vector<std::string>{"Look", "over", "there", "#speech1:s1", "my",
-                                              "#speech1:s1.affiliate", "friend", "please."}));
+                                              "#speech1:s1.affiliate", "friend", "please.", "#speech1:-end"}));
+  // Its marks and its end held to the schedule (from the speech's start); the affiliate's tag is the
+  // voice's.
+  EXPECT_NEAR(*u.tokens[3].at, *s.schedule.time(s.block, "speech1", "s1"), 1e-9);
+  EXPECT_FALSE(u.tokens[5].at);
+  EXPECT_NEAR(*u.tokens.back().at, *s.schedule.time(s.block, "speech1", "end"), 1e-9);
   ASSERT_EQ(u.gestures.size(), 2u);
   EXPECT_EQ(u.gestures[0].id, "g1");
   ASSERT_TRUE(u.gestures[0].affiliate);
@@ -100,8 +105,9 @@ TEST(Translate, EachSpeechIsAPhraseInTheOrderTheyAreSpoken) {
   for (const spec::Token& t : s.translation.utterance.tokens) {
     tokens.push_back((t.kind == spec::Token::Kind::kTimeTag ? (t.chunkborder ? "|" : "#") : "") + t.text);
   }
-  EXPECT_EQ(tokens, (std::vector<std::string>{"One", "#a:s1", "it.", "|a:-border", "Two", "#b2:s1", "more.",
-                                              "#b2:s1.affiliate"}));
+  // The affiliate ends at the speech's end tag, after "more.".
+  EXPECT_EQ(tokens, (std::vector<std::string>{"One", "#a:s1", "it.", "|a:-end", "Two", "#b2:s1", "more.",
+                                              "#b2:-end"}));
   ASSERT_EQ(s.translation.speech_starts.size(), 2u);
   EXPECT_NEAR(s.translation.speech_starts[1], *s.schedule.time(s.block, "a", "end") + 1.0, 1e-9);
   EXPECT_EQ(s.translation.tracking[0], Tracking::kSpeech);
@@ -109,6 +115,7 @@ TEST(Translate, EachSpeechIsAPhraseInTheOrderTheyAreSpoken) {
   EXPECT_EQ(s.translation.tracking[2], Tracking::kMovement);
   ASSERT_EQ(s.translation.utterance.gestures.size(), 1u);
   EXPECT_EQ(s.translation.utterance.gestures[0].affiliate->onset, "b2:s1");  // bound to b2's words
+  EXPECT_EQ(s.translation.utterance.gestures[0].affiliate->end, "b2:-end");
   EXPECT_TRUE(s.translation.warnings.empty());
   EXPECT_EQ(speech_mark_of("b2:s1")->speech, "b2");
   EXPECT_EQ(speech_mark_of("b2:s1")->sync, "s1");

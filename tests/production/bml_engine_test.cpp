@@ -154,6 +154,31 @@ TEST(EngineBml, EachSpeechOfABlockIsSpokenWhereItsScheduleSaysEachWithItsOwnMark
   EXPECT_NEAR(find(f, "k:b:start")->time - block, find(f, "k:a:end")->time - block + 1.0, 0.02);
 }
 
+TEST(EngineBml, ASpeechTimedSlowerThanTheVoicePausesToMeetItsSyncPoints) {
+  // bmlis/speech_retime: "Hello" takes the voice about 0.35 s, "world" 0.8 s; the block asks for 0.5 s and
+  // 1 s. The speech pauses before s1 and at its end, its marks exactly where the block says.
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="r">
+    <speech id="speech1" start="0.5" end="2"><text>Hello <sync id="s1"/> world</text></speech>
+    <constraint><synchronize><sync ref="speech1:s1"/><sync ref="1"/></synchronize></constraint></bml>)",
+                                      "retime.xml");
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.diagnostics.empty()) << spec::to_string(r.diagnostics.front());
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  for (const Event* x : f) EXPECT_NE(x->text.rfind("<warningFeedback", 0), 0u) << x->text;
+  const double block = find(f, "r:start")->time;
+  EXPECT_NEAR(find(f, "r:speech1:start")->time - block, 0.5, 1e-3);
+  EXPECT_NEAR(find(f, "r:speech1:s1")->time - block, 1.0, 1e-3);
+  EXPECT_NEAR(find(f, "r:speech1:end")->time - block, 2.0, 1e-3);
+  // The audio is that long, with silence in it: the phrase, not the clock, says so.
+  for (const Event& x : events) {
+    if (x.kind == Event::Kind::kSpeechStart) {
+      EXPECT_NEAR(x.speech->end() - block, 2.0, 1e-3);
+    }
+  }
+}
+
 TEST(EngineBml, AGestureOnAMarkStrokesWithTheWordAndReportsEverySyncPointInOrder) {
   Engine e;
   const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1">
