@@ -98,6 +98,9 @@ struct Event {
     // (<blockProgress .../>, <syncPointProgress .../>, <warningFeedback ...>), `bml_id` its id
     // ("bml1:start", "bml1:g1:stroke", "bml1:g1"), `time` its globalTime.
     kBmlFeedback,
+    // The phrase of chunk `chunk` stops at `time` (a BML interrupt or REPLACE cut it off): play no more of
+    // the `speech` its kSpeechStart gave.
+    kSpeechStop,
   };
   Kind kind = Kind::kChunkState;
   double time = 0.0;

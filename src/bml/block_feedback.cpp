@@ -12,7 +12,10 @@ BlockFeedback::BlockFeedback(Block block, Schedule schedule, std::vector<Trackin
       tracking_(std::move(tracking)),
       stroke_offset_(stroke_offset) {
   progress_.resize(block_.behaviors.size());
-  for (std::size_t i = 0; i < progress_.size(); ++i) progress_[i].points = block_.behaviors[i].sync_points();
+  for (std::size_t i = 0; i < progress_.size(); ++i) {
+    progress_[i].points = block_.behaviors[i].sync_points();
+    progress_[i].reached.reserve(progress_[i].points.size());
+  }
   for (const std::size_t i : speech_order(block_, schedule_)) {
     if (tracking_[i] == Tracking::kSpeech) speeches_.push_back(i);
   }
@@ -30,6 +33,7 @@ void BlockFeedback::reach(std::size_t behavior, std::size_t point, double t, std
   if (point >= p.points.size() || point < p.next) return;
   t = std::max(t, p.last);
   for (; p.next <= point; ++p.next) {
+    p.reached.push_back(t);
     Feedback f;
     f.kind = Feedback::Kind::kSyncPointProgress;
     f.id = block_.id + ":" + block_.behaviors[behavior].id + ":" + p.points[p.next];
@@ -40,6 +44,37 @@ void BlockFeedback::reach(std::size_t behavior, std::size_t point, double t, std
   }
   p.last = t;
   if (p.due >= 0.0 && p.due_point < p.next) p.due = -1.0;
+}
+
+void BlockFeedback::stop(std::size_t behavior, const std::string& by, double t, std::vector<Feedback>& out) {
+  Progress& p = progress_[behavior];
+  if (p.stopped || p.next >= p.points.size()) return;
+  p.stopped = true;
+  Feedback f;
+  f.kind = Feedback::Kind::kWarning;
+  f.id = block_.id + ":" + block_.behaviors[behavior].id;
+  f.warning = WarningType::kBehaviorInterrupted;
+  f.text = "interrupted by " + by + (p.next == 0 ? " before it began" : " after its " + p.points[p.next - 1]);
+  f.time = t - origin_;
+  f.global_time = std::max(t, p.last);
+  f.character = block_.character;
+  out.push_back(std::move(f));
+  p.next = p.points.size();
+  p.due = -1.0;
+}
+
+std::optional<double> BlockFeedback::time_of(std::string_view behavior, std::string_view sync) const {
+  if (!started_) return std::nullopt;
+  for (std::size_t i = 0; i < progress_.size(); ++i) {
+    if (block_.behaviors[i].id != behavior) continue;
+    const Progress& p = progress_[i];
+    const std::size_t k = index(i, sync);
+    if (k >= p.points.size()) return std::nullopt;
+    if (k < p.reached.size()) return p.reached[k];
+    if (p.stopped) return std::nullopt;
+    return origin_ + schedule_.behaviors[i].times[k];
+  }
+  return std::nullopt;
 }
 
 std::size_t BlockFeedback::index(std::size_t behavior, std::string_view point) const {

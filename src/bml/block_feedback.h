@@ -19,6 +19,9 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "bml/block.h"
@@ -38,7 +41,37 @@ class BlockFeedback {
   // The clock reached t: what is due by then is sent (and the block's end, once its utterance is done and
   // every sync point has been sent).
   void on_time(double t, std::vector<Feedback>& out);
+  // Behaviours stopped at t by `by` (BMLA interrupt, REPLACE): each one `selected` (by its id) that has not
+  // reached its end gets a BEHAVIOR_INTERRUPTED warning and sends no more sync points; `whole`: the block is
+  // over (it ends now; one not yet begun begins and ends now).
+  template <class Selected>
+  void interrupt(const Selected& selected, bool whole, const std::string& by, double t,
+                 std::vector<Feedback>& out) {
+    if (ended_) return;
+    if (!started_) {
+      Event e;
+      e.kind = Event::Kind::kUtteranceStart;
+      e.time = t;
+      on_event(e, out);
+    }
+    for (std::size_t i = 0; i < progress_.size(); ++i) {
+      if (!selected(block_.behaviors[i].id)) continue;
+      stop(i, by, t, out);
+    }
+    if (whole) {
+      performed_ = true;
+      performed_at_ = std::max(performed_at_, t);
+      on_time(t, out);
+    }
+  }
+  // When `behavior`'s sync point `sync` was reached, or is planned to be, on the engine's clock; nullopt for
+  // a block not begun, a behaviour or sync point it has not, or one stopped before it.
+  std::optional<double> time_of(std::string_view behavior, std::string_view sync) const;
   bool started() const { return started_; }
+  double origin() const { return origin_; }  // when it began, on the engine's clock
+  const Schedule& schedule() const { return schedule_; }
+  // The speeches spoken, by their index in the block, in the order of the utterance's phrases.
+  std::span<const std::size_t> speeches() const { return speeches_; }
   bool ended() const { return ended_; }
   const Block& block() const { return block_; }
 
@@ -52,11 +85,14 @@ class BlockFeedback {
     bool stroke_seen = false;
     std::vector<std::string> arms;  // a movement's arms, as its phase events name them
     std::size_t retracted = 0;      // arms whose retraction has ended
+    bool stopped = false;           // interrupted: what it did not reach is not sent
+    std::vector<double> reached;    // when each sync point sent was
   };
   // `behavior`'s preparation begins on `arm` at t: a movement of that arm still relaxed ends there (it went
   // straight on into this one, without a retraction).
   void went_on(std::size_t behavior, const std::string& arm, double t, std::vector<Feedback>& out);
   void reach(std::size_t behavior, std::size_t point, double t, std::vector<Feedback>& out);
+  void stop(std::size_t behavior, const std::string& by, double t, std::vector<Feedback>& out);
   void reach(std::size_t behavior, std::string_view point, double t, std::vector<Feedback>& out);
   int movement(const std::string& gesture) const;
   // The index of `behavior`'s sync point `point`; the number of its points when it has none of that name.

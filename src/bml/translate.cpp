@@ -57,7 +57,8 @@ std::string tag_after_next_word(std::vector<spec::Token>& tokens, const std::str
 }
 
 bool has_words(const Behavior& b) {
-  return std::any_of(b.text.begin(), b.text.end(), [](const TextItem& t) { return t.kind == TextItem::Kind::kWord; });
+  return std::any_of(b.text.begin(), b.text.end(),
+                     [](const TextItem& t) { return t.kind == TextItem::Kind::kWord; });
 }
 
 // A gaze of the block at its scheduled times.
@@ -208,6 +209,9 @@ Performance performance(BehaviorKind k) {
       return Performance::kStance;
     case BehaviorKind::kWait:
       return Performance::kClock;
+    case BehaviorKind::kActivate:
+    case BehaviorKind::kInterrupt:
+      return Performance::kControl;
     default:
       return Performance::kNotPerformed;
   }
@@ -217,7 +221,8 @@ std::string_view describe(Performance p) {
   switch (p) {
     case Performance::kSpeech:
       return "spoken, its `<sync>` marks sample-exact: each speech of a block its own phrase, where the "
-             "schedule puts it (one voice: a speech that would overlap the one before waits for it, a warning)";
+             "schedule puts it (one voice: a speech that would overlap the one before waits for it, a "
+             "warning)";
     case Performance::kMovement:
       return "performed by the motor layer as a MURML gesture: a lexeme of the gestuary, its own MURML, or "
              "pointing's form (arms, head, keyframed postures, the face's expressions)";
@@ -229,6 +234,10 @@ std::string_view describe(Performance p) {
              "and holds it; `<pose>` is not performed (a warning)";
     case Performance::kClock:
       return "nothing moves: its sync points come on the clock";
+    case Performance::kControl:
+      return "at its start the engine stops its target block (interrupt: every behaviour, or those "
+             "`include` names, or all but those `exclude` names) or starts its preplanned target (activate); "
+             "its sync points come on the clock";
     case Performance::kNotPerformed:
       break;
   }
@@ -290,11 +299,12 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
       const Behavior& previous = block.behaviors[before];
       const double previous_end = schedule.behaviors[before].times.back();
       if (s.times.front() < previous_end - 1e-6) {
-        out.warnings.push_back({WarningType::kImpossibleToSchedule, block.id + ":" + b.id,
-                                "starts " + std::to_string(s.times.front()) + " s into the block, while " +
-                                    previous.id + " speaks (until " + std::to_string(previous_end) +
-                                    " s): one voice says one phrase at a time, so it begins when that one ends",
-                                b.where});
+        out.warnings.push_back(
+            {WarningType::kImpossibleToSchedule, block.id + ":" + b.id,
+             "starts " + std::to_string(s.times.front()) + " s into the block, while " + previous.id +
+                 " speaks (until " + std::to_string(previous_end) +
+                 " s): one voice says one phrase at a time, so it begins when that one ends",
+             b.where});
       }
     }
     out.tracking[i] = Tracking::kSpeech;
@@ -327,7 +337,7 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
   for (std::size_t i = 0; i < n; ++i) {
     const Behavior& b = block.behaviors[i];
     const Performance how = performance(b.kind);
-    if (how == Performance::kSpeech || how == Performance::kClock) continue;
+    if (how == Performance::kSpeech || how == Performance::kClock || how == Performance::kControl) continue;
     if (schedule.behaviors[i].too_short) continue;  // the schedule's warning says it is not performed
     const bool aims = how == Performance::kGaze || b.kind == BehaviorKind::kPointing;
     if (const Attribute* target = aims && targets ? b.attribute("target") : nullptr;

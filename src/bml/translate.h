@@ -34,6 +34,7 @@ enum class Performance : std::uint8_t {
   kGaze,          // a gaze program of the head at a scene target
   kStance,        // a stance the body takes and holds (postureShift)
   kClock,         // nothing moves: its sync points are the clock's (wait)
+  kControl,       // a BMLA control: at its start the engine stops or starts its target block
   kNotPerformed,  // a CANNOT_CREATE_BEHAVIOR warning; its sync points follow its schedule
 };
 Performance performance(BehaviorKind kind);

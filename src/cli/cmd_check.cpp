@@ -60,7 +60,7 @@ int run() {
       const Model::Parts& parts = model->parts();
       const motor::Agent agent(parts.skeleton, parts.motor, parts.trajectory, parts.arm);
       production::PreparedBlock block =
-          production::BmlBlocks(parts).prepare(input.bytes, input.name, voice, rate, false, agent);
+          production::BmlBlocks(parts).prepare(input.bytes, input.name, voice, rate, agent);
       diagnostics.insert(diagnostics.end(), block.diagnostics.begin(), block.diagnostics.end());
       if (block.utterance) {
         tokens = block.utterance->tokens.size();

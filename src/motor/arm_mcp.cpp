@@ -338,6 +338,33 @@ void ArmMcp::start_retraction(Slot& s, double t, EventQueue& events) {
   const double t0 = std::clamp(s.hold_until, std::max(time_, s.stroke_end), t);
   Vec3d from, from_velocity;
   trajectories_[s.trajectory].evaluate(t0, &from, &from_velocity);
+  retract(s, t0, from, from_velocity, Phase::kHold, events);
+}
+
+bool ArmMcp::interrupt(int id, EventQueue& events) {
+  for (Slot& s : slots_) {
+    if (!s.used || s.id != id) continue;
+    if (s.state == GestureState::kPending) {
+      s.used = false;  // nothing of it was performed
+      return true;
+    }
+    if (s.state == GestureState::kRetraction) return false;  // already on its way back
+    // From where the wrist is now (the last frame) and as fast as it moves, back to rest: the phase it is
+    // in ends here, and its own retraction follows (no other LMP takes over: not `interrupted`).
+    const Phase phase = s.state == GestureState::kPreparation ? Phase::kPreparation
+                        : s.state == GestureState::kStroke    ? Phase::kStroke
+                                                              : Phase::kHold;
+    s.retraction = Retraction::kRest;
+    s.stroke_end = std::min(s.stroke_end, time_);
+    s.hold_until = time_;
+    retract(s, time_, position_, velocity_, phase, events);
+    return false;
+  }
+  return false;
+}
+
+void ArmMcp::retract(Slot& s, double t0, const Vec3d& from, const Vec3d& from_velocity, Phase ending,
+                     EventQueue& events) {
   const Vec3d target = params_.retraction_target(arm_.side, s.retraction, from);
   const double end = t0 + params_.retraction_duration(from, target);
   scratch_.clear();
@@ -346,7 +373,7 @@ void ArmMcp::start_retraction(Slot& s, double t, EventQueue& events) {
       FormStatus::kOk) {
     return;  // stays in its hold (cannot happen for a valid target)
   }
-  events.push(motor_event(t0, s.id, limb(), Phase::kHold, false));
+  events.push(motor_event(t0, s.id, limb(), ending, false));
   events.push(motor_event(t0, s.id, limb(), Phase::kRetraction, true));
   s.state = GestureState::kRetraction;
   source_ = Source::kRetraction;

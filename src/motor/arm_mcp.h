@@ -94,6 +94,9 @@ class ArmMcp {
   void add(const ArmGesture& gesture);
   // Drops every gesture not yet active.
   void clear_pending();
+  // Stops gesture `id` (BML interrupt): one not yet active is dropped (true: nothing of it was performed);
+  // one that moves retracts to rest from where the wrist is now, the phase it is in ending there.
+  bool interrupt(int id, EventQueue& events);
 
   // One frame at time t (non-decreasing). `torso` is the model transform of the arm's torso joint (the
   // clavicle's parent) this frame; `local` all joints' local rotations, of which this arm's are rewritten.
@@ -140,6 +143,9 @@ class ArmMcp {
 
   void activate(Slot& slot, double t, EventQueue& events);
   void start_retraction(Slot& slot, double t, EventQueue& events);
+  // The retraction from `from` (moving at `from_velocity`) at t0, the phase `ending` ending there.
+  void retract(Slot& slot, double t0, const Vec3d& from, const Vec3d& from_velocity, Phase ending,
+               EventQueue& events);
   void end_current(double t, bool interrupted, EventQueue& events);
   void phase_events(Slot& slot, double t, EventQueue& events);
   Slot* next_pending();

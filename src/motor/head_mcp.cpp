@@ -104,6 +104,16 @@ void HeadMcp::add(const HeadGesture& g) {
   free->start = g.start_time;
 }
 
+bool HeadMcp::remove(int id) {
+  for (Slot& s : slots_) {
+    if (s.used && !s.started && s.id == id) {
+      s.used = false;
+      return true;
+    }
+  }
+  return false;
+}
+
 void HeadMcp::update(double t, std::span<Quat> local, EventQueue& events) {
   if (static_cast<int>(local.size()) != skeleton_.size()) return;
   const int n = channels_.channels();

@@ -44,6 +44,10 @@ class HeadMcp {
   // One frame: writes the torso's turning joints, vc4, skullbase and the eyeball joints of `local` while a
   // gesture is active.
   void update(double t, std::span<body::Quat> local, EventQueue& events);
+  // Drops gesture `id` if it has not begun (true); a running one is cut off by the next one added.
+  bool remove(int id);
+  // The gesture running now (-1: none).
+  int running() const { return current_ >= 0 ? slots_[current_].id : -1; }
 
   // The joint angles a key puts the torso and head in at an influence level (the torso joints', then vc4,
   // skullbase, left eye, right eye channels).

@@ -27,7 +27,7 @@ void announce_reached(const ChunkEntry& c, Event::Kind kind, const std::vector<I
                       PerformanceLog& log) {
   for (; next < items.size(); ++next) {
     const double at = c.speech_start + c.plan->phrase.seconds(items[next].*sample);
-    if (at > t + kEpsilon) return;
+    if (at > t + kEpsilon || at > c.speech_end + kEpsilon) return;  // (a phrase cut off says no more)
     Event e;
     e.kind = kind;
     e.time = at;
@@ -77,6 +77,14 @@ double Blackboard::previous_speech_end(const ChunkEntry& c) const {
     if (!p->dropped && p->state >= ChunkState::kLurking && p->plan) return p->speech_end;
   }
   return retired_speech_end_;
+}
+
+double Blackboard::voice_free() const {
+  double end = retired_speech_end_;
+  for (const ChunkEntry& c : chunks_) {
+    if (!c.dropped && c.state >= ChunkState::kLurking && c.plan) end = std::max(end, c.speech_end);
+  }
+  return end;
 }
 
 void Blackboard::set_state(ChunkEntry& c, ChunkState s, double t, PerformanceLog& log) {
@@ -137,7 +145,7 @@ void Blackboard::progress(double t, PerformanceLog& log) {
   // Utterances done.
   for (UtteranceEntry& u : utterances_) {
     if (u.done || !u.started) continue;
-    if (u.data->lasts && t + kEpsilon < u.start + *u.data->lasts) continue;
+    if (u.data->lasts && !u.interrupted && t + kEpsilon < u.start + *u.data->lasts) continue;
     bool all = true;
     for (int k = 0; k < u.chunk_count && all; ++k) all = chunk(u.first_chunk + k)->state == ChunkState::kDone;
     for (const int id : u.gestures) all = all && gesture(id)->finished;
@@ -147,6 +155,29 @@ void Blackboard::progress(double t, PerformanceLog& log) {
     e.kind = Event::Kind::kUtteranceDone;
     e.time = t;
     e.utterance = u.id;
+    log.push(std::move(e));
+  }
+}
+
+void Blackboard::stop_speech(int utterance, const std::function<bool(int)>& phrase, double t,
+                             PerformanceLog& log) {
+  for (ChunkEntry& c : chunks_) {
+    if (c.utterance != utterance || c.dropped || c.state == ChunkState::kDone || !phrase(c.local)) continue;
+    if (c.state < ChunkState::kLurking || !c.speech_announced) {
+      // Not begun (its plan, if the planner still has it, is not used).
+      c.dropped = true;
+      c.planning = true;
+      set_state(c, ChunkState::kDone, t, log);
+      continue;
+    }
+    if (t >= c.speech_end) continue;
+    c.speech_end = std::max(t, c.speech_start);
+    c.record.speech_end = c.speech_end;
+    Event e;
+    e.kind = Event::Kind::kSpeechStop;
+    e.time = c.speech_end;
+    e.utterance = c.utterance;
+    e.chunk = c.id;
     log.push(std::move(e));
   }
 }

@@ -14,6 +14,7 @@
 
 #include <array>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,11 @@ struct UtteranceEntry {
   // It begins as the one before it subsides, not once it is over (the paper's next chunk, co-articulated
   // with it: BMLA chunkAfter).
   bool co_articulated = false;
+  // It begins at once, alongside those before it (BML MERGE): its speech waits only for the voice.
+  bool merged = false;
+  // Preplanned (BMLA preplan): planned, but it begins only once activated; until then none waits for it.
+  bool held = false;
+  bool interrupted = false;   // stopped as a whole: over when what still moves is, not at `lasts`
   double start = 0.0;         // when it started, on the engine's clock
   std::vector<int> gestures;  // gesture ids
 };
@@ -100,6 +106,8 @@ class Blackboard {
   // The end of the speech last uttered before chunk `c` (dropped chunks skipped, retired ones remembered), or
   // -1e300 when nothing was uttered before it.
   double previous_speech_end(const ChunkEntry& c) const;
+  // When the voice is free: the end of every phrase placed on the clock (-1e300: none yet).
+  double voice_free() const;
   // Changes a chunk's state, recording the change and announcing it.
   void set_state(ChunkEntry& c, ChunkState s, double t, PerformanceLog& log);
 
@@ -107,6 +115,11 @@ class Blackboard {
   // marks are reached; an executing chunk whose phrase and strokes are over is Subsiding while a gesture
   // still retracts, then Done; an utterance whose chunks are Done and whose gestures are over is done.
   void progress(double t, PerformanceLog& log);
+
+  // Stops the speech of utterance `utterance` at t, of its chunks `phrase` says (by their index in it): one
+  // not yet begun is dropped, the one speaking is cut off (kSpeechStop; its words and marks after t are not
+  // reached).
+  void stop_speech(int utterance, const std::function<bool(int)>& phrase, double t, PerformanceLog& log);
 
   // Retires the oldest utterances that are done and whose last phrase ended `face_tail` seconds before t,
   // with their chunks and gestures; their records go into the log's record when it records.

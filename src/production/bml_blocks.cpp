@@ -39,8 +39,9 @@ std::optional<bml::Layout> synthesized_layout(const bml::Behavior& b, const std:
                                               double max_hold) {
   speech::PhraseRequest request;
   for (const bml::TextItem& t : b.text) {
-    request.tokens.push_back(t.kind == bml::TextItem::Kind::kWord ? speech::Token::word(t.text)
-                                                                  : speech::Token::mark(bml::speech_mark(b.id, t.text)));
+    request.tokens.push_back(t.kind == bml::TextItem::Kind::kWord
+                                 ? speech::Token::word(t.text)
+                                 : speech::Token::mark(bml::speech_mark(b.id, t.text)));
   }
   request.tokens.push_back(speech::Token::mark(bml::speech_mark(b.id, bml::kSpeechEnd)));
   request.voice = voice;
@@ -69,6 +70,23 @@ std::optional<bml::Layout> synthesized_layout(const bml::Behavior& b, const std:
 }
 
 int side_of(spec::Arm arm) { return arm == spec::Arm::kRight ? 0 : 1; }
+
+// The ids of an id-list attribute (space or comma separated).
+std::vector<std::string> ids_of(const bml::Behavior& b, std::string_view name) {
+  std::vector<std::string> out;
+  const bml::Attribute* a = b.attribute(name);
+  if (a == nullptr) return out;
+  std::string id;
+  for (const char c : a->value + " ") {
+    if (c == ' ' || c == ',' || c == '\t' || c == '\n') {
+      if (!id.empty()) out.push_back(std::move(id));
+      id.clear();
+    } else {
+      id += c;
+    }
+  }
+  return out;
+}
 
 // A movement behaviour's form planned as the engine will plan it; nullopt when it does not resolve
 // (validation says why later).
@@ -150,8 +168,14 @@ Event event_of(const bml::Feedback& f, int utterance) {
 
 }  // namespace
 
+bool begins_now(const bml::Block& b) {
+  if (b.preplan) return false;
+  if (b.composition == bml::Composition::kReplace) return true;
+  return b.composition == bml::Composition::kMerge && b.chunk_after.empty() && b.append_after.empty();
+}
+
 PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_name, const std::string& voice,
-                                 int rate, bool busy, const motor::Agent& agent) const {
+                                 int rate, const motor::Agent& agent, double now) const {
   PreparedBlock p;
   bml::ReadResult read = bml::read(text, file_name, model_.vocabulary);
   const bool readable = read.ok();
@@ -175,20 +199,25 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
     p.diagnostics.push_back({spec::Severity::kWarning, where, message});
     p.warnings.push_back(warning(id, type, message, b.character));
   };
-  if (b.composition == bml::Composition::kReplace) {
-    warn(b.id, bml::WarningType::kCannotCreateBehavior,
-         "composition REPLACE is not performed yet: the block waits for the ones before it", b.where);
-  } else if (b.composition == bml::Composition::kMerge && busy && b.chunk_after.empty() &&
-             b.append_after.empty()) {
-    // chunkAfter and appendAfter ask for the wait: the block starts when those before it have ended.
-    warn(b.id, bml::WarningType::kCannotCreateBehavior,
-         "composition MERGE alongside a running block is not performed yet: the block waits for it", b.where);
-  }
-  if (!b.on_start.empty() || !b.interrupt.empty() || b.preplan) {
-    warn(b.id, bml::WarningType::kCannotCreateBehavior,
-         "the BMLA extensions onStart, interrupt and preplan are not performed yet: the block waits for the "
-         "ones before it",
-         b.where);
+  // A block that begins now may be timed to the sync points of those that run.
+  bml::ScheduleContext context;
+  if (begins_now(b)) {
+    context.block_start = now;
+    context.external = [this, now](std::string_view block, std::string_view behavior,
+                                   std::string_view sync) -> std::optional<double> {
+      for (const Active& a : active_) {
+        const bml::BlockFeedback& f = a.feedback;
+        if (f.block().id != block) continue;
+        if (f.started()) return f.time_of(behavior, sync);
+        // Submitted just before and beginning now too: its schedule from now.
+        if (!a.held && begins_now(f.block())) {
+          const std::optional<double> at = f.schedule().time(f.block(), behavior, sync);
+          if (at) return now + *at;
+        }
+        return std::nullopt;
+      }
+      return std::nullopt;
+    };
   }
 
   bml::LayoutParams lp;
@@ -247,7 +276,7 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
       }
       layouts.push_back(fixed[i] ? *fixed[i] : bml::estimated_layout(b.behaviors[i], own));
     }
-    p.schedule = bml::schedule(b, layouts);
+    p.schedule = bml::schedule(b, layouts, context);
     if (pass == 1) break;
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i < n; ++i) {
@@ -369,14 +398,21 @@ void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& va
   }
   for (GazeProgram& g : block.gazes) g.utterance = utterance;
   for (StanceProgram& s : block.stances) s.utterance = utterance;
+  const bool held = block.block.preplan;
+  std::vector<std::size_t> controls;
+  for (std::size_t i = 0; i < block.block.behaviors.size(); ++i) {
+    const bml::BehaviorKind k = block.block.behaviors[i].kind;
+    if (k == bml::BehaviorKind::kActivate || k == bml::BehaviorKind::kInterrupt) controls.push_back(i);
+  }
   active_.push_back({utterance,
                      bml::BlockFeedback(std::move(block.block), std::move(block.schedule),
                                         std::move(block.tracking), model_.production.stroke_offset),
-                     std::move(block.gazes), std::move(block.stances)});
+                     std::move(block.gazes), std::move(block.stances), held, std::move(controls)});
   log.observe(true);
 }
 
 void BmlBlocks::frame(double t, PerformanceLog& log, MotorDispatch& dispatch) {
+  actions_.clear();
   if (active_.empty()) return;
   log.take_observed(events_);
   out_.clear();
@@ -395,7 +431,13 @@ void BmlBlocks::frame(double t, PerformanceLog& log, MotorDispatch& dispatch) {
         continue;
       }
       if (e.kind == Event::Kind::kUtteranceStart) {
-        // The block begins: its gazes go to the head, on the engine's clock.
+        // The block begins: what it interrupts stops, what it starts begins.
+        const bml::Block& b = a.feedback.block();
+        for (const std::string& target : b.interrupt)
+          actions_.push_back({BlockAction::Kind::kInterrupt, target, b.id, {}, {}});
+        for (const std::string& target : b.on_start)
+          actions_.push_back({BlockAction::Kind::kActivate, target, b.id, {}, {}});
+        // Its gazes go to the head, on the engine's clock.
         for (GazeProgram g : a.gazes) {
           g.start += e.time;
           g.ready += e.time;
@@ -414,11 +456,92 @@ void BmlBlocks::frame(double t, PerformanceLog& log, MotorDispatch& dispatch) {
       a.feedback.on_event(e, out_);
     }
     a.feedback.on_time(t, out_);
-    log.observe(false);  // the feedback pushed now is not read again
-    for (std::size_t k = before; k < out_.size(); ++k) log.push(event_of(out_[k], a.utterance));
+    // Its controls whose start has come.
+    if (a.feedback.started()) {
+      std::erase_if(a.controls, [&](std::size_t i) {
+        if (a.feedback.origin() + a.feedback.schedule().behaviors[i].times.front() > t + 1e-9) return false;
+        control(a, i);
+        return true;
+      });
+    }
+    emit(a, log, before);
   }
   std::erase_if(active_, [](const Active& a) { return a.feedback.ended(); });
   log.observe(!active_.empty());
+}
+
+void BmlBlocks::emit(Active& a, PerformanceLog& log, std::size_t from) {
+  log.observe(false);  // the feedback pushed now is not read again
+  for (std::size_t k = from; k < out_.size(); ++k) log.push(event_of(out_[k], a.utterance));
+  log.observe(true);
+}
+
+void BmlBlocks::control(const Active& a, std::size_t i) {
+  const bml::Block& block = a.feedback.block();
+  const bml::Behavior& b = block.behaviors[i];
+  const bml::Attribute* target = b.attribute("target");
+  if (target == nullptr) return;  // the reader requires it
+  BlockAction action;
+  action.kind =
+      b.kind == bml::BehaviorKind::kActivate ? BlockAction::Kind::kActivate : BlockAction::Kind::kInterrupt;
+  action.target = target->value;
+  action.by = block.id + ":" + b.id;
+  action.include = ids_of(b, "include");
+  action.exclude = ids_of(b, "exclude");
+  actions_.push_back(std::move(action));
+}
+
+bool BmlBlocks::empty() const {
+  return std::all_of(active_.begin(), active_.end(), [](const Active& a) { return a.held; });
+}
+
+int BmlBlocks::utterance_of(std::string_view id) const {
+  for (const Active& a : active_) {
+    if (a.feedback.block().id == id) return a.utterance;
+  }
+  return -1;
+}
+
+bool BmlBlocks::held(int utterance) const {
+  for (const Active& a : active_) {
+    if (a.utterance == utterance) return a.held;
+  }
+  return false;
+}
+
+void BmlBlocks::activate(int utterance) {
+  for (Active& a : active_) {
+    if (a.utterance == utterance) a.held = false;
+  }
+}
+
+const std::string* BmlBlocks::speech_of(int utterance, int local) const {
+  for (const Active& a : active_) {
+    if (a.utterance != utterance) continue;
+    const auto speeches = a.feedback.speeches();
+    if (local < 0 || static_cast<std::size_t>(local) >= speeches.size()) return nullptr;
+    return &a.feedback.block().behaviors[speeches[static_cast<std::size_t>(local)]].id;
+  }
+  return nullptr;
+}
+
+void BmlBlocks::interrupt(int utterance, const std::function<bool(std::string_view)>& selected, bool whole,
+                          const std::string& by, double t, PerformanceLog& log) {
+  for (Active& a : active_) {
+    if (a.utterance != utterance) continue;
+    out_.clear();
+    a.feedback.interrupt(selected, whole, by, t, out_);
+    if (whole) a.controls.clear();
+    emit(a, log, 0);
+  }
+  std::erase_if(active_, [](const Active& a) { return a.feedback.ended(); });
+  log.observe(!active_.empty());
+}
+
+std::vector<std::string> BmlBlocks::blocks() const {
+  std::vector<std::string> out;
+  for (const Active& a : active_) out.push_back(a.feedback.block().id);
+  return out;
 }
 
 }  // namespace coverbal::production

@@ -4,8 +4,10 @@
 // (performance_log.h) — over one agent's motor layer, running them in the paper's order every frame.
 #include <coverbal/engine.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <utility>
 
 #include "common/error.h"
@@ -89,7 +91,7 @@ struct Engine::Impl {
   }
 
   SubmitResult submit_bml(std::string_view text, std::string_view file_name) {
-    PreparedBlock block = bml.prepare(text, file_name, options.voice, options.rate, !idle(), agent);
+    PreparedBlock block = bml.prepare(text, file_name, options.voice, options.rate, agent, now);
     SubmitResult r;
     std::shared_ptr<const ValidUtterance> queued;
     if (block.utterance) {
@@ -98,8 +100,17 @@ struct Engine::Impl {
     }
     r.diagnostics = std::move(block.diagnostics);
     if (r.ok()) {
+      const bml::Block& b = block.block;
+      // REPLACE: everything stops (what has not begun is dropped) before it begins.
+      if (b.composition == bml::Composition::kReplace) {
+        for (const std::string& id : bml.blocks())
+          interrupt_block({BlockAction::Kind::kInterrupt, id, b.id, {}, {}}, now);
+      }
+      UtteranceEntry& u = *board.utterance(r.utterance);
       // chunkAfter: the paper's next chunk, begun as the one before subsides.
-      board.utterance(r.utterance)->co_articulated = !block.block.chunk_after.empty();
+      u.co_articulated = !b.chunk_after.empty();
+      u.merged = begins_now(b);
+      u.held = b.preplan;
       bml.add(r.utterance, std::move(block), *queued, now, log);
     } else {
       bml.refuse(std::move(block), r.diagnostics, now, log);
@@ -112,7 +123,10 @@ struct Engine::Impl {
     for (ChunkEntry& c : board.chunks()) {
       if (c.planning) continue;
       const ChunkEntry* previous = board.chunk(c.id - 1);
-      if (previous == nullptr || previous->state >= ChunkState::kInExec || previous->dropped) {
+      // A merged utterance's first chunk is planned at once: it runs alongside those before it.
+      const UtteranceEntry& u = *board.utterance(c.utterance);
+      const bool merged = c.local == 0 && (u.merged || u.held);
+      if (previous == nullptr || previous->state >= ChunkState::kInExec || previous->dropped || merged) {
         c.planning = true;
         board.set_state(c, ChunkState::kInPrep, now, log);
         auto job = std::make_shared<PlanJob>();
@@ -123,7 +137,6 @@ struct Engine::Impl {
         planner.submit(job);
         if (options.clock == Clock::kSimulated) awaited.push_back(std::move(job));
       }
-      break;
     }
   }
 
@@ -169,6 +182,50 @@ struct Engine::Impl {
     if (!u.started) u.done = true;
   }
 
+  // A BMLA interrupt (or REPLACE) of a block: what it has not begun is dropped, what it performs stops
+  // (its speech cut off, its arms retracting, its head back at the rest gaze), of the behaviours the action
+  // names; the block's feedback says so.
+  void interrupt_block(const BlockAction& a, double t) {
+    const int id = bml.utterance_of(a.target);
+    UtteranceEntry* u = id >= 0 ? board.utterance(id) : nullptr;
+    if (u == nullptr) return;  // over already (or never submitted): nothing to stop
+    const auto named = [](const std::vector<std::string>& ids, std::string_view x) {
+      return std::find(ids.begin(), ids.end(), x) != ids.end();
+    };
+    const bool whole = a.include.empty() && a.exclude.empty();
+    const std::function<bool(std::string_view)> selected = [&](std::string_view behavior) {
+      return (a.include.empty() || named(a.include, behavior)) && !named(a.exclude, behavior);
+    };
+    if (!u->started) {
+      if (!whole) return;  // (nothing of it runs yet to stop in part)
+      board.stop_speech(
+          id, [](int) { return true; }, t, log);
+      u->done = true;
+      u->held = false;
+    } else {
+      board.stop_speech(
+          id,
+          [&](int local) {
+            const std::string* speech = bml.speech_of(id, local);
+            return speech != nullptr ? selected(*speech) : whole;
+          },
+          t, log);
+      dispatch.interrupt(id, selected, t, board, log);
+      if (whole) u->interrupted = true;
+    }
+    bml.interrupt(id, selected, whole, a.by, t, log);
+  }
+
+  // A BMLA activate (or onStart) of a preplanned block: it begins now, alongside what runs.
+  void activate_block(const std::string& target) {
+    const int id = bml.utterance_of(target);
+    UtteranceEntry* u = id >= 0 ? board.utterance(id) : nullptr;
+    if (u == nullptr || !u->held) return;  // not preplanned, or begun already
+    u->held = false;
+    u->merged = true;
+    bml.activate(id);
+  }
+
   // The frame at time t, in the paper's order.
   void step(double t) {
     now = t;
@@ -186,6 +243,11 @@ struct Engine::Impl {
     start_planning();
     board.retire(t, FaceMixer::kTail, log);
     bml.frame(t, log, dispatch);
+    actions.assign(bml.actions().begin(), bml.actions().end());
+    for (const BlockAction& a : actions) {
+      if (a.kind == BlockAction::Kind::kInterrupt) interrupt_block(a, t);
+      if (a.kind == BlockAction::Kind::kActivate) activate_block(a.target);
+    }
     write_outputs();
   }
 
@@ -201,7 +263,7 @@ struct Engine::Impl {
 
   bool idle() const {
     for (const UtteranceEntry& u : board.utterances()) {
-      if (!u.done) return false;
+      if (!u.done && !u.held) return false;  // (a preplanned block waits for an activation that may not come)
     }
     // A BML block ends when the clock has passed its last sync point (a wait, a behaviour followed by it).
     // A head movement (a gaze, a nod) is over when it is back at the listener.
@@ -243,6 +305,7 @@ struct Engine::Impl {
   BmlBlocks bml{model};
   std::vector<JointRotation> rotations;
   std::vector<std::shared_ptr<PlanJob>> awaited;
+  std::vector<BlockAction> actions;  // the blocks' of this frame
   double now = 0.0;
   std::chrono::steady_clock::time_point wall_start;
 };

@@ -147,7 +147,6 @@ void MotorDispatch::queue_head(GestureEntry& g, double now, PerformanceLog& log)
   back.time = std::max(g.hold_end, head_keys_.back().time) + kReturn;
   back.gaze = rest_gaze_;
   head_keys_.push_back(back);
-  head_until_ = std::max(head_until_, back.time);
   motor::HeadGesture hg;
   hg.id = g.id;
   hg.start_time = std::max(now, head_keys_.front().time - kLead);
@@ -158,7 +157,58 @@ void MotorDispatch::queue_head(GestureEntry& g, double now, PerformanceLog& log)
   } catch (const Error& e) {
     log.warn(now, g.utterance, g.chunk, g.record.id,
              "gesture '" + g.record.id + "': its gaze is left out: " + e.what());
+    return;
   }
+  add_head_program({hg.id, g.utterance, g.record.id, back.time}, now);
+}
+
+void MotorDispatch::add_head_program(const HeadProgram& p, double now) {
+  std::erase_if(head_programs_, [&](const HeadProgram& x) { return x.end < now; });
+  head_programs_.push_back(p);
+  head_until_ = std::max(head_until_, p.end);
+}
+
+void MotorDispatch::interrupt(int utterance, const std::function<bool(std::string_view)>& selected,
+                              double now, Blackboard& board, PerformanceLog& log) {
+  // The arms: what has not begun is dropped, what moves retracts from where it is.
+  for (GestureEntry& g : board.gestures()) {
+    if (g.utterance != utterance || g.finished || g.plan == nullptr || !selected(g.record.id)) continue;
+    g.hold_end = std::min(g.hold_end, now);
+    g.hold_start = std::min(g.hold_start, now);
+    for (const ArmStroke& a : g.plan->arms) {
+      if (agent_.arm(a.arm).interrupt(g.id, agent_.events()))
+        arm_finished(g, side_index(a.arm), Transition::kRest);
+    }
+  }
+  // The head: a program not begun is dropped; the one running turns back to the rest gaze now.
+  motor::HeadMcp& head = agent_.head();
+  bool cut = false;
+  std::erase_if(head_programs_, [&](const HeadProgram& p) {
+    if (p.utterance != utterance || !selected(p.behavior)) return false;
+    // Not begun: dropped; running: cut off below; else over (or cut off by a later one) already.
+    if (!head.remove(p.id)) cut = cut || head.running() == p.id;
+    return true;
+  });
+  if (cut) {
+    head_keys_.clear();
+    motor::HeadKey back;
+    back.time = now + kReturn;
+    back.gaze = rest_gaze_;
+    head_keys_.push_back(back);
+    motor::HeadGesture hg;
+    hg.id = next_gaze_id_--;
+    hg.start_time = now;
+    hg.keys = head_keys_;
+    hg.influence = rest_influence_;
+    try {
+      head.add(hg);
+      add_head_program({hg.id, -1, "", back.time}, now);
+    } catch (const Error& e) {
+      log.warn(now, utterance, -1, "", std::string("the head cannot turn back at once: ") + e.what());
+    }
+  }
+  head_until_ = 0.0;
+  for (const HeadProgram& p : head_programs_) head_until_ = std::max(head_until_, p.end);
 }
 
 void MotorDispatch::queue_gaze(const GazeProgram& gaze, double now, PerformanceLog& log) {
@@ -190,7 +240,7 @@ void MotorDispatch::queue_gaze(const GazeProgram& gaze, double now, PerformanceL
     log.warn(now, gaze.utterance, -1, gaze.id, "gaze '" + gaze.id + "' is left out: " + e.what());
     return;
   }
-  head_until_ = std::max(head_until_, head_keys_.back().time);
+  add_head_program({hg.id, gaze.utterance, gaze.id, head_keys_.back().time}, now);
   if (gaze.shift) {
     rest_gaze_ = at;
     rest_influence_ = gaze.influence;

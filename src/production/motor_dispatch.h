@@ -5,7 +5,9 @@
 // first preparation begins). Set-up work only: nothing here runs per frame except draining the motor events.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bml/postures.h"
@@ -59,6 +61,13 @@ class MotorDispatch {
   // Hands a stance to the keyframed-posture MCP at time `now`.
   void queue_stance(const StanceProgram& stance, double now, PerformanceLog& log);
 
+  // Stops what utterance `utterance` moves, of the behaviours (gesture ids, gaze ids) `selected` says (BML
+  // interrupt, REPLACE): an arm's gesture not begun is dropped, one that moves retracts to rest from where
+  // it is; a head movement or gaze not begun is dropped, one that runs turns back to the rest gaze now.
+  // (Keyframed postures and the face's expressions play on.)
+  void interrupt(int utterance, const std::function<bool(std::string_view)>& selected, double now,
+                 Blackboard& board, PerformanceLog& log);
+
   // The motor layer's events since the last frame, onto the blackboard.
   void drain(Blackboard& board, PerformanceLog& log);
   // When the last head movement handed to the head's MCP is back at the listener (0 before any).
@@ -71,6 +80,14 @@ class MotorDispatch {
   void queue_keyframes(GestureEntry& g, double now, PerformanceLog& log);
   void on_event(const motor::MotorEvent& e, Blackboard& board, PerformanceLog& log);
   void arm_finished(GestureEntry& g, int side, Transition transition);
+  // A program handed to the head's MCP: its motor id, utterance and behaviour, and when it is back at rest.
+  struct HeadProgram {
+    int id = 0;
+    int utterance = -1;
+    std::string behavior;
+    double end = 0.0;
+  };
+  void add_head_program(const HeadProgram& p, double now);
 
   const Model::Parts& model_;
   motor::Agent& agent_;
@@ -83,6 +100,7 @@ class MotorDispatch {
   std::vector<motor::HeadKey> head_keys_;
   std::vector<double> key_times_;
   double head_until_ = 0.0;
+  std::vector<HeadProgram> head_programs_;  // those not yet back at rest
   // Where the eyes look when no gesture turns them (straight ahead, at the listener, until a gaze shift),
   // and how much of the body turned to it.
   body::Vec3 rest_gaze_ = body::Vec3::UnitZ();

@@ -60,27 +60,42 @@ bool subsiding(const UtteranceEntry& u, double t, Blackboard& board) {
 bool Scheduler::previous_over(const UtteranceEntry& u, double t, Blackboard& board) const {
   // Every one before it (retired ones are over): an utterance that failed before it began is done at once,
   // while the one before it may still perform. A co-articulated one needs them subsiding only.
+  if (u.held) return false;   // it waits for its activation
+  if (u.merged) return true;  // it runs alongside them
   for (const UtteranceEntry& earlier : board.utterances()) {
     if (earlier.id >= u.id) break;
+    if (earlier.held && !earlier.started) continue;  // none waits for a preplanned one
     if (!earlier.done && !(u.co_articulated && subsiding(earlier, t, board))) return false;
   }
   return true;
 }
 
 void Scheduler::run(double t, Blackboard& board, PerformanceLog& log) {
+  bool blocked = false;  // a chunk waits: the ones after it wait too, but a merged utterance's first
   for (ChunkEntry& c : board.chunks()) {
     if (c.state != ChunkState::kPending) continue;
     const ChunkEntry* previous = board.chunk(c.id - 1);
     UtteranceEntry& u = *board.utterance(c.utterance);
-    // The first chunk of a co-articulated utterance: the utterances before it decide (previous_over).
-    const bool co_articulated = u.co_articulated && previous != nullptr && previous->utterance != u.id;
-    if (previous && !co_articulated && previous->state != ChunkState::kSubsiding &&
+    const bool first = previous == nullptr || previous->utterance != u.id;
+    if (blocked && !(first && u.merged)) continue;
+    // An utterance's first chunk: the utterances before it decide (previous_over).
+    if (previous && !first && previous->state != ChunkState::kSubsiding &&
         previous->state != ChunkState::kDone) {
-      break;
+      blocked = true;
+      continue;
     }
     if (!u.started) {
-      if (!previous_over(u, t, board)) break;
+      if (!previous_over(u, t, board)) {
+        blocked = true;
+        continue;
+      }
       start_utterance(u, t, board, log);
+    }
+    // A merged utterance speaks once the voice is free: its phrase is placed then (an interruption may
+    // free it sooner than the phrase speaking now would end).
+    if (u.merged && board.voice_free() > t + 1e-9) {
+      blocked = true;
+      continue;
     }
     place(c, t, board, log);
   }
@@ -89,7 +104,7 @@ void Scheduler::run(double t, Blackboard& board, PerformanceLog& log) {
 void Scheduler::start_chunkless(double t, Blackboard& board, PerformanceLog& log) {
   for (UtteranceEntry& u : board.utterances()) {
     if (u.started || u.chunk_count > 0) continue;
-    if (!previous_over(u, t, board)) break;
+    if (!previous_over(u, t, board)) continue;
     start_utterance(u, t, board, log);
   }
 }
@@ -118,7 +133,8 @@ void Scheduler::place(ChunkEntry& c, double t, Blackboard& board, PerformanceLog
   board.set_state(c, ChunkState::kLurking, t, log);
   UtteranceEntry& u = *board.utterance(c.utterance);
   const ChunkPlan& plan = *c.plan;
-  const double previous_end = board.previous_speech_end(c);
+  // One voice: not before every phrase placed (a merged utterance's too) has ended.
+  const double previous_end = std::max(board.previous_speech_end(c), board.voice_free());
   // A BML block's speeches start where its schedule says, not a pause after the phrase before.
   const std::vector<double>& starts = u.data->speech_starts;
   const auto local = static_cast<std::size_t>(c.local);
@@ -128,8 +144,8 @@ void Scheduler::place(ChunkEntry& c, double t, Blackboard& board, PerformanceLog
                                         : std::max(t, u.start + model_.production.lead_in);
   // A scheduled one begins where its block says, but not before the phrase before it (its block's, or a
   // co-articulated block's) has ended: one voice, and no pause between one utterance's chunks.
-  const bool follows = c.local > 0 || u.co_articulated;
-  const double after = !scheduled                               ? previous_end
+  const bool follows = c.local > 0 || u.co_articulated || u.merged;
+  const double after = !scheduled                         ? previous_end
                        : follows && previous_end > -1e299 ? previous_end - model_.production.pause
                                                           : -1e300;
   const PhraseOnset onset = phrase_onset(plan, t, earliest, after, agent_, model_.production);

@@ -46,6 +46,7 @@ Recording record(Engine& engine, const RecordOptions& options) {
   };
   std::string error;
   std::vector<std::shared_ptr<const SpeechClip>> clips;
+  std::vector<double> stops;  // per clip: when it stops playing
   double speech_end = 0.0;
   auto check_errors = [&] {
     for (const Event& e : engine.poll_events()) {
@@ -55,6 +56,15 @@ Recording record(Engine& engine, const RecordOptions& options) {
       if (e.kind == Event::Kind::kSpeechStart && e.speech) {
         speech_end = std::max(speech_end, e.speech->end());
         clips.push_back(e.speech);
+        stops.push_back(e.speech->end());
+      }
+      if (e.kind == Event::Kind::kSpeechStop) {
+        // Cut off: no more of it plays (and the render need not wait for the rest).
+        for (std::size_t k = 0; k < clips.size(); ++k) {
+          if (clips[k]->chunk == e.chunk) stops[k] = std::min(stops[k], e.time);
+        }
+        speech_end = 0.0;
+        for (const double s : stops) speech_end = std::max(speech_end, s);
       }
     }
   };
@@ -90,11 +100,14 @@ Recording record(Engine& engine, const RecordOptions& options) {
   }
   const std::size_t samples = static_cast<std::size_t>(std::llround(r.duration() * r.sample_rate));
   std::vector<std::int32_t> mix(samples, 0);
-  for (const auto& c : clips) {
-    const SpeechClip& clip = *c;
+  for (std::size_t c = 0; c < clips.size(); ++c) {
+    const SpeechClip& clip = *clips[c];
     if (clip.sample_rate != r.sample_rate) throw Error("record: speech clips of different sample rates");
     const long long at = std::llround(clip.start * r.sample_rate);
-    for (std::size_t k = 0; k < clip.samples.size(); ++k) {
+    const auto played =
+        static_cast<std::size_t>(std::clamp<long long>(std::llround((stops[c] - clip.start) * r.sample_rate),
+                                                       0, static_cast<long long>(clip.samples.size())));
+    for (std::size_t k = 0; k < played; ++k) {
       const long long i = at + static_cast<long long>(k);
       if (i >= 0 && i < static_cast<long long>(samples)) mix[static_cast<std::size_t>(i)] += clip.samples[k];
     }

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <pugixml.hpp>
 #include <set>
 #include <sstream>
@@ -446,7 +448,7 @@ std::string to_string(const Chain& c) {
   return s;
 }
 
-std::vector<Chain> chains_from_block(const Block& block, const std::string& source) {
+BlockTimes block_times(const Block& block, const std::string& source) {
   // Each sync attribute is an equation point = other + offset or point = number; solve the points' times.
   struct Edge {
     std::string to;
@@ -454,11 +456,7 @@ std::vector<Chain> chains_from_block(const Block& block, const std::string& sour
   };
   std::map<std::string, std::vector<Edge>> edges;
   std::map<std::string, double> anchors;  // points given a number
-  struct Statement {
-    std::string point;
-    std::string value;
-  };
-  std::vector<Statement> statements;
+  BlockTimes out;
   for (const Behaviour& b : block.behaviours) {
     for (const auto& [attr, value] : b.sync_attributes) {
       const std::string point = b.id + ":" + attr;
@@ -467,14 +465,15 @@ std::vector<Chain> chains_from_block(const Block& block, const std::string& sour
       if (t.is_number) {
         anchors[point] = t.number;
       } else {
+        // (A reference into another block ties nothing in this one.)
+        if (t.ref.block != block.id) continue;
         const std::string other = t.ref.behaviour + ":" + t.ref.sync;
         edges[other].push_back({point, t.offset});
         edges[point].push_back({other, -t.offset});
       }
-      statements.push_back({point, value});
+      out.statements.emplace_back(point, value);
     }
   }
-  std::map<std::string, double> time;
   std::set<std::string> seen;
   for (const auto& [start, unused] : edges) {
     if (seen.count(start)) continue;
@@ -506,18 +505,57 @@ std::vector<Chain> chains_from_block(const Block& block, const std::string& sour
       for (const auto& [p, t] : rel) lowest = std::min(lowest, t);
       shift = -lowest;
     }
-    for (const auto& [p, t] : rel) time[p] = t + shift;
+    for (const auto& [p, t] : rel) {
+      out.time[p] = t + shift;
+      if (anchored) out.anchored.insert(p);
+    }
   }
-  for (const auto& [p, v] : anchors) time.emplace(p, v);
+  for (const auto& [p, v] : anchors) {
+    out.time.emplace(p, v);
+    out.anchored.insert(p);
+  }
+  return out;
+}
+
+std::vector<Chain> chains_from_block(const Block& block, const std::string& source) {
+  BlockTimes solved = block_times(block, source);
   std::vector<Chain> chains;
-  for (const Statement& s : statements) {
-    std::string text = s.point + " = " + s.value;
+  for (const auto& [point, value] : solved.statements) {
+    std::string text = point + " = " + value;
     const Chain parsed = ChainParser(text, block.id, source).parse(true);
-    if (!parsed.terms[1].is_number) text += " = " + fmt(time[s.point]);
+    if (!parsed.terms[1].is_number) text += " = " + fmt(solved.time[point]);
     chains.push_back(ChainParser(text, block.id, source).parse(true));
   }
   return chains;
 }
+
+namespace {
+
+// A comment chain that sets a sync point the block's own numbers fix (start="1", or start="i1:start" with
+// i1 start="2") to another number, off by more than the tolerance: the block is the authority (BML.md), and
+// the point's time from the block is judged instead. Empty when the chain agrees with the block.
+std::optional<Chain> correction(const Chain& chain, const Block& block, const BlockTimes& times,
+                                const std::string& source) {
+  for (std::size_t i = 0; i < chain.terms.size(); ++i) {
+    const Term& a = chain.terms[i];
+    if (a.is_number || a.ref.block != block.id) continue;
+    const std::string point = a.ref.behaviour + ":" + a.ref.sync;
+    if (!times.anchored.count(point)) continue;
+    const double fixed = times.time.at(point) + a.offset;
+    // The numbers joined to it by '='.
+    for (std::size_t j = 0; j < chain.terms.size(); ++j) {
+      const Term& b = chain.terms[j];
+      bool joined = j != i;
+      for (std::size_t k = std::min(i, j); k < std::max(i, j) && joined; ++k)
+        joined = chain.relations[k] == Relation::kEqual;
+      if (!joined || !b.is_number || std::abs(b.number - fixed) <= kTolerance + 1e-9) continue;
+      return ChainParser(a.text + " = " + fmt(fixed), block.id, source).parse(chain.required);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 Case read_case(const std::filesystem::path& path) {
   const std::string file = path.string();
@@ -559,6 +597,17 @@ Case read_case(const std::filesystem::path& path) {
       read_warning_expectation(node.value(), first_line, file, c);
   }
   c.timing = c.comment_timing;
+  if (c.blocks.size() == 1 && !is_named_exception(path)) {
+    const BlockTimes times = block_times(c.blocks.front(), file);
+    for (Chain& chain : c.timing) {
+      std::optional<Chain> fixed = correction(chain, c.blocks.front(), times, file + " (from the block)");
+      if (!fixed) continue;
+      c.timing_correction += (c.timing_correction.empty() ? "" : "; ") + std::string("the comment says ") +
+                             chain.text + " (" + chain.source + "), the block's own timing " + fixed->text +
+                             ": the block is the authority (BML.md), so that is judged";
+      chain = std::move(*fixed);
+    }
+  }
   if (is_named_exception(path)) {
     c.timing = chains_from_block(c.blocks.front(), file + " (derived from the block)");
     c.timing_correction =

@@ -21,6 +21,8 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -28,6 +30,8 @@
 #include <vector>
 
 namespace coverbal::bml_judge {
+
+inline constexpr double kTolerance = 0.1;  // seconds: '=' holds within it (BML.md)
 
 inline constexpr std::string_view kBmlNamespace = "http://www.bml-initiative.org/bml/bml-1.0";
 inline constexpr std::string_view kBmlaNamespace = "http://www.asap-project.org/bmla";
@@ -121,5 +125,15 @@ std::string to_string(const Chain& chain);
 // N"), each ending in the number the attributes imply for it once the block is shifted so that nothing
 // starts before 0 (points tied to no number). Used for the one case whose comment contradicts its block.
 std::vector<Chain> chains_from_block(const Block& block, const std::string& source);
+
+// The times a block's own sync attributes give its sync points ("behaviour:sync", seconds in the block):
+// those tied through references to a number of the block are `anchored`; the others are placed so that
+// nothing starts before 0. `statements`: each attribute as written ("g1:start", "speech1:end+2").
+struct BlockTimes {
+  std::map<std::string, double> time;
+  std::set<std::string> anchored;
+  std::vector<std::pair<std::string, std::string>> statements;
+};
+BlockTimes block_times(const Block& block, const std::string& source);
 
 }  // namespace coverbal::bml_judge

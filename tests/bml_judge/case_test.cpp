@@ -162,13 +162,47 @@ TEST(ReadCase, TheNamedExceptionTakesItsTimingFromTheBlock) {
                         "g1:start = welkom:deicticheart1 = 2", "g1:end = welkom:deicticheart1+2 = 4",
                         "relaxleft:start = g1:end+0.5 = 4.5", "relaxleft:end = g1:end+2.8 = 6.8",
                         "transleft:start = g1:start-2 = 0", "transleft:end = g1:start = 2"}));
-  // Every other case is judged on its comment as written.
+  // Every other case is judged on its comment as written, but where the comment sets a sync point the
+  // block's own numbers fix to another number (ReadCase.ACommentContradictingTheBlocksNumbersIsCorrected).
   for (const auto& f : test::corpus_files()) {
     if (f.filename() == "testspeechgestures.xml") continue;
     const Case o = read_case(f);
-    EXPECT_TRUE(o.timing_correction.empty()) << f;
     EXPECT_EQ(o.timing.size(), o.comment_timing.size()) << f;
+    for (std::size_t k = 0; k < o.timing.size(); ++k) {
+      if (to_string(o.timing[k]) == to_string(o.comment_timing[k])) continue;
+      EXPECT_FALSE(o.timing_correction.empty()) << f;
+      EXPECT_NE(o.timing[k].source.find("(from the block)"), std::string::npos) << f;
+    }
   }
+}
+
+TEST(ReadCase, ACommentContradictingTheBlocksNumbersIsCorrected) {
+  // The comment says speech1 starts at 0; the block says start="1" (through a reference for s2): the
+  // block's numbers are judged. A point no number fixes (nod1, tied to the speech's end) keeps the comment.
+  const auto dir = std::filesystem::temp_directory_path() / "coverbal_case_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "contradiction.xml";
+  {
+    std::ofstream out(file);
+    out << R"(<!--
+Expected timing:
+speech1:start = 0
+s2:start = 0.5
+nod1:start = 3
+-->
+<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1">
+  <speech id="speech1" start="1"><text>Hello.</text></speech>
+  <wait id="s2" start="speech1:start+0.5" end="4"/>
+  <head id="nod1" start="speech1:end" lexeme="NOD"/>
+</bml>)";
+  }
+  const Case c = read_case(file);
+  ASSERT_EQ(c.timing.size(), 3u);
+  EXPECT_EQ(to_string(c.timing[0]), "speech1:start = 1");
+  EXPECT_EQ(to_string(c.timing[1]), "s2:start = 1.5");
+  EXPECT_EQ(to_string(c.timing[2]), "nod1:start = 3");
+  EXPECT_NE(c.timing_correction.find("the block is the authority"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ReadCase, ChainsFromABlockAnchorNumbers) {

@@ -299,6 +299,7 @@ Verdict judge(const Scenario& scenario, const Feedback& feedback) {
   // 4. Timing.
   std::vector<std::pair<const Case*, Chain>> chains;
   for (const Case& c : scenario.cases) {
+    if (!c.timing_correction.empty()) note(c.path.string() + ": " + c.timing_correction);
     for (const Chain& ch : c.timing) chains.emplace_back(&c, ch);
   }
   for (const Case& c : scenario.cases) {

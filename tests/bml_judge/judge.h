@@ -40,8 +40,6 @@
 
 namespace coverbal::bml_judge {
 
-inline constexpr double kTolerance = 0.1;  // seconds, BML.md
-
 // The sync points a behaviour must report, in the order they occur (BML.md; BML 1.0 core):
 //   gesture, pointing, head, murmlgesture: start ready strokeStart stroke strokeEnd relax end
 //   gaze, posture: start ready relax end

@@ -12,37 +12,16 @@
 
 #include "../support/alloc_counter.h"
 #include "../support/builtin.h"
+#include "bml_engine_util.h"
 #include "body/pose.h"
 
 namespace coverbal {
 namespace {
 
-std::vector<Event> run_to_idle(Engine& e, double limit = 60.0) {
-  std::vector<Event> all;
-  for (auto& ev : e.poll_events()) all.push_back(ev);
-  while (!e.idle() && e.time() < limit) {
-    e.advance(1.0 / 60.0);
-    for (auto& ev : e.poll_events()) all.push_back(ev);
-  }
-  e.advance(1.0 / 60.0);
-  for (auto& ev : e.poll_events()) all.push_back(ev);
-  return all;
-}
-
-std::vector<const Event*> feedback(const std::vector<Event>& events) {
-  std::vector<const Event*> out;
-  for (const Event& e : events) {
-    if (e.kind == Event::Kind::kBmlFeedback) out.push_back(&e);
-  }
-  return out;
-}
-
-const Event* find(const std::vector<const Event*>& f, const std::string& id) {
-  for (const Event* e : f) {
-    if (e->bml_id == id) return e;
-  }
-  return nullptr;
-}
+using test::feedback;
+using test::find;
+using test::run_to_idle;
+using test::run_until;
 
 int joint_index(const Engine& e, std::string_view name) {
   const auto names = e.joint_names();
@@ -58,14 +37,6 @@ double yaw(const Engine& e, std::string_view joint) {
   // The rotated z axis: (2(xz + wy), ., 1 - 2(x^2 + y^2)).
   const double x = 2.0 * (q.x * q.z + q.w * q.y), z = 1.0 - 2.0 * (q.x * q.x + q.y * q.y);
   return std::atan2(x, z) * 180.0 / 3.14159265358979;
-}
-
-// Runs to `t` on the simulated clock, keeping the events.
-void run_until(Engine& e, double t, std::vector<Event>& events) {
-  while (e.time() < t - 1e-9) {
-    e.advance(1.0 / 60.0);
-    for (auto& ev : e.poll_events()) events.push_back(ev);
-  }
 }
 
 constexpr const char* kSpeech = R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1">

@@ -28,13 +28,20 @@ const fs::path kCorpus = fs::path(COVERBAL_SHARED_DIR) / "corpus/bml-realizer-te
 
 // What passes today (docs/bml.md says what the others still need).
 const std::vector<std::string> kPassing = {
+    "asap/activate",
     "asap/appendafter",
     "asap/chunking",
     "asap/chunkspeech",
+    "asap/interrupt",
+    "asap/interruptbehavior",
+    "asap/interruptblock",
+    "asap/preplan",
     "bmlis/filler.xml",
     "bmlis/speech_retime.xml",
+    "core/appendandreplace",
     "core/bmlnoid.xml",
     "core/empty.xml",
+    "core/replace",
     "core/testbeatgesture.xml",
     "core/testface.xml",
     "core/testgaze.xml",

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -65,6 +66,34 @@ TEST(RenderBml, SeveralInputsArePerformedInOrderAndTheirFeedbackWritten) {
   EXPECT_GT(speech_end, speech_start);
   const io::WavData wav = io::read_wav(s.dir / "out/speech.wav");
   EXPECT_GE(static_cast<double>(wav.samples.size()) / wav.sample_rate, speech_end);
+}
+
+TEST(RenderBml, AnInterruptedSpeechIsSilentFromItsCutInSpeechWav) {
+  Scratch s;
+  const fs::path a =
+      write(s.dir / "a.xml", R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1">
+    <speech id="speech1"><text>This sentence goes on and on for quite a while, many seconds of words that the
+    agent would say if nobody stopped it before its end.</text></speech></bml>)");
+  const fs::path b = write(s.dir / "b.xml", R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0"
+    xmlns:bmla="http://www.asap-project.org/bmla" id="bml2"><bmla:interrupt id="i1" target="bml1" start="1.5"/>
+    </bml>)");
+  render::RenderOptions o;
+  o.viewer = false;
+  const render::RenderResult r = render::render({a, b}, s.dir / "out", o);
+  ASSERT_EQ(r.status, 0) << r.message;
+  const bml_judge::Feedback f = bml_judge::parse_feedback(slurp(s.dir / "out/feedback.xml"));
+  double cut = -1.0;
+  for (const auto& item : f.items) {
+    if (item.id == "bml2:i1:start") cut = item.global_time;
+  }
+  ASSERT_GT(cut, 1.0);
+  const io::WavData wav = io::read_wav(s.dir / "out/speech.wav");
+  const auto at = [&](double t) { return static_cast<std::size_t>(t * wav.sample_rate); };
+  int loud_before = 0;
+  for (std::size_t k = at(0.2); k < at(cut); ++k) loud_before += std::abs(wav.samples[k]) > 500;
+  EXPECT_GT(loud_before, 1000);  // it spoke
+  for (std::size_t k = at(cut) + 1; k < wav.samples.size(); ++k) ASSERT_EQ(wav.samples[k], 0) << k;
+  EXPECT_LT(static_cast<double>(wav.samples.size()) / wav.sample_rate, cut + 3.0);  // not the whole sentence
 }
 
 TEST(RenderBml, AMurmlRenderWritesNoFeedback) {

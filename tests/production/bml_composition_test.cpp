@@ -1,0 +1,262 @@
+// How BML blocks compose while the engine performs them (docs/bml.md, "Composition"): MERGE alongside what
+// runs, REPLACE, the BMLA interrupt, preplan with activate and onStart, and references into running blocks
+// — each measured in what the agent does (its speech, arms and head), not only in the feedback.
+#include <coverbal/engine.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "bml_engine_util.h"
+
+namespace coverbal {
+namespace {
+
+using test::feedback;
+using test::find;
+using test::run_to_idle;
+using test::run_until;
+using test::warnings;
+
+constexpr const char* kLong = R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="a">
+  <speech id="speech1"><text>This is a rather long sentence that the agent speaks for several seconds
+  <sync id="s1"/> before it comes to an end at last, slowly and with many words.</text></speech>
+  <gesture id="g1" lexeme="BEAT" mode="RIGHT_HAND" start="0.5"/>
+  <head id="nod1" lexeme="NOD" start="0" end="8"/>
+</bml>)";
+
+std::string block(const std::string& attributes, const std::string& body) {
+  return R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" xmlns:bmla="http://www.asap-project.org/bmla" )" +
+         attributes + ">" + body + "</bml>";
+}
+
+double angle_from_rest(const Engine& e, const char* joint) {
+  const auto names = e.joint_names();
+  const auto k = static_cast<std::size_t>(std::find(names.begin(), names.end(), joint) - names.begin());
+  return 2.0 * std::acos(std::min(1.0f, std::abs(e.joint_rotations()[k].w)));
+}
+
+TEST(BmlComposition, AMergeBlockBeginsAtOnceAlongsideAndItsSpeechWaitsForTheVoice) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(kLong, "a.xml").ok());
+  std::vector<Event> events;
+  run_until(e, 1.0, events);
+  const SubmitResult r = e.submit_bml(block(R"(id="b")", R"(<head id="shake" lexeme="SHAKE" start="0"/>
+        <speech id="speech1"><text>Me too.</text></speech>)"),
+                                      "b.xml");
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.diagnostics.empty()) << spec::to_string(r.diagnostics.front());
+  const auto rest = run_to_idle(e);
+  events.insert(events.end(), rest.begin(), rest.end());
+  const auto f = feedback(events);
+  for (const char* id : {"b:start", "b:shake:start", "b:speech1:start", "a:speech1:end", "a:end", "b:end"})
+    ASSERT_NE(find(f, id), nullptr) << id;
+  EXPECT_NEAR(find(f, "b:start")->time, 1.0, 1.0 / 30.0);  // at once, while a speaks
+  EXPECT_LT(find(f, "b:shake:start")->time, find(f, "a:speech1:end")->time);
+  // One voice: b says its words once a has said its own.
+  EXPECT_GE(find(f, "b:speech1:start")->time, find(f, "a:speech1:end")->time - 1e-9);
+  EXPECT_TRUE(warnings(f).empty());
+}
+
+TEST(BmlComposition, AnInterruptStopsTheBlockItsSpeechArmsAndHeadAndTheBlockEnds) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(kLong, "a.xml").ok());
+  ASSERT_TRUE(
+      e.submit_bml(block(R"(id="b")", R"(<bmla:interrupt id="i1" target="a" start="2"/>)"), "b.xml").ok());
+  std::vector<Event> events;
+  double nodding = 0.0, after = 0.0;  // the head's largest turn before the cut, and from 0.6 s after it
+  while (e.time() < 2.0 - 1e-9) {
+    e.advance(1.0 / 60.0);
+    nodding = std::max(nodding, angle_from_rest(e, "skullbase"));
+    for (auto& x : e.poll_events()) events.push_back(x);
+  }
+  while (!e.idle() && e.time() < 20.0) {
+    e.advance(1.0 / 60.0);
+    if (e.time() > 2.6) after = std::max(after, angle_from_rest(e, "skullbase"));
+    for (auto& x : e.poll_events()) events.push_back(x);
+  }
+  const auto f = feedback(events);
+  ASSERT_NE(find(f, "a:end"), nullptr);
+  const double cut = find(f, "b:i1:start")->time;
+  EXPECT_NEAR(cut - find(f, "b:start")->time, 2.0, 1e-6);
+  EXPECT_NEAR(find(f, "a:end")->time, cut, 1.0 / 60.0 + 1e-9);  // it ends as it is stopped
+  // Each of a's behaviours that was still going is named, interrupted by b's i1; nothing more of it comes.
+  std::vector<std::string> interrupted;
+  for (const Event* w : warnings(f)) {
+    EXPECT_NE(w->text.find("BEHAVIOR_INTERRUPTED"), std::string::npos) << w->text;
+    EXPECT_NE(w->text.find("b:i1"), std::string::npos) << w->text;
+    interrupted.push_back(w->bml_id);
+  }
+  std::sort(interrupted.begin(), interrupted.end());
+  EXPECT_EQ(interrupted, (std::vector<std::string>{"a:nod1", "a:speech1"}));  // the beat was over by 2 s
+  EXPECT_EQ(find(f, "a:speech1:s1"), nullptr);
+  EXPECT_EQ(find(f, "a:speech1:end"), nullptr);
+  for (const Event* x : f) {
+    if (x->bml_id.rfind("a:", 0) == 0) {
+      EXPECT_LE(x->time, cut + 1e-9) << x->bml_id;
+    }
+  }
+  // The phrase is cut off there, its words after it never said; the head back at rest soon after.
+  double stop = -1.0, speech_end = -1.0, last_word = -1.0;
+  for (const Event& x : events) {
+    if (x.kind == Event::Kind::kSpeechStop) stop = x.time;
+    if (x.kind == Event::Kind::kSpeechStart) speech_end = x.speech->end();
+    if (x.kind == Event::Kind::kWord) last_word = x.time;
+  }
+  EXPECT_NEAR(stop, cut, 1.0 / 60.0 + 1e-9);
+  EXPECT_GT(speech_end, cut + 3.0);  // it had much more to say
+  EXPECT_LE(last_word, stop);
+  EXPECT_GT(nodding, 0.05);
+  EXPECT_LT(after, 1e-3);
+  EXPECT_LT(e.time(), cut + 2.0);  // idle long before the speech or the nod would have ended
+}
+
+TEST(BmlComposition, AnInterruptOfAGestureRetractsTheArmFromWhereItIs) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(block(R"(id="a")", R"(<gesture id="g1" lexeme="BEAT" mode="RIGHT_HAND" start="0"
+      stroke="1" end="6"/>)"),
+                           "a.xml")
+                  .ok());
+  ASSERT_TRUE(
+      e.submit_bml(block(R"(id="b")", R"(<bmla:interrupt id="i1" target="a" start="1.5"/>)"), "b.xml").ok());
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  // The arm was holding (the stroke at 1 s): its hold ends there, interrupted, and it retracts to rest.
+  double retraction = -1.0, back = -1.0;
+  for (const Event& x : events) {
+    if (x.kind == Event::Kind::kPhaseStart && x.phase == GesturePhase::kRetraction) retraction = x.time;
+    if (x.kind == Event::Kind::kPhaseEnd && x.phase == GesturePhase::kRetraction) back = x.time;
+  }
+  const double cut = find(f, "b:i1:start")->time;
+  EXPECT_NEAR(retraction, cut, 1.0 / 60.0 + 1e-9);
+  EXPECT_GT(back, retraction + 0.2);
+  EXPECT_LT(back, cut + 2.0);  // not at 6 s
+  EXPECT_NE(find(f, "a:g1:stroke"), nullptr);
+  EXPECT_EQ(find(f, "a:g1:relax"), nullptr);  // stopped after its stroke
+  // Back at rest: the elbow as an engine's that never moved.
+  Engine still;
+  still.advance(1.0 / 60.0);
+  EXPECT_NEAR(angle_from_rest(e, "r_elbow"), angle_from_rest(still, "r_elbow"), 0.02);
+}
+
+TEST(BmlComposition, AnInterruptWithExcludeStopsTheOthersAndTheBlockGoesOn) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(block(R"(id="a")", R"(<speech id="speech1"><text>Hello <sync id="s1"/> there, my
+      friend.</text></speech><head id="nod1" lexeme="NOD" start="speech1:s1" end="speech1:s1+1"/>)"),
+                           "a.xml")
+                  .ok());
+  ASSERT_TRUE(
+      e.submit_bml(block(R"(id="b")", R"(<bmla:interrupt id="i1" target="a" exclude="speech1"/>)"), "b.xml")
+          .ok());
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  // The nod had not begun: it is dropped; the speech is said to its end, and the block ends after it.
+  EXPECT_EQ(find(f, "a:nod1:start"), nullptr);
+  ASSERT_EQ(warnings(f).size(), 1u);
+  EXPECT_EQ(warnings(f)[0]->bml_id, "a:nod1");
+  ASSERT_NE(find(f, "a:speech1:end"), nullptr);
+  ASSERT_NE(find(f, "a:speech1:s1"), nullptr);
+  EXPECT_GE(find(f, "a:end")->time, find(f, "a:speech1:end")->time);
+  for (const Event& x : events) EXPECT_NE(x.kind, Event::Kind::kSpeechStop);
+}
+
+TEST(BmlComposition, ReplaceStopsWhatRunsAndDropsWhatWaitsEachBlockStillEnding) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(kLong, "a.xml").ok());
+  ASSERT_TRUE(
+      e.submit_bml(block(R"(id="b" composition="APPEND")", R"(<speech id="speech1"><text>And more.</text>
+      </speech>)"),
+                   "b.xml")
+          .ok());
+  std::vector<Event> events;
+  run_until(e, 1.0, events);
+  ASSERT_TRUE(e.submit_bml(block(R"(id="c" composition="REPLACE")", R"(<speech id="speech1"><text>Stop.</text>
+      </speech>)"),
+                           "c.xml")
+                  .ok());
+  const auto rest = run_to_idle(e);
+  events.insert(events.end(), rest.begin(), rest.end());
+  const auto f = feedback(events);
+  for (const char* id : {"a:end", "b:start", "b:end", "c:start", "c:speech1:end", "c:end"})
+    ASSERT_NE(find(f, id), nullptr) << id;
+  // a stops and b, which had not begun, begins and ends at once; c speaks at once.
+  EXPECT_NEAR(find(f, "a:end")->time, 1.0, 1.0 / 30.0);
+  EXPECT_NEAR(find(f, "b:start")->time, find(f, "b:end")->time, 1e-9);
+  EXPECT_EQ(find(f, "b:speech1:start"), nullptr);
+  EXPECT_LT(find(f, "c:speech1:start")->time, 1.2);
+  for (const Event* w : warnings(f)) EXPECT_NE(w->text.find("BEHAVIOR_INTERRUPTED"), std::string::npos);
+}
+
+TEST(BmlComposition, APreplannedBlockWaitsForItsActivationAndNothingWaitsForIt) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(block(R"(id="p" bmla:preplan="true")",
+                                 R"(<speech id="speech1"><text>Now I speak.</text></speech>)"),
+                           "p.xml")
+                  .ok());
+  // Held: the engine is idle, and a later block does not wait for it.
+  e.advance(1.0 / 60.0);
+  EXPECT_TRUE(e.idle());
+  ASSERT_TRUE(
+      e.submit_bml(
+           block(R"(id="b" composition="APPEND")",
+                 R"(<head id="nod1" lexeme="NOD"/><bmla:activate id="a1" target="p" start="nod1:end"/>)"),
+           "b.xml")
+          .ok());
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  for (const char* id : {"b:nod1:end", "p:start", "p:speech1:start", "p:end"})
+    ASSERT_NE(find(f, id), nullptr) << id;
+  EXPECT_NEAR(find(f, "p:start")->time, find(f, "b:a1:start")->time, 1.0 / 30.0);
+  EXPECT_NEAR(find(f, "p:speech1:start")->time, find(f, "p:start")->time, 1.0 / 30.0);
+  EXPECT_TRUE(warnings(f).empty());
+}
+
+TEST(BmlComposition, OnStartActivatesAndTheBlockInterruptsAsItBegins) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(kLong, "a.xml").ok());
+  ASSERT_TRUE(e.submit_bml(block(R"(id="p" bmla:preplan="true")",
+                                 R"(<speech id="speech1"><text>Oh no, I was interrupted.</text></speech>)"),
+                           "p.xml")
+                  .ok());
+  std::vector<Event> events;
+  run_until(e, 1.5, events);
+  ASSERT_TRUE(
+      e.submit_bml(block(R"(id="c" bmla:interrupt="a" bmla:onStart="p")", R"(<head id="s" lexeme="SHAKE"/>)"),
+                   "c.xml")
+          .ok());
+  const auto rest = run_to_idle(e);
+  events.insert(events.end(), rest.begin(), rest.end());
+  const auto f = feedback(events);
+  for (const char* id : {"a:end", "c:start", "p:start", "p:speech1:start", "c:s:start"})
+    ASSERT_NE(find(f, id), nullptr) << id;
+  const double begun = find(f, "c:start")->time;
+  EXPECT_NEAR(find(f, "a:end")->time, begun, 1.0 / 30.0);
+  EXPECT_NEAR(find(f, "p:start")->time, begun, 1.0 / 30.0);
+  // p speaks (a's voice stopped) while c shakes the head: the two run together.
+  EXPECT_NEAR(find(f, "p:speech1:start")->time, begun, 0.1);
+  EXPECT_LT(find(f, "c:s:start")->time, find(f, "p:speech1:end")->time);
+}
+
+TEST(BmlComposition, ABlockBegunNowMayBeTimedToTheSyncPointsOfOneThatRuns) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(kLong, "a.xml").ok());
+  std::vector<Event> events;
+  run_until(e, 0.5, events);
+  const SubmitResult r = e.submit_bml(
+      block(R"(id="b")", R"(<wait id="w" start="a:speech1:s1" end="a:speech1:s1+0.5"/>)"), "b.xml");
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.diagnostics.empty()) << spec::to_string(r.diagnostics.front());
+  const auto rest = run_to_idle(e);
+  events.insert(events.end(), rest.begin(), rest.end());
+  const auto f = feedback(events);
+  ASSERT_NE(find(f, "b:w:start"), nullptr);
+  ASSERT_NE(find(f, "a:speech1:s1"), nullptr);
+  // The mark as planned when b was submitted, and as spoken: within a frame.
+  EXPECT_NEAR(find(f, "b:w:start")->time, find(f, "a:speech1:s1")->time, 1.0 / 30.0);
+  EXPECT_NEAR(find(f, "b:w:end")->time - find(f, "b:w:start")->time, 0.5, 1.0 / 30.0);
+}
+
+}  // namespace
+}  // namespace coverbal
