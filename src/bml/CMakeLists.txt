@@ -3,7 +3,7 @@
 # templates, data/bml/gestuary.xml), the scene's targets (data/bml/targets.json), the
 # stances of postureShift (data/bml/postures.json).
 coverbal_module(bml
-  SOURCES block.cpp behaviors.cpp reader.cpp docs.cpp schedule.cpp feedback.cpp layout.cpp translate.cpp
+  SOURCES block.cpp behaviors.cpp change.cpp reader.cpp docs.cpp schedule.cpp feedback.cpp layout.cpp translate.cpp
     block_feedback.cpp gestuary.cpp targets.cpp postures.cpp pointing.cpp
   DEPS murml
   LIBS pugixml::pugixml)

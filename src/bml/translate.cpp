@@ -212,6 +212,8 @@ Performance performance(BehaviorKind k) {
     case BehaviorKind::kActivate:
     case BehaviorKind::kInterrupt:
       return Performance::kControl;
+    case BehaviorKind::kParameterValueChange:
+      return Performance::kChange;
     default:
       return Performance::kNotPerformed;
   }
@@ -234,6 +236,11 @@ std::string_view describe(Performance p) {
              "and holds it; `<pose>` is not performed (a warning)";
     case Performance::kClock:
       return "nothing moves: its sync points come on the clock";
+    case Performance::kChange:
+      return "changes a speech's `volume` (percent of the voice's level, sample by sample from its start; "
+             "the target value stays) or `rate` (words per minute: a speech of the same block is said at "
+             "the trajectory's mean), of its block or of one that runs; trajectory linear or instant; "
+             "another parameter is a warning";
     case Performance::kControl:
       return "at its start the engine stops its target block (interrupt: every behaviour, or those "
              "`include` names, or all but those `exclude` names) or starts its preplanned target (activate); "
@@ -338,6 +345,10 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     const Behavior& b = block.behaviors[i];
     const Performance how = performance(b.kind);
     if (how == Performance::kSpeech || how == Performance::kClock || how == Performance::kControl) continue;
+    if (how == Performance::kChange) {
+      if (auto c = parameter_change(block, i, out.warnings, &schedule)) out.changes.push_back(std::move(*c));
+      continue;
+    }
     if (schedule.behaviors[i].too_short) continue;  // the schedule's warning says it is not performed
     const bool aims = how == Performance::kGaze || b.kind == BehaviorKind::kPointing;
     if (const Attribute* target = aims && targets ? b.attribute("target") : nullptr;

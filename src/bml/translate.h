@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "bml/block.h"
+#include "bml/change.h"
 #include "bml/layout.h"
 #include "bml/schedule.h"
 #include "bml/targets.h"
@@ -35,6 +36,7 @@ enum class Performance : std::uint8_t {
   kStance,        // a stance the body takes and holds (postureShift)
   kClock,         // nothing moves: its sync points are the clock's (wait)
   kControl,       // a BMLA control: at its start the engine stops or starts its target block
+  kChange,        // a BMLA parametervaluechange of a speech (bml/change.h)
   kNotPerformed,  // a CANNOT_CREATE_BEHAVIOR warning; its sync points follow its schedule
 };
 Performance performance(BehaviorKind kind);
@@ -87,6 +89,7 @@ struct Translation {
   std::vector<int> gesture;               // per behaviour: its index in utterance.gestures, or -1
   std::vector<GazeBehavior> gazes;        // the gazes and gaze shifts performed, in start order
   std::vector<StanceBehavior> stances;    // the posture shifts' stances, in the block's order
+  std::vector<ParameterChange> changes;   // its parameter changes, in the block's order
   std::vector<ScheduleWarning> warnings;  // behaviours left out, and why
   std::vector<spec::Diagnostic> notes;    // what the lexicon resolved as documented (a value clamped)
 };

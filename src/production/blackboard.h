@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "bml/change.h"
 #include "motor/motor_params.h"
 #include "production/chunk_plan.h"
 #include "production/gesture_planner.h"
@@ -47,6 +48,13 @@ struct UtteranceEntry {
   bool interrupted = false;   // stopped as a whole: over when what still moves is, not at `lasts`
   double start = 0.0;         // when it started, on the engine's clock
   std::vector<int> gestures;  // gesture ids
+  // Changes of its phrases' volume (BMLA parametervaluechange), applied as each is placed on the clock.
+  struct VolumeChange {
+    int chunk = 0;  // its chunk's index in the utterance
+    bml::ParameterChange change;
+    double origin = -1.0;  // when the change's block began, on the engine's clock (< 0: this one's start)
+  };
+  std::vector<VolumeChange> volumes;
 };
 
 struct ChunkEntry {

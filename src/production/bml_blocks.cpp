@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <utility>
@@ -168,6 +169,12 @@ Event event_of(const bml::Feedback& f, int utterance) {
 
 }  // namespace
 
+void PreparedBlock::warn(const std::string& id, bml::WarningType type, const std::string& message,
+                         const spec::SourceLocation& where) {
+  diagnostics.push_back({spec::Severity::kWarning, where, message});
+  warnings.push_back(warning(id, type, message, block.character));
+}
+
 bool begins_now(const bml::Block& b) {
   if (b.preplan) return false;
   if (b.composition == bml::Composition::kReplace) return true;
@@ -194,11 +201,8 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
   p.readable = true;
   p.block = std::move(read.block);
   const bml::Block& b = p.block;
-  auto warn = [&](const std::string& id, bml::WarningType type, const std::string& message,
-                  const spec::SourceLocation& where) {
-    p.diagnostics.push_back({spec::Severity::kWarning, where, message});
-    p.warnings.push_back(warning(id, type, message, b.character));
-  };
+  const auto warn = [&](const std::string& id, bml::WarningType type, const std::string& message,
+                        const spec::SourceLocation& where) { p.warn(id, type, message, where); };
   // A block that begins now may be timed to the sync points of those that run.
   bml::ScheduleContext context;
   if (begins_now(b)) {
@@ -239,6 +243,20 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
     diagnostics = std::move(instance.diagnostics);
     return std::move(instance.gesture);
   };
+  // A rate a change of this block gives one of its speeches: it is synthesized (and planned) at it.
+  std::vector<int> rate_of(b.behaviors.size(), 0);
+  for (std::size_t i = 0; i < b.behaviors.size(); ++i) {
+    if (b.behaviors[i].kind != bml::BehaviorKind::kParameterValueChange) continue;
+    std::vector<bml::ScheduleWarning> ignored;  // translate() reports them
+    const std::optional<bml::ParameterChange> c = bml::parameter_change(b, i, ignored);
+    if (!c || c->parameter != bml::ParameterChange::Parameter::kRate || c->block != b.id) continue;
+    for (std::size_t k = 0; k < b.behaviors.size(); ++k) {
+      if (b.behaviors[k].id == c->speech) {
+        rate_of[k] = static_cast<int>(
+            std::lround(std::clamp(c->mean(), double{speech::kMinRate}, double{speech::kMaxRate})));
+      }
+    }
+  }
   bool spoken = false;  // the block speaks
   double words_said = 0.0;
   const std::size_t n = b.behaviors.size();
@@ -255,7 +273,8 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
       spoken = spoken || words > 0;
       words_said += static_cast<double>(words);
       if (words > 0 && words_said * lp.seconds_per_word <= kMaxPerformance) {
-        fixed[i] = synthesized_layout(behavior, voice, rate, model_.production.max_hold);
+        fixed[i] = synthesized_layout(behavior, voice, rate_of[i] > 0 ? rate_of[i] : rate,
+                                      model_.production.max_hold);
       }
     }
     std::vector<spec::Diagnostic> notes;  // translate() reports them
@@ -349,6 +368,24 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
   p.diagnostics.insert(p.diagnostics.end(), t.notes.begin(), t.notes.end());
   p.utterance = std::move(t.utterance);
   p.speech_starts = std::move(t.speech_starts);
+  for (const std::size_t i : bml::speech_order(b, p.schedule)) p.speech_rates.push_back(rate_of[i]);
+  for (bml::ParameterChange& c : t.changes) {
+    if (c.parameter == bml::ParameterChange::Parameter::kVolume) {
+      p.volumes.push_back(std::move(c));
+    } else if (c.block != b.id) {
+      const bml::Behavior& behavior = b.behaviors[c.behavior];
+      warn(b.id + ":" + behavior.id, bml::WarningType::kCannotCreateBehavior,
+           "coverbal changes the rate of a speech of the same block only (its timing is planned with it): " +
+               c.block + ":" + c.speech + "'s is not changed",
+           behavior.where);
+    } else if (std::abs(c.initial - c.target) > 1e-9) {
+      const bml::Behavior& behavior = b.behaviors[c.behavior];
+      warn(b.id + ":" + behavior.id, bml::WarningType::kCannotCreateBehavior,
+           "a phrase is said at one rate: " + c.speech + " is said at the mean of the change, " +
+               std::to_string(static_cast<int>(std::lround(c.mean()))) + " words per minute",
+           behavior.where);
+    }
+  }
   p.tracking = std::move(t.tracking);
   return p;
 }
@@ -536,6 +573,17 @@ void BmlBlocks::interrupt(int utterance, const std::function<bool(std::string_vi
   }
   std::erase_if(active_, [](const Active& a) { return a.feedback.ended(); });
   log.observe(!active_.empty());
+}
+
+int BmlBlocks::chunk_of(int utterance, std::string_view speech) const {
+  for (const Active& a : active_) {
+    if (a.utterance != utterance) continue;
+    const auto speeches = a.feedback.speeches();
+    for (std::size_t k = 0; k < speeches.size(); ++k) {
+      if (a.feedback.block().behaviors[speeches[k]].id == speech) return static_cast<int>(k);
+    }
+  }
+  return -1;
 }
 
 std::vector<std::string> BmlBlocks::blocks() const {

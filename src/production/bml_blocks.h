@@ -38,7 +38,9 @@ struct PreparedBlock {
   std::optional<spec::Utterance> utterance;   // none: the block cannot be performed (errors)
   bool readable = false;  // the reader found no error (else one PARSING_FAILURE warning is prepared)
   std::vector<double> speech_starts;  // per chunk: its speech's scheduled start, s after the block's start
-  double lasts = 0.0;                 // the block's last scheduled sync point, s after its start
+  std::vector<int> speech_rates;      // per chunk: the rate a change of the block gives it (0: the engine's)
+  std::vector<bml::ParameterChange> volumes;  // the block's volume changes (of its speeches or others')
+  double lasts = 0.0;                         // the block's last scheduled sync point, s after its start
   bml::Block block;
   bml::Schedule schedule;
   std::vector<bml::Tracking> tracking;
@@ -46,9 +48,12 @@ struct PreparedBlock {
   std::vector<GazeProgram> gazes;                 // times from the block's start
   std::vector<StanceProgram> stances;             // times from the block's start
 
+  // A warning about it: a diagnostic at `where` and the warningFeedback `id` of `type`.
+  void warn(const std::string& id, bml::WarningType type, const std::string& message,
+            const spec::SourceLocation& where);
   // How its utterance is validated (the engine queues it so; `coverbal check` checks it so).
   ValidationOptions validation(int rate) const {
-    return {.rate = rate, .speech_starts = speech_starts, .lasts = lasts};
+    return {.rate = rate, .speech_starts = speech_starts, .speech_rates = speech_rates, .lasts = lasts};
   }
 };
 
@@ -98,8 +103,10 @@ class BmlBlocks {
   bool held(int utterance) const;
   // The preplanned block of `utterance` is activated: it begins as the engine starts it.
   void activate(int utterance);
-  // The speech behaviour spoken as chunk `local` of `utterance` (nullptr: none).
+  // The speech behaviour spoken as chunk `local` of `utterance` (nullptr: none), and the chunk a speech is
+  // spoken as (-1: none).
   const std::string* speech_of(int utterance, int local) const;
+  int chunk_of(int utterance, std::string_view speech) const;
   // Block `utterance`'s behaviours that `selected` says are stopped at t by `by`; `whole`: the block ends.
   void interrupt(int utterance, const std::function<bool(std::string_view)>& selected, bool whole,
                  const std::string& by, double t, PerformanceLog& log);

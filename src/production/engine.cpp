@@ -111,6 +111,9 @@ struct Engine::Impl {
       u.co_articulated = !b.chunk_after.empty();
       u.merged = begins_now(b);
       u.held = b.preplan;
+      block.diagnostics.clear();  // (moved into r above) what the changes say is added to it
+      for (const bml::ParameterChange& c : block.volumes) change_volume(c, block, r.utterance);
+      r.diagnostics.insert(r.diagnostics.end(), block.diagnostics.begin(), block.diagnostics.end());
       bml.add(r.utterance, std::move(block), *queued, now, log);
     } else {
       bml.refuse(std::move(block), r.diagnostics, now, log);
@@ -132,7 +135,9 @@ struct Engine::Impl {
         auto job = std::make_shared<PlanJob>();
         job->utterance = board.utterance(c.utterance)->data;
         job->chunk = c.local;
-        job->voice = {options.voice, options.rate};
+        const std::vector<int>& rates = u.data->speech_rates;
+        const auto local = static_cast<std::size_t>(c.local);
+        job->voice = {options.voice, local < rates.size() && rates[local] > 0 ? rates[local] : options.rate};
         c.job = job;
         planner.submit(job);
         if (options.clock == Clock::kSimulated) awaited.push_back(std::move(job));
@@ -180,6 +185,44 @@ struct Engine::Impl {
     // Nothing of it performed yet: it is over. Otherwise it is over when what plays has ended, and only then
     // may the next utterance begin.
     if (!u.started) u.done = true;
+  }
+
+  // A volume change of block `block` (queued as utterance `own`) for a speech of its own or of a block
+  // that runs; what cannot be changed is a warning of the block.
+  void change_volume(const bml::ParameterChange& c, PreparedBlock& block, int own) {
+    const bml::Block& b = block.block;
+    const bml::Behavior& behavior = b.behaviors[c.behavior];
+    const auto refuse = [&](const std::string& why) {
+      block.warn(b.id + ":" + behavior.id, bml::WarningType::kCannotCreateBehavior, why, behavior.where);
+    };
+    int target = own, chunk = -1;
+    double origin = -1.0;  // the change's times from its block's start: this utterance's
+    if (c.block == b.id) {
+      const std::vector<std::size_t> order = bml::speech_order(b, block.schedule);
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        if (b.behaviors[order[k]].id == c.speech) chunk = static_cast<int>(k);
+      }
+    } else {
+      target = bml.utterance_of(c.block);
+      if (target < 0) return refuse("its target block " + c.block + " is not running: nothing is changed");
+      if (!begins_now(b)) {
+        return refuse("a change of another block's speech is made by a block that begins at once (MERGE): " +
+                      c.block + ":" + c.speech + " is not changed");
+      }
+      chunk = bml.chunk_of(target, c.speech);
+      origin = now;
+    }
+    UtteranceEntry* u = board.utterance(target);
+    if (u == nullptr || chunk < 0) {
+      return refuse("its target " + c.block + ":" + c.speech +
+                    " is no speech that is spoken: nothing is changed");
+    }
+    const ChunkEntry* ch = board.chunk(u->first_chunk + chunk);
+    if (ch != nullptr && ch->state >= ChunkState::kLurking) {
+      return refuse(c.block + ":" + c.speech +
+                    " has been placed on the clock already: its volume is not changed");
+    }
+    u->volumes.push_back({chunk, c, origin});
   }
 
   // A BMLA interrupt (or REPLACE) of a block: what it has not begun is dropped, what it performs stops

@@ -1,7 +1,10 @@
 #include "production/scheduler.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace coverbal::production {
@@ -19,6 +22,17 @@ PhraseOnset phrase_onset(const ChunkPlan& plan, double t, double earliest, doubl
     }
   }
   return o;
+}
+
+void change_volume(SpeechClip& clip, const bml::ParameterChange& change, double origin) {
+  if (clip.sample_rate <= 0) return;
+  for (std::size_t k = 0; k < clip.samples.size(); ++k) {
+    const double at = clip.start + static_cast<double>(k) / clip.sample_rate - origin;
+    const std::optional<double> percent = change.value(at);
+    if (!percent) continue;
+    const double x = clip.samples[k] * std::max(0.0, *percent) / 100.0;
+    clip.samples[k] = static_cast<std::int16_t>(std::clamp(std::lround(x), -32768L, 32767L));
+  }
 }
 
 GestureTiming timed_synchrony(GesturePlan& plan, const spec::Timing& timing, const ProductionParams& params) {
@@ -163,6 +177,10 @@ void Scheduler::place(ChunkEntry& c, double t, Blackboard& board, PerformanceLog
   clip->samples = plan.phrase.samples;
   clip->utterance = c.utterance;
   clip->chunk = c.id;
+  // Its volume as changed.
+  for (const UtteranceEntry::VolumeChange& v : u.volumes) {
+    if (v.chunk == c.local) change_volume(*clip, v.change, v.origin >= 0.0 ? v.origin : u.start);
+  }
   c.clip = std::move(clip);
   if (log.recording()) add_phrase(c, log.record());
   for (const PlannedGesture& pg : plan.gestures) {

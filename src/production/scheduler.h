@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "bml/change.h"
 #include "motor/agent.h"
 #include "production/blackboard.h"
 #include "production/chunk_plan.h"
@@ -32,6 +33,11 @@ PhraseOnset phrase_onset(const ChunkPlan& plan, double t, double earliest, doubl
 // stroke longer than its time is played faster to fit (down to half its natural duration; beyond that it
 // overruns the end); a repeatable dynamic stroke is repeated to fill the time (repetitions()).
 GestureTiming timed_synchrony(GesturePlan& plan, const spec::Timing& timing, const ProductionParams& params);
+
+// A phrase's samples as a volume change (BMLA parametervaluechange, bml/change.h) makes them: each scaled by
+// the change's percent at its time (`origin`: when the change's block began, on the engine's clock), the
+// ones before the change's start as they were; clipped to 16 bits.
+void change_volume(SpeechClip& clip, const bml::ParameterChange& change, double origin);
 
 class Scheduler {
  public:

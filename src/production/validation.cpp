@@ -93,6 +93,7 @@ Validation validate(spec::Utterance utterance, const Model::Parts& model, const 
   auto u = std::make_shared<ValidUtterance>();
   u->spec = std::move(utterance);
   u->speech_starts = options.speech_starts;
+  u->speech_rates = options.speech_rates;
   u->lasts = options.lasts;
   check_tokens(u->spec, out.diagnostics);
   u->segmentation = segment(u->spec);

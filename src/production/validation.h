@@ -30,6 +30,8 @@ struct ValidationOptions {
   // each its own phrase); a chunk without one begins the model's lead_in after the start (the first) or a
   // pause after the phrase before it (continuing it).
   std::vector<double> speech_starts = {};
+  // Per chunk, the rate its phrase is said at (words per minute; 0 or none: the engine's).
+  std::vector<int> speech_rates = {};
   // s after the utterance's start before which it is not over (a BML block's last scheduled sync point);
   // none: it is over when its chunks and movements are.
   std::optional<double> lasts = std::nullopt;
@@ -43,6 +45,7 @@ struct ValidUtterance {
   std::vector<murml::ResolvedGesture> resolved;
   std::vector<const murml::ResolvedGesture*> by_gesture;  // per spec gesture (null: it was not resolved)
   std::vector<double> speech_starts;                      // ValidationOptions::speech_starts
+  std::vector<int> speech_rates;                          // ValidationOptions::speech_rates
   std::optional<double> lasts;                            // ValidationOptions::lasts
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bml_engine_util.h"
+#include "production/scheduler.h"
 
 namespace coverbal {
 namespace {
@@ -256,6 +257,134 @@ TEST(BmlComposition, ABlockBegunNowMayBeTimedToTheSyncPointsOfOneThatRuns) {
   // The mark as planned when b was submitted, and as spoken: within a frame.
   EXPECT_NEAR(find(f, "b:w:start")->time, find(f, "a:speech1:s1")->time, 1.0 / 30.0);
   EXPECT_NEAR(find(f, "b:w:end")->time - find(f, "b:w:start")->time, 0.5, 1.0 / 30.0);
+}
+
+}  // namespace
+}  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+using test::feedback;
+using test::find;
+using test::run_to_idle;
+using test::warnings;
+
+// The audio of the first phrase an engine says.
+std::shared_ptr<const SpeechClip> first_clip(const std::vector<Event>& events) {
+  for (const Event& x : events) {
+    if (x.kind == Event::Kind::kSpeechStart) return x.speech;
+  }
+  return nullptr;
+}
+
+std::vector<Event> said(const std::string& bml) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(bml, "pvc.xml");
+  EXPECT_TRUE(r.ok());
+  return run_to_idle(e);
+}
+
+constexpr const char* kSpeech =
+    R"(<speech id="speech1"><text>Good morning to you all, ladies and gentlemen.</text>
+  </speech>)";
+
+// The root mean square of a clip's samples from fraction `from` to `to` of its length.
+double rms(const SpeechClip& c, double from, double to) {
+  const auto n = static_cast<double>(c.samples.size());
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (auto k = static_cast<std::size_t>(from * n); k < static_cast<std::size_t>(to * n); ++k, ++count)
+    sum += static_cast<double>(c.samples[k]) * c.samples[k];
+  return count > 0 ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
+}
+
+TEST(BmlParameterChange, AVolumeChangeScalesEachSampleByItsTrajectorysValueThen) {
+  SpeechClip clip;
+  clip.start = 10.0;
+  clip.sample_rate = 100;
+  clip.samples.assign(300, 1000);  // 10 s .. 13 s
+  bml::ParameterChange c;
+  c.initial = 0.0;
+  c.target = 200.0;
+  c.start = 1.0;  // 11 s .. 12 s, from a block begun at 10 s
+  c.end = 2.0;
+  production::change_volume(clip, c, 10.0);
+  EXPECT_EQ(clip.samples[50], 1000);   // before the change: as it was
+  EXPECT_EQ(clip.samples[100], 0);     // its start: 0 %
+  EXPECT_EQ(clip.samples[150], 1000);  // half way: 100 %
+  EXPECT_EQ(clip.samples[250], 2000);  // after its end: the target value stays
+  clip.samples.assign(300, 30000);
+  production::change_volume(clip, c, 10.0);
+  EXPECT_EQ(clip.samples[250], 32767);  // clipped
+}
+
+TEST(BmlParameterChange, AVolumeChangeFadesTheSpeechInAlongItsTrajectory) {
+  const auto plain = said(block(R"(id="a")", kSpeech));
+  const auto faded = said(block(R"(id="a")", std::string(kSpeech) + R"(<bmla:parametervaluechange id="pvc1"
+      target="speech1" paramId="volume" start="speech1:start" end="speech1:end">
+      <bmla:trajectory type="linear" initialValue="0" targetValue="100"/></bmla:parametervaluechange>)"));
+  for (const Event* w : warnings(feedback(faded))) ADD_FAILURE() << w->text;
+  const auto a = first_clip(plain), b = first_clip(faded);
+  ASSERT_TRUE(a && b);
+  // Over its first fifth the gain rises from 0 to 0.2 (about a tenth on average), over its last from 0.8.
+  EXPECT_LT(rms(*b, 0.0, 0.2), 0.2 * rms(*a, 0.0, 0.2));
+  EXPECT_NEAR(rms(*b, 0.8, 1.0) / rms(*a, 0.8, 1.0), 0.9, 0.1);
+}
+
+TEST(BmlParameterChange, ARateChangeOfASpeechOfTheBlockSaysItAtThatRate) {
+  const auto plain = said(block(R"(id="a")", kSpeech));
+  const auto fast = said(block(R"(id="a")", std::string(kSpeech) + R"(<bmla:parametervaluechange id="pvc1"
+      target="a:speech1" paramId="rate" start="speech1:start" end="speech1:end">
+      <bmla:trajectory type="instant" targetValue="260"/></bmla:parametervaluechange>)"));
+  const auto f = feedback(fast);
+  for (const Event* w : warnings(f)) ADD_FAILURE() << w->text;
+  const double natural = first_clip(plain)->end() - first_clip(plain)->start;
+  const double quick = first_clip(fast)->end() - first_clip(fast)->start;
+  EXPECT_LT(quick, natural * 0.8);
+  // Planned at that rate too: the block's prediction and its performance agree.
+  EXPECT_NEAR(find(f, "a:speech1:end")->time - find(f, "a:speech1:start")->time, quick, 1e-6);
+  EXPECT_NEAR(find(f, "a:pvc1:end")->time, find(f, "a:speech1:end")->time, 1.0 / 30.0);
+}
+
+TEST(BmlParameterChange, AMergeBlockChangesTheVolumeOfARunningBlocksSpeech) {
+  Engine plain_engine;
+  ASSERT_TRUE(plain_engine.submit_bml(block(R"(id="a")", kSpeech), "a.xml").ok());
+  const auto plain = run_to_idle(plain_engine);
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(block(R"(id="a")", kSpeech), "a.xml").ok());
+  ASSERT_TRUE(e.submit_bml(block(R"(id="b")", R"(<bmla:parametervaluechange id="pvc1" target="a:speech1"
+      paramId="volume" start="a:speech1:start" end="a:speech1:end">
+      <bmla:trajectory type="instant" targetValue="50"/></bmla:parametervaluechange>)"),
+                           "b.xml")
+                  .ok());
+  const auto events = run_to_idle(e);
+  for (const Event* w : warnings(feedback(events))) ADD_FAILURE() << w->text;
+  const auto a = first_clip(plain), b = first_clip(events);
+  EXPECT_NEAR(rms(*b, 0.0, 1.0) / rms(*a, 0.0, 1.0), 0.5, 0.03);  // half as loud throughout
+}
+
+TEST(BmlParameterChange, WhatCannotBeChangedIsAWarning) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(block(R"(id="a")", std::string(kSpeech) + R"(
+      <bmla:parametervaluechange id="p1" target="speech1" paramId="pitch" start="0" end="1">
+      <bmla:trajectory type="linear" initialValue="0" targetValue="1"/></bmla:parametervaluechange>
+      <bmla:parametervaluechange id="p2" target="speech1" paramId="volume" start="0" end="1">
+      <bmla:trajectory type="wobbly" initialValue="100" targetValue="90"/></bmla:parametervaluechange>)"),
+                           "a.xml")
+                  .ok());
+  std::vector<Event> events;
+  test::run_until(e, 1.0, events);
+  // Once the speech is on the clock, another block cannot change it.
+  ASSERT_TRUE(e.submit_bml(block(R"(id="b")", R"(<bmla:parametervaluechange id="p3" target="a:speech1"
+      paramId="volume" start="0" end="1"><bmla:trajectory targetValue="50"/></bmla:parametervaluechange>)"),
+                           "b.xml")
+                  .ok());
+  const auto rest = run_to_idle(e);
+  events.insert(events.end(), rest.begin(), rest.end());
+  std::vector<std::string> ids;
+  for (const Event* w : warnings(feedback(events))) ids.push_back(w->bml_id);
+  EXPECT_EQ(ids, (std::vector<std::string>{"a:p1", "a:p2", "b:p3"}));
 }
 
 }  // namespace

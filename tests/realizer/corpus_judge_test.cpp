@@ -35,6 +35,8 @@ const std::vector<std::string> kPassing = {
     "asap/interrupt",
     "asap/interruptbehavior",
     "asap/interruptblock",
+    "asap/parametervaluechange",
+    "asap/parametervaluechange.xml",
     "asap/preplan",
     "bmlis/filler.xml",
     "bmlis/speech_retime.xml",
