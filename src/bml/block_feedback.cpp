@@ -98,6 +98,18 @@ void BlockFeedback::went_on(std::size_t behavior, const std::string& arm, double
   }
 }
 
+void BlockFeedback::relaxed(std::size_t behavior, const std::string& arm, double t,
+                            std::vector<Feedback>& out) {
+  Progress& p = progress_[behavior];
+  const auto k = static_cast<std::size_t>(std::find(p.arms.begin(), p.arms.end(), arm) - p.arms.begin());
+  if (k < 8) p.relaxed |= 1u << k;
+  // The movement relaxes once every hand has left its hold (one of two may still hold, going on into the
+  // next gesture).
+  std::size_t count = 0;
+  for (std::size_t a = 0; a < p.arms.size() && a < 8; ++a) count += (p.relaxed >> a) & 1u;
+  if (count >= p.arms.size()) reach(behavior, "relax", t, out);
+}
+
 void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
   if (ended_) return;
   switch (e.kind) {
@@ -161,11 +173,15 @@ void BlockFeedback::on_event(const Event& e, std::vector<Feedback>& out) {
           break;
         case GesturePhase::kHold:
           // The hold's end is the relax: a retraction follows, or the movement goes on into the next.
-          reach(i, start ? "strokeEnd" : "relax", e.time, out);
+          if (start) {
+            reach(i, "strokeEnd", e.time, out);
+          } else {
+            relaxed(i, e.arm, e.time, out);
+          }
           break;
         case GesturePhase::kRetraction:
           if (start) {
-            reach(i, "relax", e.time, out);
+            relaxed(i, e.arm, e.time, out);
           } else if (++p.retracted >= p.arms.size()) {
             reach(i, "end", e.time, out);  // a two-handed movement ends with its last arm
           }

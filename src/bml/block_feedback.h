@@ -10,9 +10,9 @@
 // Movement phases to sync points: start = the preparation's start, ready = its end, strokeStart = the
 // stroke's start, stroke = `stroke_offset` later (the paper's stroke anticipates its affiliate by that much;
 // at the latest the stroke's end), strokeEnd = the first phase after the strokes (hold or retraction) begins,
-// relax = the hold's end or the retraction's start, end = the retraction's end (the last arm's, for two
-// hands; without one: as the next gesture's preparation takes the arm over, or when the utterance is over).
-// The other sync points are the first arm's.
+// relax = the hold's end or the retraction's start (the last arm's, for two hands: one may hold on into the
+// next gesture), end = the retraction's end (the last arm's; without one: as the next gesture's preparation
+// takes the arm over, or when the utterance is over). The other sync points are the first arm's.
 #pragma once
 
 #include <coverbal/engine.h>
@@ -85,6 +85,7 @@ class BlockFeedback {
     bool stroke_seen = false;
     std::vector<std::string> arms;  // a movement's arms, as its phase events name them
     std::size_t retracted = 0;      // arms whose retraction has ended
+    unsigned relaxed = 0;           // arms (bits, by their index in `arms`) that left their hold
     bool stopped = false;           // interrupted: what it did not reach is not sent
     std::vector<double> reached;    // when each sync point sent was
   };
@@ -93,6 +94,8 @@ class BlockFeedback {
   void went_on(std::size_t behavior, const std::string& arm, double t, std::vector<Feedback>& out);
   void reach(std::size_t behavior, std::size_t point, double t, std::vector<Feedback>& out);
   void stop(std::size_t behavior, const std::string& by, double t, std::vector<Feedback>& out);
+  // `arm` of movement `behavior` leaves its hold at t: once every arm has, the movement relaxes.
+  void relaxed(std::size_t behavior, const std::string& arm, double t, std::vector<Feedback>& out);
   void reach(std::size_t behavior, std::string_view point, double t, std::vector<Feedback>& out);
   int movement(const std::string& gesture) const;
   // The index of `behavior`'s sync point `point`; the number of its points when it has none of that name.

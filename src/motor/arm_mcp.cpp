@@ -132,6 +132,7 @@ void ArmMcp::add(const ArmGesture& g) {
                                                : g.start_time;
   s.hold_until = std::max(g.hold_until, s.stroke_end);
   s.retraction = g.retraction;
+  s.activate_at = g.activate_at;
   s.delay = 0.0;
   s.has_orientation = !g.orientation.empty();
   s.has_swivel = !g.swivel.empty();
@@ -156,6 +157,14 @@ GestureState ArmMcp::state(int id) const {
     if (s.used && s.id == id) return s.state;
   }
   return GestureState::kDone;
+}
+
+std::optional<double> ArmMcp::relax_time() const {
+  if (current_ < 0) return std::nullopt;
+  const Slot& s = slots_[current_];
+  if (s.state == GestureState::kRetraction) return time_;
+  if (s.state == GestureState::kStroke || s.state == GestureState::kHold) return s.hold_until;
+  return std::nullopt;
 }
 
 int ArmMcp::pending_count() const {
@@ -445,7 +454,8 @@ void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> loca
   if (Slot* p = next_pending()) {
     const bool busy = source_ == Source::kGesture && (slots_[current_].state == GestureState::kPreparation ||
                                                       slots_[current_].state == GestureState::kStroke);
-    if (!busy && t + preparation_duration(trajectory_params_, position_, p->x_s) >= p->t_s) {
+    if (!busy &&
+        (t >= p->activate_at || t + preparation_duration(trajectory_params_, position_, p->x_s) >= p->t_s)) {
       activate(*p, t, events);
       commanded();
       if (source_ == Source::kGesture) phase_events(slots_[current_], t, events);

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -68,6 +69,9 @@ struct ArmGesture {
   double stroke_end = std::numeric_limits<double>::quiet_NaN();
   double hold_until = std::numeric_limits<double>::infinity();  // the retraction's start
   Retraction retraction = Retraction::kRest;
+  // It activates itself by then at the latest (its preparation the longer, the hand going straight on
+  // into it); by default as late as its preparation allows.
+  double activate_at = std::numeric_limits<double>::infinity();
   std::span<const OrientationKey> orientation;
   std::span<const SwivelKey> swivel;
   std::span<const HandShapeKey> hand_shape;
@@ -121,6 +125,9 @@ class ArmMcp {
   // The state of the gesture added with `id` (kDone also for unknown ids).
   GestureState state(int id) const;
   int pending_count() const;
+  // When the gesture that moves the arm relaxes: its hold's end (the hold is planned to end then, or it is
+  // retracting since the last frame); nullopt while none is past its preparation, or none moves it.
+  std::optional<double> relax_time() const;
   // The last frame's IK result.
   const ik::ArmSolution& last_solution() const { return solution_; }
 
@@ -131,6 +138,7 @@ class ArmMcp {
     int id = 0;
     Vec3d x_s = Vec3d::Zero();
     double t_s = 0.0, stroke_end = 0.0, hold_until = 0.0, delay = 0.0;
+    double activate_at = std::numeric_limits<double>::infinity();
     Retraction retraction = Retraction::kRest;
     std::vector<GuidingStroke> strokes;  // reserved: kMaxStrokes + 1
     RotationTrack orientation;

@@ -1,6 +1,7 @@
 #include "production/motor_dispatch.h"
 
 #include <algorithm>
+#include <optional>
 #include <utility>
 
 #include "common/error.h"
@@ -26,13 +27,16 @@ void MotorDispatch::queue(const std::vector<int>& batch, bool more_to_come, doub
                           PerformanceLog& log) {
   for (std::size_t k = 0; k < batch.size(); ++k) {
     GestureEntry& g = *board.gesture(batch[k]);
+    // A co-articulated utterance's first gestures (BMLA chunkAfter) go straight on from the chunk before.
+    const UtteranceEntry* u = board.utterance(g.utterance);
+    const bool straight_on = k == 0 && u != nullptr && u->co_articulated;
     for (const ArmStroke& a : g.plan->arms) {
       const GestureEntry* next = nullptr;
       for (std::size_t n = k + 1; n < batch.size() && next == nullptr; ++n) {
         const GestureEntry* candidate = board.gesture(batch[n]);
         if (candidate->plan->uses(a.arm)) next = candidate;
       }
-      queue_arm(g, a, next, more_to_come, now, log);
+      queue_arm(g, a, next, more_to_come, straight_on, now, log);
     }
     queue_head(g, now, log);
     queue_keyframes(g, now, log);
@@ -66,7 +70,7 @@ void MotorDispatch::queue_keyframes(GestureEntry& g, double now, PerformanceLog&
 }
 
 void MotorDispatch::queue_arm(GestureEntry& g, const ArmStroke& a, const GestureEntry* next,
-                              bool more_to_come, double now, PerformanceLog& log) {
+                              bool more_to_come, bool straight_on, double now, PerformanceLog& log) {
   const int side = side_index(a.arm);
   motor::ArmMcp& mcp = agent_.arm(a.arm);
   // Absolute times, repetitions laid out; a movement relative to the hand starts where the hand is now.
@@ -113,6 +117,14 @@ void MotorDispatch::queue_arm(GestureEntry& g, const ArmStroke& a, const Gesture
   }
   g.retraction[side] = retraction;
   motor::ArmGesture ag;
+  // The next chunk (chunkAfter) of a gesture the arm holds or retracts from: when this one's preparation
+  // would begin within the direct threshold of that one's relax, the hand goes straight on into it as it
+  // relaxes (the chunks co-articulated: BML's relax of one is the start of the other), not part of the way
+  // back first.
+  if (const std::optional<double> relax = mcp.relax_time(); straight_on && relax) {
+    const double prepare_from = g.stroke_onset - mcp.preparation_estimate(x_s);
+    if (prepare_from - *relax <= model_.production.direct_threshold) ag.activate_at = std::max(now, *relax);
+  }
   ag.id = g.id;
   ag.start_position = x_s;
   ag.start_time = g.stroke_onset;

@@ -74,8 +74,8 @@ class MotorDispatch {
   double head_until() const { return head_until_; }
 
  private:
-  void queue_arm(GestureEntry& g, const ArmStroke& a, const GestureEntry* next, bool more_to_come, double now,
-                 PerformanceLog& log);
+  void queue_arm(GestureEntry& g, const ArmStroke& a, const GestureEntry* next, bool more_to_come,
+                 bool straight_on, double now, PerformanceLog& log);
   void queue_head(GestureEntry& g, double now, PerformanceLog& log);
   void queue_keyframes(GestureEntry& g, double now, PerformanceLog& log);
   void on_event(const motor::MotorEvent& e, Blackboard& board, PerformanceLog& log);

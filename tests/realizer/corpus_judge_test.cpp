@@ -31,6 +31,7 @@ const std::vector<std::string> kPassing = {
     "asap/activate",
     "asap/appendafter",
     "asap/chunking",
+    "asap/chunkingconflictres",
     "asap/chunkspeech",
     "asap/interrupt",
     "asap/interruptbehavior",
