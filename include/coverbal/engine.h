@@ -137,8 +137,10 @@ class Engine {
   // their chunks, every symbol known on the model's body, and the speech no longer than an hour at the rate.
   SubmitResult submit_murml(std::string_view text, std::string_view file_name);
   SubmitResult submit(const spec::Utterance& utterance);
-  // Reads a BML 1.0 block (../shared/BML.md, docs/bml.md) and queues it like an utterance, behind those
-  // submitted before (it begins once they have ended, and ends once its last sync point has passed); its
+  // Reads a BML 1.0 block (../shared/BML.md, docs/bml.md) and queues it like an utterance, begun as its
+  // composition says (MERGE: at once, alongside what runs, its speech waiting for the voice; APPEND,
+  // appendAfter, chunkAfter: after those before it; REPLACE: at once, everything else stopped; preplan:
+  // held until an activate), ending once its last sync point has passed (an interrupted one at once); its
   // feedback comes as kBmlFeedback events: its predictionFeedback and start as it begins, every sync point
   // as it is passed, its end, and warnings (a behaviour coverbal does not perform yet, a reference to
   // nothing, an impossible constraint). A block that cannot be read (no id, bad XML, an unknown behaviour)

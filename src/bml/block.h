@@ -123,8 +123,8 @@ struct Block {
   // BMLA (../shared/BML.md).
   std::string chunk_after;                // bmla:chunkAfter: the block this one follows as the next chunk
   std::vector<std::string> append_after;  // bmla:appendAfter: starts when all of these have ended
-  std::vector<std::string> on_start;      // bmla:onStart: starts when these start
-  std::vector<std::string> interrupt;     // bmla:interrupt: stops these blocks as this one is submitted
+  std::vector<std::string> on_start;      // bmla:onStart: the preplanned blocks it starts as it begins
+  std::vector<std::string> interrupt;     // bmla:interrupt: the blocks it stops as it begins
   bool preplan = false;                   // bmla:preplan="true": planned, started by an activate
 
   std::vector<Behavior> behaviors;

@@ -4,10 +4,8 @@
 // (performance_log.h) — over one agent's motor layer, running them in the paper's order every frame.
 #include <coverbal/engine.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <utility>
 
 #include "common/error.h"
@@ -15,6 +13,7 @@
 #include "murml/reader.h"
 #include "production/blackboard.h"
 #include "production/bml_blocks.h"
+#include "production/composition.h"
 #include "production/engine_access.h"
 #include "production/face_mixer.h"
 #include "production/model_parts.h"
@@ -104,7 +103,7 @@ struct Engine::Impl {
       // REPLACE: everything stops (what has not begun is dropped) before it begins.
       if (b.composition == bml::Composition::kReplace) {
         for (const std::string& id : bml.blocks())
-          interrupt_block({BlockAction::Kind::kInterrupt, id, b.id, {}, {}}, now);
+          interrupt_block({BlockAction::Kind::kInterrupt, id, b.id, {}, {}}, now, bml, board, dispatch, log);
       }
       UtteranceEntry& u = *board.utterance(r.utterance);
       // chunkAfter: the paper's next chunk, begun as the one before subsides.
@@ -112,7 +111,8 @@ struct Engine::Impl {
       u.merged = begins_now(b);
       u.held = b.preplan;
       block.diagnostics.clear();  // (moved into r above) what the changes say is added to it
-      for (const bml::ParameterChange& c : block.volumes) change_volume(c, block, r.utterance);
+      for (const bml::ParameterChange& c : block.volumes)
+        change_volume(c, block, r.utterance, now, bml, board);
       r.diagnostics.insert(r.diagnostics.end(), block.diagnostics.begin(), block.diagnostics.end());
       bml.add(r.utterance, std::move(block), *queued, now, log);
     } else {
@@ -187,88 +187,6 @@ struct Engine::Impl {
     if (!u.started) u.done = true;
   }
 
-  // A volume change of block `block` (queued as utterance `own`) for a speech of its own or of a block
-  // that runs; what cannot be changed is a warning of the block.
-  void change_volume(const bml::ParameterChange& c, PreparedBlock& block, int own) {
-    const bml::Block& b = block.block;
-    const bml::Behavior& behavior = b.behaviors[c.behavior];
-    const auto refuse = [&](const std::string& why) {
-      block.warn(b.id + ":" + behavior.id, bml::WarningType::kCannotCreateBehavior, why, behavior.where);
-    };
-    int target = own, chunk = -1;
-    double origin = -1.0;  // the change's times from its block's start: this utterance's
-    if (c.block == b.id) {
-      const std::vector<std::size_t> order = bml::speech_order(b, block.schedule);
-      for (std::size_t k = 0; k < order.size(); ++k) {
-        if (b.behaviors[order[k]].id == c.speech) chunk = static_cast<int>(k);
-      }
-    } else {
-      target = bml.utterance_of(c.block);
-      if (target < 0) return refuse("its target block " + c.block + " is not running: nothing is changed");
-      if (!begins_now(b)) {
-        return refuse("a change of another block's speech is made by a block that begins at once (MERGE): " +
-                      c.block + ":" + c.speech + " is not changed");
-      }
-      chunk = bml.chunk_of(target, c.speech);
-      origin = now;
-    }
-    UtteranceEntry* u = board.utterance(target);
-    if (u == nullptr || chunk < 0) {
-      return refuse("its target " + c.block + ":" + c.speech +
-                    " is no speech that is spoken: nothing is changed");
-    }
-    const ChunkEntry* ch = board.chunk(u->first_chunk + chunk);
-    if (ch != nullptr && ch->state >= ChunkState::kLurking) {
-      return refuse(c.block + ":" + c.speech +
-                    " has been placed on the clock already: its volume is not changed");
-    }
-    u->volumes.push_back({chunk, c, origin});
-  }
-
-  // A BMLA interrupt (or REPLACE) of a block: what it has not begun is dropped, what it performs stops
-  // (its speech cut off, its arms retracting, its head back at the rest gaze), of the behaviours the action
-  // names; the block's feedback says so.
-  void interrupt_block(const BlockAction& a, double t) {
-    const int id = bml.utterance_of(a.target);
-    UtteranceEntry* u = id >= 0 ? board.utterance(id) : nullptr;
-    if (u == nullptr) return;  // over already (or never submitted): nothing to stop
-    const auto named = [](const std::vector<std::string>& ids, std::string_view x) {
-      return std::find(ids.begin(), ids.end(), x) != ids.end();
-    };
-    const bool whole = a.include.empty() && a.exclude.empty();
-    const std::function<bool(std::string_view)> selected = [&](std::string_view behavior) {
-      return (a.include.empty() || named(a.include, behavior)) && !named(a.exclude, behavior);
-    };
-    if (!u->started) {
-      if (!whole) return;  // (nothing of it runs yet to stop in part)
-      board.stop_speech(
-          id, [](int) { return true; }, t, log);
-      u->done = true;
-      u->held = false;
-    } else {
-      board.stop_speech(
-          id,
-          [&](int local) {
-            const std::string* speech = bml.speech_of(id, local);
-            return speech != nullptr ? selected(*speech) : whole;
-          },
-          t, log);
-      dispatch.interrupt(id, selected, t, board, log);
-      if (whole) u->interrupted = true;
-    }
-    bml.interrupt(id, selected, whole, a.by, t, log);
-  }
-
-  // A BMLA activate (or onStart) of a preplanned block: it begins now, alongside what runs.
-  void activate_block(const std::string& target) {
-    const int id = bml.utterance_of(target);
-    UtteranceEntry* u = id >= 0 ? board.utterance(id) : nullptr;
-    if (u == nullptr || !u->held) return;  // not preplanned, or begun already
-    u->held = false;
-    u->merged = true;
-    bml.activate(id);
-  }
-
   // The frame at time t, in the paper's order.
   void step(double t) {
     now = t;
@@ -288,8 +206,8 @@ struct Engine::Impl {
     bml.frame(t, log, dispatch);
     actions.assign(bml.actions().begin(), bml.actions().end());
     for (const BlockAction& a : actions) {
-      if (a.kind == BlockAction::Kind::kInterrupt) interrupt_block(a, t);
-      if (a.kind == BlockAction::Kind::kActivate) activate_block(a.target);
+      if (a.kind == BlockAction::Kind::kInterrupt) interrupt_block(a, t, bml, board, dispatch, log);
+      if (a.kind == BlockAction::Kind::kActivate) activate_block(a.target, bml, board);
     }
     write_outputs();
   }

@@ -1,0 +1,35 @@
+// How BML blocks act on one another while the engine performs them (docs/bml.md, "Composition"): a BMLA
+// interrupt (or REPLACE) stops a block's utterance — its speech, arms and head — and a preplanned block is
+// activated; a volume change is put on the utterance whose phrase it changes. The engine calls these as
+// blocks are submitted and as they ask (BlockAction); they act on the blackboard, the motor dispatch and
+// the blocks' feedback.
+#pragma once
+
+#include <string>
+
+#include "bml/change.h"
+#include "production/blackboard.h"
+#include "production/bml_blocks.h"
+#include "production/motor_dispatch.h"
+#include "production/performance_log.h"
+
+namespace coverbal::production {
+
+// Stops block `action.target` at t, of its behaviours those the action names (all; `include`; all but
+// `exclude`): a block not yet begun is dropped as a whole; one that runs has its speech cut off, its arms
+// retract to rest and its head back at the rest gaze, and, stopped as a whole, it is over once what still
+// moves is. Its feedback says so (BEHAVIOR_INTERRUPTED, its end). A block not followed (over already) is
+// left alone.
+void interrupt_block(const BlockAction& action, double t, BmlBlocks& blocks, Blackboard& board,
+                     MotorDispatch& dispatch, PerformanceLog& log);
+
+// Begins preplanned block `target` (at once, alongside what runs); nothing for one not preplanned or begun.
+void activate_block(const std::string& target, BmlBlocks& blocks, Blackboard& board);
+
+// Puts volume change `change` of block `block` (queued as utterance `own`, submitted at `now`) on the
+// utterance whose speech it changes: its own, or a running block's (for a block beginning at once). What
+// cannot be changed — no such speech spoken, one already placed on the clock — is a warning of the block.
+void change_volume(const bml::ParameterChange& change, PreparedBlock& block, int own, double now,
+                   const BmlBlocks& blocks, Blackboard& board);
+
+}  // namespace coverbal::production
