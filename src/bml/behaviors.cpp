@@ -84,10 +84,16 @@ constexpr AttributeSpec kParameterValueChange[] = {
      "`<bmla:trajectory initialValue>`: the value at start"},
     {"trajectory.targetValue", T::kNumber, {}, false, "`<bmla:trajectory targetValue>`: the value at end"},
 };
+constexpr AttributeSpec kTransition[] = {
+    {"class", T::kString, {}, false, "how it interpolates (SlerpTransition, ...)"},
+    {"parameter.name", T::kString, {}, false, "`<bmlt:parameter name>`: `joints`"},
+    {"parameter.value", T::kString, {}, false, "`<bmlt:parameter value>`: the joints' names (H-Anim)"},
+};
 
 constexpr std::string_view kBml = kBmlNamespace;
 constexpr std::string_view kBmla = kBmlaNamespace;
 constexpr std::string_view kMurml = kMurmlNamespace;
+constexpr std::string_view kBmlt = kBmltNamespace;
 using K = BehaviorKind;
 
 constexpr BehaviorSpec kSpecs[] = {
@@ -119,6 +125,8 @@ constexpr BehaviorSpec kSpecs[] = {
      "BMLA: stops a block or some of its behaviours"},
     {K::kParameterValueChange, "parametervaluechange", kBmla, kStartEnd, kParameterValueChange,
      "BMLA: changes a parameter of a running behaviour (`<bmla:trajectory>` inside)"},
+    {K::kTransition, "transition", kBmlt, kStartEnd, kTransition,
+     "BMLT: a smooth transition of some joints into what the next behaviour makes of them"},
     {K::kExtension, "", "", kStartEnd, {}, "an element of another namespace: kept with its attributes"},
 };
 

@@ -57,4 +57,19 @@ std::string_view to_string(WarningType type) {
   return "CUSTOM_FAILURE";
 }
 
+std::vector<std::string> id_list(std::string_view s) {
+  std::vector<std::string> out;
+  std::string current;
+  for (const char c : s) {
+    if (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+      if (!current.empty()) out.push_back(std::move(current));
+      current.clear();
+    } else {
+      current += c;
+    }
+  }
+  if (!current.empty()) out.push_back(std::move(current));
+  return out;
+}
+
 }  // namespace coverbal::bml

@@ -17,6 +17,7 @@ namespace coverbal::bml {
 inline constexpr std::string_view kBmlNamespace = "http://www.bml-initiative.org/bml/bml-1.0";
 inline constexpr std::string_view kBmlaNamespace = "http://www.asap-project.org/bmla";
 // MURML inside BML: <murmlgesture>/<murmlface> are written in this namespace (or in the BML one).
+inline constexpr std::string_view kBmltNamespace = "http://hmi.ewi.utwente.nl/bmlt";
 inline constexpr std::string_view kMurmlNamespace = "http://www.techfak.uni-bielefeld.de/ags/soa/murml";
 
 enum class Composition : std::uint8_t { kMerge, kAppend, kReplace };
@@ -43,6 +44,8 @@ enum class BehaviorKind : std::uint8_t {
   kActivate,              // <bmla:activate target="b1" start="..."/>: starts a preplanned block
   kInterrupt,             // <bmla:interrupt target="b1" start="..."/>: stops a block
   kParameterValueChange,  // <bmla:parametervaluechange target="bml1:speech1" paramId="volume">
+  // BMLT (the Elckerlyc/ASAP extensions).
+  kTransition,  // <bmlt:transition start end><bmlt:parameter name="joints" value="skullbase vc4"/>
   // A behaviour of a namespace coverbal does not know (bmlt:transition, ...): start and end only.
   kExtension,
 };
@@ -145,5 +148,8 @@ enum class WarningType : std::uint8_t {
   kBehaviorInterrupted,
 };
 std::string_view to_string(WarningType type);  // "PARSING_FAILURE", ...
+
+// Ids (or names) separated by white space or commas, as id-list attributes write them.
+std::vector<std::string> id_list(std::string_view s);
 
 }  // namespace coverbal::bml

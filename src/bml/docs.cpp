@@ -13,6 +13,7 @@ std::string_view namespace_name(std::string_view ns) {
   if (ns == kBmlNamespace) return "BML";
   if (ns == kBmlaNamespace) return "BMLA";
   if (ns == kMurmlNamespace) return "MURML";
+  if (ns == kBmltNamespace) return "BMLT";
   return "any other";
 }
 

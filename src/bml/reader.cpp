@@ -50,22 +50,6 @@ bool is_declaration(std::string_view name) {
          name.starts_with("xsi:");
 }
 
-// Ids separated by white space or commas.
-std::vector<std::string> id_list(std::string_view s) {
-  std::vector<std::string> out;
-  std::string current;
-  for (const char c : s) {
-    if (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-      if (!current.empty()) out.push_back(std::move(current));
-      current.clear();
-    } else {
-      current += c;
-    }
-  }
-  if (!current.empty()) out.push_back(std::move(current));
-  return out;
-}
-
 bool is_id(std::string_view s) {
   return !s.empty() && s.find_first_of(" \t\r\n:+") == std::string_view::npos;
 }

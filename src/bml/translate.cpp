@@ -214,6 +214,8 @@ Performance performance(BehaviorKind k) {
       return Performance::kControl;
     case BehaviorKind::kParameterValueChange:
       return Performance::kChange;
+    case BehaviorKind::kTransition:
+      return Performance::kTransition;
     default:
       return Performance::kNotPerformed;
   }
@@ -241,6 +243,11 @@ std::string_view describe(Performance p) {
              "the target value stays) or `rate` (words per minute: a speech of the same block is said at "
              "the trajectory's mean), of its block or of one that runs; trajectory linear or instant; "
              "another parameter is a warning";
+    case Performance::kTransition:
+      return "the joints its `<bmlt:parameter name=\"joints\">` names hold the pose they have at its start "
+             "and blend (slerp, smoothly) into what coverbal's motor programs make of them by its end: the "
+             "next behaviour takes them over without a jump (every class so; without joints, or with a "
+             "joint the body lacks, a warning)";
     case Performance::kControl:
       return "at its start the engine stops its target block (interrupt: every behaviour, or those "
              "`include` names, or all but those `exclude` names) or starts its preplanned target (activate); "
@@ -345,6 +352,20 @@ Translation translate(const Block& block, const Schedule& schedule, const Layout
     const Behavior& b = block.behaviors[i];
     const Performance how = performance(b.kind);
     if (how == Performance::kSpeech || how == Performance::kClock || how == Performance::kControl) continue;
+    if (how == Performance::kTransition) {
+      TransitionBehavior tr{i, {}, schedule.behaviors[i].times.front(), schedule.behaviors[i].times.back()};
+      const Attribute* name = b.attribute("parameter.name");
+      const Attribute* value = b.attribute("parameter.value");
+      if (name != nullptr && name->value == "joints" && value != nullptr) tr.joints = id_list(value->value);
+      if (tr.joints.empty()) {
+        leave_out(b,
+                  "its <bmlt:parameter name=\"joints\"> names no joints: nothing moves (its sync points "
+                  "follow its schedule)");
+        continue;
+      }
+      out.transitions.push_back(std::move(tr));
+      continue;
+    }
     if (how == Performance::kChange) {
       if (auto c = parameter_change(block, i, out.warnings, &schedule)) out.changes.push_back(std::move(*c));
       continue;

@@ -37,6 +37,7 @@ enum class Performance : std::uint8_t {
   kClock,         // nothing moves: its sync points are the clock's (wait)
   kControl,       // a BMLA control: at its start the engine stops or starts its target block
   kChange,        // a BMLA parametervaluechange of a speech (bml/change.h)
+  kTransition,    // a BMLT transition: named joints blend from their pose into what the others make of them
   kNotPerformed,  // a CANNOT_CREATE_BEHAVIOR warning; its sync points follow its schedule
 };
 Performance performance(BehaviorKind kind);
@@ -82,14 +83,23 @@ struct SpeechMark {
 };
 std::optional<SpeechMark> speech_mark_of(std::string_view tag);
 
+// A BMLT transition: its joints hold the pose they have at start and blend into what the motor programs
+// make of them by end.
+struct TransitionBehavior {
+  std::size_t behavior = 0;         // its index in Block::behaviors
+  std::vector<std::string> joints;  // as named (H-Anim)
+  double start = 0.0, end = 0.0;    // s after the block's start
+};
+
 struct Translation {
   spec::Utterance utterance;
-  std::vector<double> speech_starts;      // per chunk (speech_order): s after the block's start
-  std::vector<Tracking> tracking;         // per Block::behaviors
-  std::vector<int> gesture;               // per behaviour: its index in utterance.gestures, or -1
-  std::vector<GazeBehavior> gazes;        // the gazes and gaze shifts performed, in start order
-  std::vector<StanceBehavior> stances;    // the posture shifts' stances, in the block's order
-  std::vector<ParameterChange> changes;   // its parameter changes, in the block's order
+  std::vector<double> speech_starts;     // per chunk (speech_order): s after the block's start
+  std::vector<Tracking> tracking;        // per Block::behaviors
+  std::vector<int> gesture;              // per behaviour: its index in utterance.gestures, or -1
+  std::vector<GazeBehavior> gazes;       // the gazes and gaze shifts performed, in start order
+  std::vector<StanceBehavior> stances;   // the posture shifts' stances, in the block's order
+  std::vector<ParameterChange> changes;  // its parameter changes, in the block's order
+  std::vector<TransitionBehavior> transitions;
   std::vector<ScheduleWarning> warnings;  // behaviours left out, and why
   std::vector<spec::Diagnostic> notes;    // what the lexicon resolved as documented (a value clamped)
 };

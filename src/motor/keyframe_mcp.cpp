@@ -99,6 +99,7 @@ void KeyframeMcp::add(const KeyframedPosture& p) {
   free->blend_out = std::max(0.0, p.blend_out);
   free->hold = p.hold;
   free->root = p.root;
+  free->from_current = p.from_current;
   free->began = false;
   free->from.assign(p.joints.size(), Quat::Identity());
   free->wrote.assign(p.joints.size(), Quat::Identity());
@@ -138,6 +139,9 @@ int KeyframeMcp::update(double t, std::span<Quat> local, body::Vec3& root_transl
       // The blend's base: what another program wrote this frame (an arm's IK), else the joint as the
       // posture began (what this posture wrote last frame is not a base: the blend would run ahead).
       if (!s.began || !(local[joint].coeffs() == s.wrote[j].coeffs())) s.from[j] = local[joint];
+      if (!s.began && s.from_current) {
+        for (std::size_t f = 0; f < s.times.size(); ++f) s.rotations[f * nj + j] = local[joint];
+      }
       Quat q = keyframe_rotation(s.mode, at, frame(at.before), frame(at.a), frame(at.b), frame(at.after));
       if (weight < 1.0f) q = s.from[j].slerp(weight, q);
       local[joint] = skeleton_.clamp(joint, q);

@@ -46,6 +46,9 @@ struct KeyframedPosture {
   // full (reached its first frame); blend_out is not used.
   bool hold = false;
   std::optional<body::Vec3> root;  // the root's translation it holds the body at (metres), if it moves it
+  // A transition (BMLT): its one frame is the joints' pose as it begins (what `rotations` holds is not
+  // used), which it blends out of over blend_out into what the other programs make of them.
+  bool from_current = false;
 };
 
 class KeyframeMcp {
@@ -76,6 +79,7 @@ class KeyframeMcp {
     double blend_in = 0.0, blend_out = 0.0;
     bool hold = false;
     std::optional<body::Vec3> root;
+    bool from_current = false;
     bool began = false;
     body::Vec3 root_from = body::Vec3::Zero();  // the root's translation as the posture began
     // Per joint: what a blend starts from (its rotation as the posture began, or what another program

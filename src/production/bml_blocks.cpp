@@ -72,21 +72,10 @@ std::optional<bml::Layout> synthesized_layout(const bml::Behavior& b, const std:
 
 int side_of(spec::Arm arm) { return arm == spec::Arm::kRight ? 0 : 1; }
 
-// The ids of an id-list attribute (space or comma separated).
+// The ids of an id-list attribute.
 std::vector<std::string> ids_of(const bml::Behavior& b, std::string_view name) {
-  std::vector<std::string> out;
   const bml::Attribute* a = b.attribute(name);
-  if (a == nullptr) return out;
-  std::string id;
-  for (const char c : a->value + " ") {
-    if (c == ' ' || c == ',' || c == '\t' || c == '\n') {
-      if (!id.empty()) out.push_back(std::move(id));
-      id.clear();
-    } else {
-      id += c;
-    }
-  }
-  return out;
+  return a != nullptr ? bml::id_list(a->value) : std::vector<std::string>{};
 }
 
 // A movement behaviour's form planned as the engine will plan it; nullopt when it does not resolve
@@ -365,6 +354,23 @@ PreparedBlock BmlBlocks::prepare(std::string_view text, std::string_view file_na
     }
     p.stances.push_back({-1, behavior.id, stance, st.start, st.end});
   }
+  for (const bml::TransitionBehavior& tr : t.transitions) {
+    const bml::Behavior& behavior = b.behaviors[tr.behavior];
+    TransitionProgram program{-1, behavior.id, {}, tr.start, tr.end};
+    for (const std::string& name : tr.joints) {
+      const int joint = model_.skeleton.find(name);
+      if (joint >= 0) {
+        program.joints.push_back(joint);
+        continue;
+      }
+      const bml::Attribute* a = behavior.attribute("parameter.value");
+      warn(b.id + ":" + behavior.id, bml::WarningType::kCannotCreateBehavior,
+           "the body has no joint '" + name +
+               "' (H-Anim names: skullbase, vc4, r_shoulder, ...): it is not moved",
+           a != nullptr ? a->where : behavior.where);
+    }
+    if (!program.joints.empty()) p.transitions.push_back(std::move(program));
+  }
   p.diagnostics.insert(p.diagnostics.end(), t.notes.begin(), t.notes.end());
   p.utterance = std::move(t.utterance);
   p.speech_starts = std::move(t.speech_starts);
@@ -435,6 +441,7 @@ void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& va
   }
   for (GazeProgram& g : block.gazes) g.utterance = utterance;
   for (StanceProgram& s : block.stances) s.utterance = utterance;
+  for (TransitionProgram& s : block.transitions) s.utterance = utterance;
   const bool held = block.block.preplan;
   std::vector<std::size_t> controls;
   for (std::size_t i = 0; i < block.block.behaviors.size(); ++i) {
@@ -444,7 +451,8 @@ void BmlBlocks::add(int utterance, PreparedBlock block, const ValidUtterance& va
   active_.push_back({utterance,
                      bml::BlockFeedback(std::move(block.block), std::move(block.schedule),
                                         std::move(block.tracking), model_.production.stroke_offset),
-                     std::move(block.gazes), std::move(block.stances), held, std::move(controls)});
+                     std::move(block.gazes), std::move(block.stances), std::move(block.transitions), held,
+                     std::move(controls)});
   log.observe(true);
 }
 
@@ -486,6 +494,11 @@ void BmlBlocks::frame(double t, PerformanceLog& log, MotorDispatch& dispatch) {
           s.start += e.time;
           s.end += e.time;
           dispatch.queue_stance(s, t, log);
+        }
+        for (TransitionProgram s : a.transitions) {
+          s.start += e.time;
+          s.end += e.time;
+          dispatch.queue_transition(s, t, log);
         }
       }
       // What fell due before this event goes first: the stream stays in time order.

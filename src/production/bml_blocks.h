@@ -47,6 +47,7 @@ struct PreparedBlock {
   std::vector<std::optional<GesturePlan>> plans;  // per behaviour: its movement as planned, if it is one
   std::vector<GazeProgram> gazes;                 // times from the block's start
   std::vector<StanceProgram> stances;             // times from the block's start
+  std::vector<TransitionProgram> transitions;     // times from the block's start
 
   // A warning about it: a diagnostic at `where` and the warningFeedback `id` of `type`.
   void warn(const std::string& id, bml::WarningType type, const std::string& message,
@@ -117,10 +118,11 @@ class BmlBlocks {
   struct Active {
     int utterance = -1;
     bml::BlockFeedback feedback;
-    std::vector<GazeProgram> gazes;      // handed to the head as the block begins
-    std::vector<StanceProgram> stances;  // handed to the keyframed-posture MCP as it begins
-    bool held = false;                   // preplanned, not yet activated
-    std::vector<std::size_t> controls;   // its <bmla:interrupt> and <bmla:activate>, not yet done
+    std::vector<GazeProgram> gazes;              // handed to the head as the block begins
+    std::vector<StanceProgram> stances;          // handed to the keyframed-posture MCP as it begins
+    std::vector<TransitionProgram> transitions;  // the same
+    bool held = false;                           // preplanned, not yet activated
+    std::vector<std::size_t> controls;           // its <bmla:interrupt> and <bmla:activate>, not yet done
   };
   void control(const Active& a, std::size_t behavior);
   void emit(Active& a, PerformanceLog& log, std::size_t from);

@@ -278,6 +278,26 @@ void MotorDispatch::queue_stance(const StanceProgram& stance, double now, Perfor
   }
 }
 
+void MotorDispatch::queue_transition(const TransitionProgram& transition, double now, PerformanceLog& log) {
+  const double start = std::max(now, transition.start);
+  key_times_.assign(1, start);
+  key_rotations_.assign(transition.joints.size(), body::Quat::Identity());  // the pose at start, taken then
+  motor::KeyframedPosture posture;
+  posture.id = next_gaze_id_--;
+  posture.mode = spec::KeyframeMode::kLinear;
+  posture.joints = transition.joints;
+  posture.times = key_times_;
+  posture.rotations = key_rotations_;
+  posture.blend_out = std::max(transition.end - start, 1e-3);
+  posture.from_current = true;
+  try {
+    agent_.keyframes().add(posture);
+  } catch (const Error& e) {
+    log.warn(now, transition.utterance, -1, transition.id,
+             "transition '" + transition.id + "' is left out: " + e.what());
+  }
+}
+
 void MotorDispatch::drain(Blackboard& board, PerformanceLog& log) {
   motor::MotorEvent e;
   while (agent_.events().pop(&e)) on_event(e, board, log);

@@ -44,6 +44,14 @@ struct StanceProgram {
   double start = 0.0, end = 0.0;
 };
 
+// A transition (BMLT): `joints` hold their pose at start and blend by end into what the others make of them.
+struct TransitionProgram {
+  int utterance = -1;
+  std::string id;
+  std::vector<int> joints;  // skeleton indices
+  double start = 0.0, end = 0.0;
+};
+
 class MotorDispatch {
  public:
   MotorDispatch(const Model::Parts& model, motor::Agent& agent, FaceMixer& face);
@@ -60,6 +68,8 @@ class MotorDispatch {
   void queue_gaze(const GazeProgram& gaze, double now, PerformanceLog& log);
   // Hands a stance to the keyframed-posture MCP at time `now`.
   void queue_stance(const StanceProgram& stance, double now, PerformanceLog& log);
+  // Hands a transition to the keyframed-posture MCP at time `now` (its times not before now).
+  void queue_transition(const TransitionProgram& transition, double now, PerformanceLog& log);
 
   // Stops what utterance `utterance` moves, of the behaviours (gesture ids, gaze ids) `selected` says (BML
   // interrupt, REPLACE): an arm's gesture not begun is dropped, one that moves retracts to rest from where
@@ -99,6 +109,7 @@ class MotorDispatch {
   std::vector<motor::HandShapeKey> shapes_;
   std::vector<motor::HeadKey> head_keys_;
   std::vector<double> key_times_;
+  std::vector<body::Quat> key_rotations_;
   double head_until_ = 0.0;
   std::vector<HeadProgram> head_programs_;  // those not yet back at rest
   // Where the eyes look when no gesture turns them (straight ahead, at the listener, until a gaze shift),

@@ -263,23 +263,37 @@ TEST(BmlReader, ReadsParameterValueChangeWithItsTrajectory) {
 
 TEST(BmlReader, OtherNamespacesAreExtensions) {
   const auto r = read_bml(
+      R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1" xmlns:x="http://example.org/x">
+<head id="nod1" start="1" lexeme="NOD"/>
+<x:wave class="Big" id="t1" start="0" end="nod1:start">
+  <x:parameter name="joints" value="skullbase vc4"/>
+</x:wave>
+</bml>)");
+  EXPECT_THAT(messages(r), ElementsAre("t.xml:3:1: note: <x:wave> (namespace 'http://example.org/x') is not "
+                                       "core BML: kept as an extension behaviour with start and end"));
+  const Behavior& t = r.block.behaviors.at(1);
+  EXPECT_EQ(t.kind, BehaviorKind::kExtension);
+  EXPECT_EQ(t.element, "x:wave");
+  EXPECT_EQ(t.id, "t1");
+  EXPECT_EQ(t.attribute("class")->value, "Big");
+  ASSERT_EQ(t.timing.size(), 2u);
+  EXPECT_EQ(t.timing[1].ref.behavior, "nod1");
+}
+
+TEST(BmlReader, ABmltTransitionIsReadWithItsJoints) {
+  const auto r = read_bml(
       R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1" xmlns:bmlt="http://hmi.ewi.utwente.nl/bmlt">
 <head id="nod1" start="1" lexeme="NOD"/>
 <bmlt:transition class="SlerpTransition" id="t1" start="0" end="nod1:start">
   <bmlt:parameter name="joints" value="skullbase vc4"/>
 </bmlt:transition>
 </bml>)");
-  EXPECT_THAT(messages(r),
-              ElementsAre("t.xml:3:1: note: <bmlt:transition> (namespace "
-                          "'http://hmi.ewi.utwente.nl/bmlt') is not core BML: kept as an extension "
-                          "behaviour with start and end"));
+  EXPECT_TRUE(messages(r).empty());
   const Behavior& t = r.block.behaviors.at(1);
-  EXPECT_EQ(t.kind, BehaviorKind::kExtension);
-  EXPECT_EQ(t.element, "bmlt:transition");
-  EXPECT_EQ(t.id, "t1");
+  EXPECT_EQ(t.kind, BehaviorKind::kTransition);
   EXPECT_EQ(t.attribute("class")->value, "SlerpTransition");
-  ASSERT_EQ(t.timing.size(), 2u);
-  EXPECT_EQ(t.timing[1].ref.behavior, "nod1");
+  EXPECT_EQ(t.attribute("parameter.name")->value, "joints");
+  EXPECT_EQ(t.attribute("parameter.value")->value, "skullbase vc4");
 }
 
 TEST(BmlReader, AnUnknownBmlElementIsAnError) {

@@ -758,3 +758,59 @@ TEST(EngineBml, AStanceCoverbalCannotTakeIsAWarning) {
 
 }  // namespace
 }  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+using test::run_until;
+
+TEST(EngineBml, ATransitionHoldsItsJointsAndBlendsThemIntoWhatTheNextBehaviourMakesOfThem) {
+  // The head turns to the box and back to the listener at 1 s (quickly); a transition of the neck's joints
+  // from 0.9 s to 2 s makes the way back take until 2 s.
+  const auto run = [](bool transition) {
+    Engine e;
+    const std::string t = transition ? R"(<bmlt:transition id="t" class="SlerpTransition" start="0.9" end="2">
+      <bmlt:parameter name="joints" value="skullbase vc4"/></bmlt:transition>)"
+                                     : "";
+    const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b"
+      xmlns:bmlt="http://hmi.ewi.utwente.nl/bmlt">
+      <gazeShift id="g1" target="bluebox" influence="HEAD" start="0" end="0.5"/>
+      <gazeShift id="g2" target="listener" influence="HEAD" start="1" end="1.2"/>)" +
+                                            t + "</bml>",
+                                        "t.xml");
+    EXPECT_TRUE(r.ok());
+    for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
+    std::vector<Event> events;
+    std::vector<double> yaws;  // skullbase's, at 0.85, 1.5 and 2.3 s
+    for (const double at : {0.85, 1.5, 2.3}) {
+      run_until(e, at, events);
+      yaws.push_back(yaw(e, "skullbase"));
+    }
+    for (const Event* x : feedback(events)) EXPECT_EQ(x->text.find("warningFeedback"), std::string::npos);
+    return yaws;
+  };
+  const std::vector<double> plain = run(false), smooth = run(true);
+  ASSERT_GT(std::abs(plain[0]), 3.0);      // turned toward the box
+  EXPECT_NEAR(smooth[0], plain[0], 1e-6);  // before the transition: the same
+  EXPECT_LT(std::abs(plain[1]), 0.5);      // without it: back already at 1.5 s
+  // With it: half way through, still on the way (between the turned pose and the listener), and back by
+  // its end.
+  EXPECT_GT(std::abs(smooth[1]), 0.25 * std::abs(plain[0]));
+  EXPECT_LT(std::abs(smooth[1]), 0.9 * std::abs(plain[0]));
+  EXPECT_NEAR(smooth[2], plain[2], 0.05);
+}
+
+TEST(EngineBml, ATransitionOfAJointTheBodyLacksIsAWarning) {
+  Engine e;
+  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b"
+    xmlns:bmlt="http://hmi.ewi.utwente.nl/bmlt"><bmlt:transition id="t" start="0" end="1">
+    <bmlt:parameter name="joints" value="skullbase tail"/></bmlt:transition></bml>)",
+                                      "t.xml");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_NE(spec::to_string(r.diagnostics[0]).find("t.xml:3:"), std::string::npos);
+  EXPECT_NE(r.diagnostics[0].message.find("'tail'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace coverbal

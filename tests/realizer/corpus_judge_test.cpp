@@ -41,6 +41,7 @@ const std::vector<std::string> kPassing = {
     "asap/preplan",
     "bmlis/filler.xml",
     "bmlis/speech_retime.xml",
+    "bmlt/transition.xml",
     "core/appendandreplace",
     "core/bmlnoid.xml",
     "core/empty.xml",
