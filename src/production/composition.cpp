@@ -63,24 +63,43 @@ void interrupt_block(const BlockAction& a, double t, BmlBlocks& bml, Blackboard&
   const std::function<bool(std::string_view)> selected = [&](std::string_view behavior) {
     return (a.include.empty() || named(a.include, behavior)) && !named(a.exclude, behavior);
   };
-  if (!u->started) {
-    if (!whole) return;  // (nothing of it runs yet to stop in part)
-    board.stop_speech(
-        id, [](int) { return true; }, t, log);
-    u->done = true;
-    u->held = false;
-  } else {
-    board.stop_speech(
-        id,
-        [&](int local) {
-          const std::string* speech = bml.speech_of(id, local);
-          return speech != nullptr ? selected(*speech) : whole;
-        },
-        t, log);
-    dispatch.interrupt(id, selected, t, board, log);
-    if (whole) u->interrupted = true;
-  }
+  if (!u->started && !whole) return;  // (nothing of it runs yet to stop in part)
+  stop_utterance(
+      *u, selected,
+      [&](int local) {
+        const std::string* speech = bml.speech_of(id, local);
+        return speech != nullptr ? selected(*speech) : whole;
+      },
+      whole, t, board, dispatch, log);
   bml.interrupt(id, selected, whole, a.by, t, log);
+}
+
+void stop_utterance(UtteranceEntry& u, const std::function<bool(std::string_view)>& behaviors,
+                    const std::function<bool(int)>& phrases, bool whole, double t, Blackboard& board,
+                    MotorDispatch& dispatch, PerformanceLog& log) {
+  if (!u.started) {
+    // Nothing of it began: it is dropped.
+    board.stop_speech(
+        u.id, [](int) { return true; }, t, log);
+    u.done = true;
+    u.held = false;
+    return;
+  }
+  board.stop_speech(u.id, phrases, t, log);
+  dispatch.interrupt(u.id, behaviors, t, board, log);
+  if (whole) u.interrupted = true;
+}
+
+void replace_all(const std::string& by, int except, double t, BmlBlocks& bml, Blackboard& board,
+                 MotorDispatch& dispatch, PerformanceLog& log) {
+  for (const std::string& id : bml.blocks())
+    interrupt_block({BlockAction::Kind::kInterrupt, id, by, {}, {}}, t, bml, board, dispatch, log);
+  // The utterances that are no blocks (MURML) too.
+  const auto all = [](auto) { return true; };
+  for (UtteranceEntry& u : board.utterances()) {
+    if (u.id != except && !u.done && !u.interrupted)
+      stop_utterance(u, all, all, true, t, board, dispatch, log);
+  }
 }
 
 // A BMLA activate (or onStart) of a preplanned block: it begins now, alongside what runs.

@@ -5,7 +5,9 @@
 // the blocks' feedback.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "bml/change.h"
 #include "production/blackboard.h"
@@ -22,6 +24,18 @@ namespace coverbal::production {
 // left alone.
 void interrupt_block(const BlockAction& action, double t, BmlBlocks& blocks, Blackboard& board,
                      MotorDispatch& dispatch, PerformanceLog& log);
+
+// Stops utterance `u` at t (what `behaviors` and `phrases` select: gesture and gaze ids, chunk indices):
+// one not begun is dropped; one that runs has those phrases cut off, those movements retracting and turned
+// back, and, stopped as a whole, is over once what still moves is.
+void stop_utterance(UtteranceEntry& u, const std::function<bool(std::string_view)>& behaviors,
+                    const std::function<bool(int)>& phrases, bool whole, double t, Blackboard& board,
+                    MotorDispatch& dispatch, PerformanceLog& log);
+
+// BML REPLACE by block `by` (utterance `except`) at t: every block followed is interrupted as a whole
+// (interrupt_block), and every other utterance but `except` (MURML) is stopped.
+void replace_all(const std::string& by, int except, double t, BmlBlocks& blocks, Blackboard& board,
+                 MotorDispatch& dispatch, PerformanceLog& log);
 
 // Begins preplanned block `target` (at once, alongside what runs); nothing for one not preplanned or begun.
 void activate_block(const std::string& target, BmlBlocks& blocks, Blackboard& board);

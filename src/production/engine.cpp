@@ -101,10 +101,8 @@ struct Engine::Impl {
     if (r.ok()) {
       const bml::Block& b = block.block;
       // REPLACE: everything stops (what has not begun is dropped) before it begins.
-      if (b.composition == bml::Composition::kReplace) {
-        for (const std::string& id : bml.blocks())
-          interrupt_block({BlockAction::Kind::kInterrupt, id, b.id, {}, {}}, now, bml, board, dispatch, log);
-      }
+      if (b.composition == bml::Composition::kReplace)
+        replace_all(b.id, r.utterance, now, bml, board, dispatch, log);
       UtteranceEntry& u = *board.utterance(r.utterance);
       // chunkAfter: the paper's next chunk, begun as the one before subsides.
       u.co_articulated = !b.chunk_after.empty();
@@ -125,9 +123,12 @@ struct Engine::Impl {
   void start_planning() {
     for (ChunkEntry& c : board.chunks()) {
       if (c.planning) continue;
-      const ChunkEntry* previous = board.chunk(c.id - 1);
-      // A merged utterance's first chunk is planned at once: it runs alongside those before it.
       const UtteranceEntry& u = *board.utterance(c.utterance);
+      // The chunk before it, but not a preplanned utterance's (held: none waits for it).
+      const ChunkEntry* previous = board.chunk(c.id - 1);
+      while (previous != nullptr && previous->utterance != u.id && board.utterance(previous->utterance)->held)
+        previous = board.chunk(previous->id - 1);
+      // A merged utterance's first chunk is planned at once: it runs alongside those before it.
       const bool merged = c.local == 0 && (u.merged || u.held);
       if (previous == nullptr || previous->state >= ChunkState::kInExec || previous->dropped || merged) {
         c.planning = true;

@@ -90,6 +90,7 @@ void Scheduler::run(double t, Blackboard& board, PerformanceLog& log) {
     if (c.state != ChunkState::kPending) continue;
     const ChunkEntry* previous = board.chunk(c.id - 1);
     UtteranceEntry& u = *board.utterance(c.utterance);
+    if (u.held) continue;  // it waits for its activation; none waits for it
     const bool first = previous == nullptr || previous->utterance != u.id;
     if (blocked && !(first && u.merged)) continue;
     // An utterance's first chunk: the utterances before it decide (previous_over).

@@ -214,6 +214,48 @@ TEST(BmlComposition, APreplannedBlockWaitsForItsActivationAndNothingWaitsForIt) 
   EXPECT_TRUE(warnings(f).empty());
 }
 
+TEST(BmlComposition, ASpeakingBlockAfterAPreplannedOneDoesNotWaitForIt) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(block(R"(id="p" bmla:preplan="true")",
+                                 R"(<speech id="speech1"><text>Later.</text></speech>
+                                    <speech id="speech2" start="speech1:end+1"><text>Much later.</text></speech>)"),
+                           "p.xml")
+                  .ok());
+  ASSERT_TRUE(e.submit_bml(block(R"(id="b" composition="APPEND")", R"(<speech id="speech1"><text>Now.</text>
+      </speech>)"),
+                           "b.xml")
+                  .ok());
+  const auto events = run_to_idle(e);
+  const auto f = feedback(events);
+  ASSERT_NE(find(f, "b:speech1:end"), nullptr);
+  EXPECT_LT(find(f, "b:start")->time, 0.1);
+  EXPECT_EQ(find(f, "p:start"), nullptr);  // never activated
+}
+
+TEST(BmlComposition, ReplaceStopsAMurmlUtteranceToo) {
+  Engine e;
+  ASSERT_TRUE(e.submit_murml(R"(<definition><utterance><specification>This is a MURML utterance that goes on
+      for a good while, with many words in it, until it ends.</specification></utterance></definition>)",
+                             "m.xml")
+                  .ok());
+  std::vector<Event> events;
+  run_until(e, 1.0, events);
+  ASSERT_TRUE(e.submit_bml(block(R"(id="c" composition="REPLACE")", R"(<speech id="speech1"><text>Stop.</text>
+      </speech>)"),
+                           "c.xml")
+                  .ok());
+  const auto rest = run_to_idle(e);
+  events.insert(events.end(), rest.begin(), rest.end());
+  double stop = -1.0;
+  for (const Event& x : events) {
+    if (x.kind == Event::Kind::kSpeechStop && x.utterance == 0) stop = x.time;
+  }
+  EXPECT_NEAR(stop, 1.0, 1.0 / 30.0);
+  const auto f = feedback(events);
+  ASSERT_NE(find(f, "c:speech1:start"), nullptr);
+  EXPECT_LT(find(f, "c:speech1:start")->time, 1.2);
+}
+
 TEST(BmlComposition, OnStartActivatesAndTheBlockInterruptsAsItBegins) {
   Engine e;
   ASSERT_TRUE(e.submit_bml(kLong, "a.xml").ok());
