@@ -163,6 +163,19 @@ TEST(BmlComposition, AnInterruptWithExcludeStopsTheOthersAndTheBlockGoesOn) {
   for (const Event& x : events) EXPECT_NE(x.kind, Event::Kind::kSpeechStop);
 }
 
+// Runs `e` to 1 s, when block c REPLACEs what runs and says "Stop.", then to idle: every event.
+std::vector<Event> replaced_at_one_second(Engine& e) {
+  std::vector<Event> events;
+  run_until(e, 1.0, events);
+  const SubmitResult r = e.submit_bml(
+      block(R"(id="c" composition="REPLACE")", R"(<speech id="speech1"><text>Stop.</text></speech>)"),
+      "c.xml");
+  EXPECT_TRUE(r.ok());
+  const auto rest = run_to_idle(e);
+  events.insert(events.end(), rest.begin(), rest.end());
+  return events;
+}
+
 TEST(BmlComposition, ReplaceStopsWhatRunsAndDropsWhatWaitsEachBlockStillEnding) {
   Engine e;
   ASSERT_TRUE(e.submit_bml(kLong, "a.xml").ok());
@@ -171,14 +184,7 @@ TEST(BmlComposition, ReplaceStopsWhatRunsAndDropsWhatWaitsEachBlockStillEnding) 
       </speech>)"),
                    "b.xml")
           .ok());
-  std::vector<Event> events;
-  run_until(e, 1.0, events);
-  ASSERT_TRUE(e.submit_bml(block(R"(id="c" composition="REPLACE")", R"(<speech id="speech1"><text>Stop.</text>
-      </speech>)"),
-                           "c.xml")
-                  .ok());
-  const auto rest = run_to_idle(e);
-  events.insert(events.end(), rest.begin(), rest.end());
+  const std::vector<Event> events = replaced_at_one_second(e);
   const auto f = feedback(events);
   for (const char* id : {"a:end", "b:start", "b:end", "c:start", "c:speech1:end", "c:end"})
     ASSERT_NE(find(f, id), nullptr) << id;
@@ -238,14 +244,7 @@ TEST(BmlComposition, ReplaceStopsAMurmlUtteranceToo) {
       for a good while, with many words in it, until it ends.</specification></utterance></definition>)",
                              "m.xml")
                   .ok());
-  std::vector<Event> events;
-  run_until(e, 1.0, events);
-  ASSERT_TRUE(e.submit_bml(block(R"(id="c" composition="REPLACE")", R"(<speech id="speech1"><text>Stop.</text>
-      </speech>)"),
-                           "c.xml")
-                  .ok());
-  const auto rest = run_to_idle(e);
-  events.insert(events.end(), rest.begin(), rest.end());
+  const std::vector<Event> events = replaced_at_one_second(e);
   double stop = -1.0;
   for (const Event& x : events) {
     if (x.kind == Event::Kind::kSpeechStop && x.utterance == 0) stop = x.time;
