@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -100,6 +101,7 @@ void KeyframeMcp::add(const KeyframedPosture& p) {
   free->hold = p.hold;
   free->root = p.root;
   free->from_current = p.from_current;
+  free->stop_at = std::numeric_limits<double>::infinity();
   free->began = false;
   free->from.assign(p.joints.size(), Quat::Identity());
   free->wrote.assign(p.joints.size(), Quat::Identity());
@@ -129,6 +131,8 @@ int KeyframeMcp::update(double t, std::span<Quat> local, body::Vec3& root_transl
     float weight = 1.0f;
     if (t < first) weight = s.blend_in > 0.0 ? smooth((t - (first - s.blend_in)) / s.blend_in) : 1.0f;
     if (t > last && !s.hold) weight = s.blend_out > 0.0 ? 1.0f - smooth((t - last) / s.blend_out) : 0.0f;
+    // Stopped: out from where it is.
+    if (t >= s.stop_at) weight *= s.stop_blend > 0.0 ? 1.0f - smooth((t - s.stop_at) / s.stop_blend) : 0.0f;
     const KeyframeSample at = sample_keyframes(s.times, t);
     const std::size_t nj = s.joints.size();
     for (std::size_t j = 0; j < nj; ++j) {
@@ -155,7 +159,7 @@ int KeyframeMcp::update(double t, std::span<Quat> local, body::Vec3& root_transl
       lowest = 0;
     }
     s.began = true;
-    if (!s.hold && t >= last + s.blend_out) s.used = false;
+    if ((!s.hold && t >= last + s.blend_out) || t >= s.stop_at + s.stop_blend) s.used = false;
     if (s.hold && t >= first) {
       // In full: the holding postures added before it are over.
       for (int i = 0; i < kMaxPostures; ++i) {
@@ -164,6 +168,18 @@ int KeyframeMcp::update(double t, std::span<Quat> local, body::Vec3& root_transl
     }
   }
   return lowest;
+}
+
+void KeyframeMcp::stop(int id, double t, double blend) {
+  for (Slot& s : slots_) {
+    if (!s.used || s.id != id) continue;
+    if (!s.began && t < s.times.front() - s.blend_in) {
+      s.used = false;
+      continue;
+    }
+    s.stop_at = std::min(s.stop_at, t);
+    s.stop_blend = blend;
+  }
 }
 
 bool KeyframeMcp::active() const {

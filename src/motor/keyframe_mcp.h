@@ -11,6 +11,7 @@
 #include <coverbal/spec.h>
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -66,6 +67,9 @@ class KeyframeMcp {
   // written (0 when the root moved; skeleton.size() when nothing), from which the pose's forward kinematics
   // must run again.
   int update(double t, std::span<body::Quat> local, body::Vec3& root_translation);
+  // Stops posture `id` at t (BML interrupt): one not yet blending in is dropped; one that shows blends out
+  // over `blend` from what it shows then.
+  void stop(int id, double t, double blend);
   bool active() const;
 
  private:
@@ -80,6 +84,7 @@ class KeyframeMcp {
     bool hold = false;
     std::optional<body::Vec3> root;
     bool from_current = false;
+    double stop_at = std::numeric_limits<double>::infinity(), stop_blend = 0.0;
     bool began = false;
     body::Vec3 root_from = body::Vec3::Zero();  // the root's translation as the posture began
     // Per joint: what a blend starts from (its rotation as the posture began, or what another program

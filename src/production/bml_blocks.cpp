@@ -552,13 +552,6 @@ int BmlBlocks::utterance_of(std::string_view id) const {
   return -1;
 }
 
-bool BmlBlocks::held(int utterance) const {
-  for (const Active& a : active_) {
-    if (a.utterance == utterance) return a.held;
-  }
-  return false;
-}
-
 void BmlBlocks::activate(int utterance) {
   for (Active& a : active_) {
     if (a.utterance == utterance) a.held = false;

@@ -99,9 +99,8 @@ class BmlBlocks {
   // No block is performed or waits to begin (a preplanned one waiting for its activation does not count).
   bool empty() const;
 
-  // The utterance performing block `id` (-1: none is followed), and whether it waits for an activation.
+  // The utterance performing block `id` (-1: none is followed).
   int utterance_of(std::string_view id) const;
-  bool held(int utterance) const;
   // The preplanned block of `utterance` is activated: it begins as the engine starts it.
   void activate(int utterance);
   // The speech behaviour spoken as chunk `local` of `utterance` (nullptr: none), and the chunk a speech is

@@ -81,7 +81,7 @@ void FaceMixer::sample(const Expression& e, double t, std::span<float> out) cons
   }
 }
 
-void FaceMixer::play(const KeyframeTrack& track, double onset, double t) {
+void FaceMixer::play(const KeyframeTrack& track, double onset, double t, int id) {
   if (track.channels.empty() || track.times.empty()) return;
   Expression* slot = nullptr;
   for (Expression& e : expressions_) {
@@ -97,6 +97,7 @@ void FaceMixer::play(const KeyframeTrack& track, double onset, double t) {
     if (t >= slot->times.front()) sample(*slot, t, rest_);
   }
   slot->used = true;
+  slot->id = id;
   slot->mode = track.mode;
   slot->order = order_++;
   slot->channels.clear();
@@ -114,6 +115,29 @@ void FaceMixer::play(const KeyframeTrack& track, double onset, double t) {
     for (const std::size_t c : kept) slot->weights.push_back(track.weights[f * track.channels.size() + c]);
   }
   if (slot->channels.empty()) slot->used = false;
+}
+
+void FaceMixer::stop(int id, double t, double relax) {
+  for (Expression& e : expressions_) {
+    if (!e.used || e.id != id) continue;
+    if (t < e.times.front()) {
+      e.used = false;
+      continue;
+    }
+    if (t >= e.times.back()) continue;  // over: what it ended on stays, as for any expression
+    // Its frames up to t, then where it is at t, then nothing by t + relax.
+    const std::size_t n = e.channels.size();
+    scratch_.assign(weights_.size(), 0.0f);
+    sample(e, t, scratch_);
+    std::size_t keep = 0;
+    while (keep < e.times.size() && e.times[keep] < t) ++keep;
+    e.times.resize(keep);
+    e.weights.resize(keep * n);
+    e.times.push_back(t);
+    for (const int c : e.channels) e.weights.push_back(scratch_[static_cast<std::size_t>(c)]);
+    e.times.push_back(t + std::max(relax, 1e-3));
+    e.weights.insert(e.weights.end(), n, 0.0f);
+  }
 }
 
 }  // namespace coverbal::production

@@ -30,7 +30,10 @@ class FaceMixer {
 
   // Plays the face channels of a keyframed track from `onset` (its times are from there). Channels the face
   // lacks are left out; with kMaxExpressions still playing, the oldest is cut off (its weights at t stay).
-  void play(const KeyframeTrack& track, double onset, double t);
+  void play(const KeyframeTrack& track, double onset, double t, int id = -1);
+  // Stops the expressions played with `id` at t (BML interrupt): from where they are, back to 0 over
+  // `relax` s; one not yet begun is dropped.
+  void stop(int id, double t, double relax);
   static constexpr int kMaxExpressions = 4;
 
   // How long a phrase's face plan goes on after its speech (carry-over of the last viseme, the brows'
@@ -46,6 +49,7 @@ class FaceMixer {
     std::vector<double> times;   // on the engine's clock
     std::vector<float> weights;  // frame-major
     int order = 0;
+    int id = -1;  // who played it (a gesture's id)
   };
   // Each channel of `e` at t into `out`.
   void sample(const Expression& e, double t, std::span<float> out) const;

@@ -46,7 +46,7 @@ void MotorDispatch::queue(const std::vector<int>& batch, bool more_to_come, doub
 // Keyframed postures from the stroke's onset: the joints to their MCP, the face channels to the face.
 void MotorDispatch::queue_keyframes(GestureEntry& g, double now, PerformanceLog& log) {
   for (const KeyframeTrack& track : g.plan->keyframes) {
-    face_.play(track, g.stroke_onset, now);
+    face_.play(track, g.stroke_onset, now, g.id);
     if (track.joints.empty()) continue;
     key_times_.clear();
     for (const double t : track.times) key_times_.push_back(g.stroke_onset + t);
@@ -182,9 +182,15 @@ void MotorDispatch::add_head_program(const HeadProgram& p, double now) {
 
 void MotorDispatch::interrupt(int utterance, const std::function<bool(std::string_view)>& selected,
                               double now, Blackboard& board, PerformanceLog& log) {
-  // The arms: what has not begun is dropped, what moves retracts from where it is.
+  // The arms: what has not begun is dropped, what moves retracts from where it is; keyframed postures and
+  // face expressions blend out from where they are.
   for (GestureEntry& g : board.gestures()) {
-    if (g.utterance != utterance || g.finished || g.plan == nullptr || !selected(g.record.id)) continue;
+    if (g.utterance != utterance || g.plan == nullptr || !selected(g.record.id)) continue;
+    if (!g.plan->keyframes.empty()) {
+      agent_.keyframes().stop(g.id, now, kReturn);
+      face_.stop(g.id, now, kReturn);
+    }
+    if (g.finished) continue;
     g.hold_end = std::min(g.hold_end, now);
     g.hold_start = std::min(g.hold_start, now);
     for (const ArmStroke& a : g.plan->arms) {

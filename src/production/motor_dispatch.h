@@ -73,8 +73,8 @@ class MotorDispatch {
 
   // Stops what utterance `utterance` moves, of the behaviours (gesture ids, gaze ids) `selected` says (BML
   // interrupt, REPLACE): an arm's gesture not begun is dropped, one that moves retracts to rest from where
-  // it is; a head movement or gaze not begun is dropped, one that runs turns back to the rest gaze now.
-  // (Keyframed postures and the face's expressions play on.)
+  // it is; a head movement or gaze not begun is dropped, one that runs turns back to the rest gaze now;
+  // keyframed postures and face expressions blend out from where they are (kReturn). A stance stays.
   void interrupt(int utterance, const std::function<bool(std::string_view)>& selected, double now,
                  Blackboard& board, PerformanceLog& log);
 

@@ -39,6 +39,15 @@ double angle_from_rest(const Engine& e, const char* joint) {
   return 2.0 * std::acos(std::min(1.0f, std::abs(e.joint_rotations()[k].w)));
 }
 
+// The angle (radians) between a joint's rotations in two engines.
+double angle_between(const Engine& a, const Engine& b, const char* joint) {
+  const auto names = a.joint_names();
+  const auto k = static_cast<std::size_t>(std::find(names.begin(), names.end(), joint) - names.begin());
+  const JointRotation p = a.joint_rotations()[k], q = b.joint_rotations()[k];
+  const double dot = std::abs(p.w * q.w + p.x * q.x + p.y * q.y + p.z * q.z);
+  return 2.0 * std::acos(std::min(1.0, dot));
+}
+
 TEST(BmlComposition, AMergeBlockBeginsAtOnceAlongsideAndItsSpeechWaitsForTheVoice) {
   Engine e;
   ASSERT_TRUE(e.submit_bml(kLong, "a.xml").ok());
@@ -140,6 +149,38 @@ TEST(BmlComposition, AnInterruptOfAGestureRetractsTheArmFromWhereItIs) {
   Engine still;
   still.advance(1.0 / 60.0);
   EXPECT_NEAR(angle_from_rest(e, "r_elbow"), angle_from_rest(still, "r_elbow"), 0.02);
+}
+
+TEST(BmlComposition, AnInterruptBlendsKeyframedPosturesAndExpressionsOut) {
+  const auto run = [](bool interrupt) {
+    Engine e;
+    EXPECT_TRUE(e.submit_bml(test::keyframed_block("a", {0, 2, 4}, {0, 40, 40}, {0, 1, 1}), "a.xml").ok());
+    if (interrupt) {
+      EXPECT_TRUE(
+          e.submit_bml(block(R"(id="b")", R"(<bmla:interrupt id="i1" target="a" start="1.5"/>)"), "b.xml")
+              .ok());
+    }
+    std::vector<Event> events;
+    std::vector<double>
+        out;       // the shoulder's angle (degrees) from an idle engine's, and the brow, at 1.4 s and 2.3 s
+    Engine still;  // the shoulder where the arm's own program holds it
+    std::vector<Event> ignored;
+    for (const double at : {1.4, 2.3}) {
+      run_until(e, at, events);
+      run_until(still, at, ignored);
+      out.push_back(angle_between(e, still, "l_shoulder") * 180.0 / 3.14159265358979);
+      out.push_back(test::channel(e, "brow_up"));
+    }
+    return out;
+  };
+  const auto plain = run(false), stopped = run(true);
+  EXPECT_GT(stopped[0], 10.0);  // moving up before the cut, as without it
+  EXPECT_NEAR(stopped[0], plain[0], 1e-6);
+  EXPECT_GT(stopped[1], 0.4);
+  EXPECT_GT(plain[2], 20.0);  // without the cut: up
+  EXPECT_GT(plain[3], 0.9);
+  EXPECT_LT(stopped[2], 1.0);   // with it: back where the arm's own program holds it
+  EXPECT_LT(stopped[3], 0.02);  // and the brow down
 }
 
 TEST(BmlComposition, AnInterruptWithExcludeStopsTheOthersAndTheBlockGoesOn) {

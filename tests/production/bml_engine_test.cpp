@@ -322,14 +322,7 @@ namespace coverbal {
 namespace {
 
 // The weight of a face channel now.
-float channel(const Engine& e, std::string_view name) {
-  const auto names = e.face_channels();
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    if (names[k] == name) return e.face_weights()[k];
-  }
-  ADD_FAILURE() << "no face channel " << name;
-  return 0.0f;
-}
+using test::channel;
 
 TEST(EngineBml, AFaceLexemeRisesToItsAmountByItsAttackPeakHoldsAndIsGoneByItsEnd) {
   Engine e;
@@ -378,20 +371,8 @@ TEST(EngineBml, AnUntimedFaceLexemeTakesItsTemplatesTimingAndAFaceShiftKeepsItsE
 
 TEST(EngineBml, MurmlKeyframesMoveTheBodyAndTheFace) {
   Engine e;
-  const SubmitResult r = e.submit_bml(R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="b">
-<murmlgesture xmlns="http://www.techfak.uni-bielefeld.de/ags/soa/murml" id="g1" start="0">
-<murml-description><dynamic><keyframing mode="linear"><phase>
-  <frame ftime="0"><posture>Humanoid (l_shoulder 3 0 0 0)</posture></frame>
-  <frame ftime="1"><posture>Humanoid (l_shoulder 3 40 0 0)</posture></frame>
-  <frame ftime="2"><posture>Humanoid (l_shoulder 3 0 0 0)</posture></frame>
-</phase></keyframing></dynamic></murml-description></murmlgesture>
-<murmlface xmlns="http://www.techfak.uni-bielefeld.de/ags/soa/murml" id="f1" start="0">
-<murml-description><dynamic><keyframing><phase>
-  <frame ftime="0"><posture>Humanoid (MUSCLE_BRAUE_LINKS 0)</posture></frame>
-  <frame ftime="1"><posture>Humanoid (MUSCLE_BRAUE_LINKS 1)</posture></frame>
-  <frame ftime="2"><posture>Humanoid (MUSCLE_BRAUE_LINKS 0)</posture></frame>
-</phase></keyframing></dynamic></murml-description></murmlface></bml>)",
-                                      "keyframes.xml");
+  const SubmitResult r =
+      e.submit_bml(test::keyframed_block("b", {0, 1, 2}, {0, 40, 0}, {0, 1, 0}), "keyframes.xml");
   ASSERT_TRUE(r.ok());
   for (const auto& d : r.diagnostics) ADD_FAILURE() << spec::to_string(d);
   std::vector<Event> events;

@@ -2,8 +2,11 @@
 #pragma once
 
 #include <coverbal/engine.h>
+#include <gtest/gtest.h>
 
+#include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace coverbal::test {
@@ -50,6 +53,35 @@ inline std::vector<const Event*> warnings(const std::vector<const Event*>& f) {
     if (e->text.rfind("<warningFeedback", 0) == 0) out.push_back(e);
   }
   return out;
+}
+
+// A block `id` of a murmlgesture g1 (the left shoulder, linear, keyframes at `times` raising it by
+// `shoulder` degrees) and a murmlface f1 (the left brow at `brow`), both from 0.
+inline std::string keyframed_block(const std::string& id, const std::array<double, 3>& times,
+                                   const std::array<double, 3>& shoulder, const std::array<double, 3>& brow) {
+  std::string body, face;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::string at = R"(<frame ftime=")" + std::to_string(times[k]) + R"("><posture>Humanoid ()";
+    body += at + "l_shoulder 3 " + std::to_string(shoulder[k]) + " 0 0)</posture></frame>";
+    face += at + "MUSCLE_BRAUE_LINKS " + std::to_string(brow[k]) + ")</posture></frame>";
+  }
+  return R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id=")" + id + R"(">
+<murmlgesture xmlns="http://www.techfak.uni-bielefeld.de/ags/soa/murml" id="g1" start="0">
+<murml-description><dynamic><keyframing mode="linear"><phase>)" +
+         body + R"(</phase></keyframing></dynamic></murml-description></murmlgesture>
+<murmlface xmlns="http://www.techfak.uni-bielefeld.de/ags/soa/murml" id="f1" start="0">
+<murml-description><dynamic><keyframing><phase>)" +
+         face + "</phase></keyframing></dynamic></murml-description></murmlface></bml>";
+}
+
+// A face channel's weight now.
+inline float channel(const Engine& e, std::string_view name) {
+  const auto names = e.face_channels();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == name) return e.face_weights()[k];
+  }
+  ADD_FAILURE() << "no face channel " << name;
+  return 0.0f;
 }
 
 }  // namespace coverbal::test
