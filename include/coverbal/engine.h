@@ -158,6 +158,12 @@ class Engine {
   // a non-finite position.
   bool set_target(std::string_view name, const std::array<float, 3>& position);
 
+  // Stops everything now, as a BML REPLACE would (a service shutting down, a user's "stop"): every BML block
+  // not yet over gets a BEHAVIOR_INTERRUPTED warning ("interrupted by BY") and its end, a preplanned one too;
+  // every utterance has its speech cut off (kSpeechStop) and its arms and head go back to rest. The
+  // feedback comes with the next frame's events; what is submitted after it performs as usual.
+  void interrupt_all(std::string_view by);
+
   // The latest time an engine's clock may reach (seconds, about 31 years).
   static constexpr double kMaxClock = 1e9;
 

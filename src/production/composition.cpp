@@ -51,11 +51,11 @@ void change_volume(const bml::ParameterChange& c, PreparedBlock& block, int own,
 // A BMLA interrupt (or REPLACE) of a block: what it has not begun is dropped, what it performs stops
 // (its speech cut off, its arms retracting, its head back at the rest gaze), of the behaviours the action
 // names; the block's feedback says so.
-void interrupt_block(const BlockAction& a, double t, BmlBlocks& bml, Blackboard& board,
+bool interrupt_block(const BlockAction& a, double t, BmlBlocks& bml, Blackboard& board,
                      MotorDispatch& dispatch, PerformanceLog& log) {
   const int id = bml.utterance_of(a.target);
   UtteranceEntry* u = id >= 0 ? board.utterance(id) : nullptr;
-  if (u == nullptr) return;  // over already (or never submitted): nothing to stop
+  if (u == nullptr) return true;  // over already (or never submitted): nothing to stop
   const auto named = [](const std::vector<std::string>& ids, std::string_view x) {
     return std::find(ids.begin(), ids.end(), x) != ids.end();
   };
@@ -63,7 +63,7 @@ void interrupt_block(const BlockAction& a, double t, BmlBlocks& bml, Blackboard&
   const std::function<bool(std::string_view)> selected = [&](std::string_view behavior) {
     return (a.include.empty() || named(a.include, behavior)) && !named(a.exclude, behavior);
   };
-  if (!u->started && !whole) return;  // (nothing of it runs yet to stop in part)
+  if (!u->started && !whole) return u->done;  // nothing of it runs yet to stop in part: once it begins
   stop_utterance(
       *u, selected,
       [&](int local) {
@@ -72,6 +72,7 @@ void interrupt_block(const BlockAction& a, double t, BmlBlocks& bml, Blackboard&
       },
       whole, t, board, dispatch, log);
   bml.interrupt(id, selected, whole, a.by, t, log);
+  return true;
 }
 
 void stop_utterance(UtteranceEntry& u, const std::function<bool(std::string_view)>& behaviors,

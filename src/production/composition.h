@@ -21,8 +21,9 @@ namespace coverbal::production {
 // `exclude`): a block not yet begun is dropped as a whole; one that runs has its speech cut off, its arms
 // retract to rest and its head back at the rest gaze, and, stopped as a whole, it is over once what still
 // moves is. Its feedback says so (BEHAVIOR_INTERRUPTED, its end). A block not followed (over already) is
-// left alone.
-void interrupt_block(const BlockAction& action, double t, BmlBlocks& blocks, Blackboard& board,
+// left alone. False when it cannot act yet: a part of a block that is queued but has not begun (its first
+// phrase still being planned on the wall clock) is stopped once the block begins — call it again then.
+bool interrupt_block(const BlockAction& action, double t, BmlBlocks& blocks, Blackboard& board,
                      MotorDispatch& dispatch, PerformanceLog& log);
 
 // Stops utterance `u` at t (what `behaviors` and `phrases` select: gesture and gaze ids, chunk indices):

@@ -205,9 +205,13 @@ struct Engine::Impl {
     start_planning();
     board.retire(t, FaceMixer::kTail, log);
     bml.frame(t, log, dispatch);
+    // Interrupts of a part of a block that has not begun yet wait for it to begin (deferred), then act.
+    std::erase_if(deferred,
+                  [&](const BlockAction& a) { return interrupt_block(a, t, bml, board, dispatch, log); });
     actions.assign(bml.actions().begin(), bml.actions().end());
     for (const BlockAction& a : actions) {
-      if (a.kind == BlockAction::Kind::kInterrupt) interrupt_block(a, t, bml, board, dispatch, log);
+      if (a.kind == BlockAction::Kind::kInterrupt && !interrupt_block(a, t, bml, board, dispatch, log))
+        deferred.push_back(a);
       if (a.kind == BlockAction::Kind::kActivate) activate_block(a.target, bml, board);
     }
     write_outputs();
@@ -267,7 +271,8 @@ struct Engine::Impl {
   BmlBlocks bml{model};
   std::vector<JointRotation> rotations;
   std::vector<std::shared_ptr<PlanJob>> awaited;
-  std::vector<BlockAction> actions;  // the blocks' of this frame
+  std::vector<BlockAction> actions;   // the blocks' of this frame
+  std::vector<BlockAction> deferred;  // interrupts waiting for their block to begin
   double now = 0.0;
   std::chrono::steady_clock::time_point wall_start;
 };
@@ -313,6 +318,11 @@ bool Engine::update() {
 
 bool Engine::set_target(std::string_view name, const std::array<float, 3>& position) {
   return impl_->bml.targets().set(name, body::Vec3(position[0], position[1], position[2]));
+}
+
+void Engine::interrupt_all(std::string_view by) {
+  Impl& i = *impl_;
+  replace_all(std::string(by), -1, i.now, i.bml, i.board, i.dispatch, i.log);
 }
 
 double Engine::time() const { return impl_->now; }

@@ -471,3 +471,76 @@ TEST(BmlParameterChange, WhatCannotBeChangedIsAWarning) {
 
 }  // namespace
 }  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+TEST(EngineInterruptAll, StopsEveryBlockAndUtteranceAndTheEngineGoesOn) {
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(kLong, "a.xml").ok());
+  ASSERT_TRUE(
+      e.submit_bml(block(R"(id="p" bmla:preplan="true")", R"(<gesture id="g1" lexeme="BEAT"/>)"), "p.xml")
+          .ok());
+  std::vector<Event> events;
+  run_until(e, 1.0, events);
+  ASSERT_NE(find(feedback(events), "a:speech1:start"), nullptr);
+  e.interrupt_all("the user");
+  const std::vector<Event> rest = run_to_idle(e, 10.0);
+  EXPECT_TRUE(e.idle());
+  EXPECT_LT(e.time(), 5.0);  // not the sentence's end: it was cut off
+  const auto f = feedback(rest);
+  ASSERT_NE(find(f, "a:end"), nullptr);
+  ASSERT_NE(find(f, "p:end"), nullptr);  // the preplanned block, never activated, ends too
+  EXPECT_EQ(find(f, "a:speech1:end"), nullptr);
+  int interrupted = 0;
+  for (const Event* w : warnings(f)) {
+    if (w->text.find("BEHAVIOR_INTERRUPTED") != std::string::npos &&
+        w->text.find("interrupted by the user") != std::string::npos)
+      ++interrupted;
+  }
+  EXPECT_GE(interrupted, 3) << "speech1, g1 and nod1 of a, and p";
+  bool stopped = false;
+  for (const Event& x : rest) stopped = stopped || (x.kind == Event::Kind::kSpeechStop && x.time < 1.1);
+  EXPECT_TRUE(stopped);
+  // What comes next performs as usual.
+  ASSERT_TRUE(
+      e.submit_bml(block(R"(id="b")", R"(<speech id="s"><text>Again.</text></speech>)"), "b.xml").ok());
+  const std::vector<Event> again = run_to_idle(e, 20.0);
+  const auto after = feedback(again);
+  EXPECT_NE(find(after, "b:s:end"), nullptr);
+  EXPECT_TRUE(warnings(after).empty());
+}
+
+}  // namespace
+}  // namespace coverbal
+
+namespace coverbal {
+namespace {
+
+TEST(BmlComposition, AnInterruptOfAPartOfABlockNotYetBegunActsOnceItBegins) {
+  // P is preplanned (queued, not begun); B interrupts P's nod at once and activates P a second later: the
+  // nod is stopped as P begins (live, the same holds for a block whose first phrase is still being planned).
+  Engine e;
+  ASSERT_TRUE(
+      e.submit_bml(block(R"(id="p" bmla:preplan="true")",
+                         R"(<speech id="speech1"><text>Hello there <sync id="s1"/> my friend.</text></speech>
+                                    <head id="nod1" lexeme="NOD" start="speech1:s1" end="speech1:s1+1"/>)"),
+                   "p.xml")
+          .ok());
+  ASSERT_TRUE(e.submit_bml(block(R"(id="b")", R"(<bmla:interrupt id="i1" target="p" exclude="speech1"/>
+                                                 <bmla:activate id="a1" target="p" start="1"/>)"),
+                           "b.xml")
+                  .ok());
+  const std::vector<Event> events = run_to_idle(e, 20.0);
+  const auto f = feedback(events);
+  ASSERT_NE(find(f, "p:speech1:end"), nullptr);  // the speech is performed
+  EXPECT_EQ(find(f, "p:nod1:start"), nullptr);   // the nod is not
+  bool interrupted = false;
+  for (const Event* w : warnings(f))
+    interrupted =
+        interrupted || (w->bml_id == "p:nod1" && w->text.find("BEHAVIOR_INTERRUPTED") != std::string::npos);
+  EXPECT_TRUE(interrupted);
+}
+
+}  // namespace
+}  // namespace coverbal
