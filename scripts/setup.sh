@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libpugixml-dev libespeak-ng-dev espeak-ng-data
   nlohmann-json3-dev libcli11-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
+  libboost-dev python3-websockets
   nodejs chromium
 )
 

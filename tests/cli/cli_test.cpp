@@ -135,6 +135,10 @@ TEST(Cli, NonFiniteNumbersAndEmptyNamesAreUsageErrors) {
       {"view " + out + " --for -1", "--for: Value -1 is not at least 0"},
       {"view ''", "OUTDIR: an empty name names nothing"},
       {"check ''", "files: an empty name names nothing"},
+      {"serve --port 70000", "coverbal serve: error: --port must be 0..65535"},
+      {"serve --max-agents 0", "--max-agents: Value 0 not in range 1 to 100000"},
+      {"serve --timeout nan", "--timeout: Value nan is not a finite number"},
+      {"serve --rate 20", "--rate: Value 20 not in range 80 to 450"},
   };
   for (const auto& c : cases) {
     const auto r = run_coverbal(c.args);
@@ -147,6 +151,21 @@ TEST(Cli, NonFiniteNumbersAndEmptyNamesAreUsageErrors) {
   const auto ok = run_coverbal("body-demo -o " + out + " --fps 30");
   EXPECT_EQ(ok.status, 0) << ok.out;
   std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, ServeSaysWhereItListensAndEndsCleanly) {
+  const auto r = run_coverbal("serve --port 0 --for 0.3");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out.rfind("listening on http://127.0.0.1:", 0), 0u) << r.out;
+  // What cannot be listened on is the environment's fault (exit 3), said clearly.
+  const auto bad = run_coverbal("serve --host no.such.address --port 0 --for 0.3");
+  EXPECT_EQ(bad.status, 3) << bad.out;
+  EXPECT_NE(bad.out.find("coverbal: error: coverbal serve: 'no.such.address' is not an IP address"),
+            std::string::npos)
+      << bad.out;
+  const auto voice = run_coverbal("serve --voice xx --port 0 --for 0.3");
+  EXPECT_NE(voice.status, 0) << voice.out;
+  EXPECT_NE(voice.out.find("unknown voice 'xx'"), std::string::npos) << voice.out;
 }
 
 TEST(Cli, SkeletonJsonListsEveryJoint) {

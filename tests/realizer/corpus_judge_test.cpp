@@ -1,8 +1,8 @@
 // Every scenario of the BMLRealizerTester corpus (../shared/corpus/bml-realizer-tester, BML.md) rendered
 // as `coverbal render A.xml [B.xml ...]` does — the scenario's files submitted in order at time 0 — and its
 // feedback.xml judged by tests/bml_judge. The judge knows no case by name; this test keeps the realizer's
-// state: the scenarios listed in kPassing must pass (a regression fails the test), and one that passes
-// without being listed is reported so that it is added.
+// state: the scenarios listed in kPassing (corpus.h) must pass (a regression fails the test), and one that
+// passes without being listed is reported so that it is added.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -17,6 +17,7 @@
 #include "bml_judge/feedback.h"
 #include "bml_judge/judge.h"
 #include "bml_judge/scenario.h"
+#include "realizer/corpus.h"
 #include "render/render.h"
 
 namespace coverbal {
@@ -24,59 +25,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kCorpus = fs::path(COVERBAL_SHARED_DIR) / "corpus/bml-realizer-tester/testcases/bml-1";
-
-// What passes today (docs/bml.md says what the others still need).
-const std::vector<std::string> kPassing = {
-    "asap/activate",
-    "asap/appendafter",
-    "asap/chunking",
-    "asap/chunkingconflictres",
-    "asap/chunkspeech",
-    "asap/interrupt",
-    "asap/interruptbehavior",
-    "asap/interruptblock",
-    "asap/parametervaluechange",
-    "asap/parametervaluechange.xml",
-    "asap/preplan",
-    "bmlis/filler.xml",
-    "bmlis/speech_retime.xml",
-    "bmlt/transition.xml",
-    "core/appendandreplace",
-    "core/bmlnoid.xml",
-    "core/empty.xml",
-    "core/replace",
-    "core/testbeatgesture.xml",
-    "core/testface.xml",
-    "core/testgaze.xml",
-    "core/testgazeoverlap.xml",
-    "core/testgazeshift.xml",
-    "core/testgazewaist.xml",
-    "core/testnodlong.xml",
-    "core/testpoint.xml",
-    "core/testpose.xml",
-    "core/testshortbeh.xml",
-    "core/testspeech.xml",
-    "core/testspeech2.xml",
-    "core/testspeechgestures.xml",
-    "core/testspeech_nodtimedtosync.xml",
-    "core/testspeech_nodtimedtosyncinverseorder.xml",
-    "core/testspeechandnod_synctimed.xml",
-    "core/testspeechappend.xml",
-    "core/testspeechgesturesync2x.xml",
-    "murml/murmlbodykeyframe.xml",
-    "murml/murmlfacekeyframe.xml",
-    "murml/murmlhandlocation.xml",
-    "murml/murmlpalmorientation.xml",
-    "murml/murmlrelativepalmorientation.xml",
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::kCorpus;
+using test::slurp;
 
 TEST(RealizerCorpus, EveryScenarioIsRenderedAndJudged) {
   const fs::path scratch = fs::temp_directory_path() / ("coverbal-realizer-" + std::to_string(::getpid()));
@@ -115,12 +65,12 @@ TEST(RealizerCorpus, EveryScenarioIsRenderedAndJudged) {
   }
   fs::remove_all(scratch);
   std::cout << passed.size() << " of " << all.size() << " scenarios pass\n";
-  for (const std::string& name : kPassing) {
+  for (const std::string& name : test::kPassing) {
     EXPECT_NE(std::find(passed.begin(), passed.end(), name), passed.end()) << name << " passed before";
   }
   for (const std::string& name : passed) {
-    if (std::find(kPassing.begin(), kPassing.end(), name) == kPassing.end()) {
-      std::cout << "now passing (add it to kPassing): " << name << "\n";
+    if (std::find(test::kPassing.begin(), test::kPassing.end(), name) == test::kPassing.end()) {
+      std::cout << "now passing (add it to test::kPassing): " << name << "\n";
     }
   }
 }

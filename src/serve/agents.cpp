@@ -1,0 +1,193 @@
+#include "serve/agents.h"
+
+#include <algorithm>
+
+#include "serve/stream.h"
+
+namespace coverbal::serve {
+
+namespace {
+
+EngineOptions on_wall_clock(EngineOptions o) {
+  o.clock = Clock::kWall;
+  o.record_timeline = false;  // a live agent stays the same size however long it runs
+  return o;
+}
+
+// "bml1" of "bml1:start" when the element is a blockProgress start.
+bool is_block_start(const Event& e, std::string& block) {
+  constexpr std::string_view kStart = ":start";
+  const std::string_view id = e.bml_id;
+  if (!e.text.starts_with("<blockProgress") || !id.ends_with(kStart)) return false;
+  block.assign(id.substr(0, id.size() - kStart.size()));
+  return true;
+}
+
+}  // namespace
+
+Agent::Agent(int agent_id, std::shared_ptr<const Model> model, const EngineOptions& options,
+             std::shared_ptr<Connection> c)
+    : id(agent_id), connection(std::move(c)), engine(std::move(model), on_wall_clock(options)) {}
+
+Hub::Hub(std::shared_ptr<const Model> model, EngineOptions options, int max_agents, double fps,
+         Metrics& metrics)
+    : model_(std::move(model)),
+      options_(std::move(options)),
+      max_agents_(max_agents),
+      fps_(fps),
+      metrics_(metrics) {}
+
+Hub::~Hub() { stop_frames(); }
+
+std::shared_ptr<Agent> Hub::add(const std::shared_ptr<Connection>& connection) {
+  std::lock_guard lock(mutex_);
+  if (stopping_ || static_cast<int>(agents_.size()) >= max_agents_) return nullptr;
+  auto a = std::make_shared<Agent>(next_id_++, model_, options_, connection);
+  agents_.emplace(a->id, a);
+  metrics_.agents.store(static_cast<std::int64_t>(agents_.size()), std::memory_order_relaxed);
+  metrics_.agents_total.fetch_add(1, std::memory_order_relaxed);
+  return a;
+}
+
+void Hub::remove(int id) {
+  std::shared_ptr<Agent> gone;  // destroyed outside the lock
+  {
+    std::lock_guard lock(mutex_);
+    const auto it = agents_.find(id);
+    if (it == agents_.end()) return;
+    gone = std::move(it->second);
+    agents_.erase(it);
+    metrics_.agents.store(static_cast<std::int64_t>(agents_.size()), std::memory_order_relaxed);
+  }
+  std::vector<std::shared_ptr<Connection>> viewers;
+  {
+    std::lock_guard lock(gone->mutex);
+    viewers.swap(gone->viewers);
+  }
+  for (const auto& v : viewers) v->close(websocket::close_code::going_away, "the agent is gone");
+}
+
+std::shared_ptr<Agent> Hub::find(int id) const {
+  std::lock_guard lock(mutex_);
+  const auto it = agents_.find(id);
+  return it == agents_.end() ? nullptr : it->second;
+}
+
+std::size_t Hub::size() const {
+  std::lock_guard lock(mutex_);
+  return agents_.size();
+}
+
+void Hub::start() {
+  running_ = true;
+  thread_ = std::thread([this] { loop(); });
+}
+
+void Hub::stop_frames() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    running_ = false;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void Hub::frame(Agent& a) {
+  a.engine.update();
+  metrics_.agent_frames.fetch_add(1, std::memory_order_relaxed);
+  std::string block;
+  for (Event& e : a.engine.poll_events()) {
+    switch (e.kind) {
+      case Event::Kind::kBmlFeedback: {
+        if (is_block_start(e, block)) {
+          const auto it = a.arrivals.find(block);
+          if (it != a.arrivals.end()) {
+            metrics_.feedback_latency.observe(
+                std::chrono::duration<double>(SteadyClock::now() - it->second).count());
+            a.arrivals.erase(it);
+          }
+        }
+        metrics_.feedback_sent.fetch_add(1, std::memory_order_relaxed);
+        a.connection->send_text(std::move(e.text));
+        break;
+      }
+      case Event::Kind::kSpeechStart:
+        if (e.speech && !a.viewers.empty()) {
+          const SpeechClip& clip = *e.speech;
+          for (std::size_t first = 0; first < clip.samples.size(); first += kAudioChunk) {
+            auto m = std::make_shared<const std::string>(
+                encode_audio(clip, first, std::min(kAudioChunk, clip.samples.size() - first)));
+            for (const auto& v : a.viewers) v->send(m, true);
+          }
+        }
+        break;
+      case Event::Kind::kSpeechStop:
+        if (!a.viewers.empty()) {
+          auto m = std::make_shared<const std::string>(encode_stop(e.time));
+          for (const auto& v : a.viewers) v->send(m, true);
+        }
+        break;
+      default:
+        break;
+    }
+  }
+  if (!a.viewers.empty()) {
+    std::erase_if(a.viewers, [](const std::shared_ptr<Connection>& v) { return v->gone(); });
+    auto m = std::make_shared<std::string>();
+    encode_frame(a.engine.time(), a.engine.joint_rotations(), a.engine.root_translation(),
+                 a.engine.face_weights(), *m);
+    const std::shared_ptr<const std::string> shared = std::move(m);
+    for (const auto& v : a.viewers) v->send(shared, true);
+  }
+}
+
+void Hub::loop() {
+  const auto period =
+      std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(1.0 / fps_));
+  auto due = SteadyClock::now();
+  std::unique_lock lock(mutex_);
+  while (running_) {
+    tick_.clear();
+    for (const auto& [id, a] : agents_) tick_.push_back(a);
+    lock.unlock();
+    for (const auto& a : tick_) {
+      std::unique_lock agent(a->mutex, std::try_to_lock);
+      if (!agent.owns_lock()) {
+        metrics_.frames_skipped.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
+      frame(*a);
+    }
+    tick_.clear();  // (no agent outlives its removal here)
+    metrics_.frames.fetch_add(1, std::memory_order_relaxed);
+    due += period;
+    const auto now = SteadyClock::now();
+    if (now > due) {
+      // Late: counted, and the next frame is due a period from now (the engines catch up on their clocks).
+      metrics_.deadline_misses.fetch_add(1, std::memory_order_relaxed);
+      due = now;
+    }
+    lock.lock();
+    wake_.wait_until(lock, due, [this] { return !running_; });
+  }
+}
+
+void Hub::interrupt_all(const std::string& by) {
+  std::vector<std::shared_ptr<Agent>> all;
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    for (const auto& [id, a] : agents_) all.push_back(a);
+  }
+  for (const auto& a : all) {
+    std::lock_guard lock(a->mutex);
+    a->engine.interrupt_all(by);
+    frame(*a);
+    a->connection->close(websocket::close_code::going_away, "the server is shutting down");
+    for (const auto& v : a->viewers)
+      v->close(websocket::close_code::going_away, "the server is shutting down");
+  }
+}
+
+}  // namespace coverbal::serve
