@@ -53,6 +53,10 @@ const Register reg{{
           sub->add_option("--max-message", max_message, "Bytes of one message at most")
               ->capture_default_str()
               ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
+          sub->add_option("--send-buffer", options.send_buffer,
+                          "The kernel's send buffer per connection in bytes (0: the system's)")
+              ->capture_default_str()
+              ->check(CLI::Range(0, 1 << 30));
           sub->add_option("--allow-host", options.allowed_hosts,
                           "A Host name to answer besides the address (repeatable)");
           sub->add_option("--timeout", timeout,

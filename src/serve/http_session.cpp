@@ -100,15 +100,20 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (path == "/bml" || path == "/stream")
       return reply(text(http::status::upgrade_required, "a WebSocket endpoint\n", keep));
     const std::string_view name = path == "/" ? "index.html" : path.substr(1);
-    for (const avatar::ViewerFile& f : avatar::viewer_files()) {
-      if (f.name != name) continue;
+    const auto bytes = [&](std::string_view body, std::string_view type) {
       http::response<http::span_body<char const>> r{http::status::ok, req.version()};
-      r.set(http::field::content_type, content_type(f.name));
+      r.set(http::field::content_type, type);
       r.set(http::field::cache_control, "no-cache");
-      r.body() = {f.bytes.data(), f.bytes.size()};
+      r.body() = {body.data(), body.size()};
       r.keep_alive(keep);
       r.prepare_payload();
-      return reply(std::move(r), head);
+      reply(std::move(r), head);
+    };
+    if (name == "avatar.glb") return bytes(server_->avatar_glb, content_type(name));
+    if (name == "index.html" && !server_->live_index.empty())
+      return bytes(server_->live_index, content_type(name));
+    for (const avatar::ViewerFile& f : avatar::viewer_files()) {
+      if (f.name == name) return bytes(f.bytes, content_type(f.name));
     }
     if (avatar::viewer_files().empty() && name == "index.html")
       return reply(text(http::status::not_found,

@@ -8,7 +8,9 @@
 #include <future>
 #include <thread>
 
+#include "avatar/viewer.h"
 #include "common/error.h"
+#include "render/avatar_file.h"
 #include "serve/server_impl.h"
 
 namespace coverbal::serve {
@@ -25,7 +27,7 @@ const ServerOptions& checked(const ServerOptions& o) {
   if (o.max_agents < 1) throw Error("coverbal serve: --max-agents must be at least 1");
   if (o.max_message < 1) throw Error("coverbal serve: --max-message must be at least 1 byte");
   if (!(o.fps >= 1.0 && o.fps <= 1000.0)) throw Error("coverbal serve: the frame rate must be 1..1000");
-  if (o.max_queue < 1 || o.network_threads < 1 || o.planning_threads < 1)
+  if (o.max_queue < 1 || o.network_threads < 1 || o.planning_threads < 1 || o.send_buffer < 0)
     throw Error("coverbal serve: the queue and the thread pools need at least one place");
   return o;
 }
@@ -39,8 +41,19 @@ Server::Impl::Impl(std::shared_ptr<const Model> m, ServerOptions o)
       acceptor(io),
       planning(static_cast<std::size_t>(options.planning_threads)),
       hub(model, options.engine, options.max_agents, options.fps, metrics) {
-  // Every agent's engine options, checked once now rather than at each connection.
-  if (!options.folder) Engine probe(model, options.engine);
+  if (!options.folder) {
+    // Every agent's engine options, checked once now rather than at each connection.
+    Engine probe(model, options.engine);
+    const std::vector<std::uint8_t> glb = render::avatar_glb(*model);
+    avatar_glb.assign(glb.begin(), glb.end());
+    for (const avatar::ViewerFile& f : avatar::viewer_files()) {
+      if (f.name != "index.html") continue;
+      live_index = f.bytes;
+      constexpr std::string_view kScript = "<script src=\"viewer.js\">";
+      const std::size_t at = live_index.find(kScript);
+      if (at != std::string::npos) live_index.insert(at, "<script>window.coverbalLive = true;</script>");
+    }
+  }
   beast::error_code ec;
   const auto address = net::ip::make_address(options.host, ec);
   if (ec) throw Error("coverbal serve: '" + options.host + "' is not an IP address to listen on");
@@ -93,6 +106,8 @@ void Server::Impl::accept() {
       // algorithm would hold one back until the client acknowledges the one before, 40 ms later).
       beast::error_code ignored;
       s.set_option(tcp::no_delay(true), ignored);
+      if (options.send_buffer > 0)
+        s.set_option(net::socket_base::send_buffer_size(options.send_buffer), ignored);
       start_http_session(std::move(s), this);
     }
     accept();

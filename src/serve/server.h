@@ -35,9 +35,12 @@ struct ServerOptions {
   std::vector<std::string> allowed_hosts;
   // A render's folder to serve (coverbal view): its files but dotfiles, nothing else; no /bml or /stream.
   std::optional<std::filesystem::path> folder;
-  int max_agents = 64;                       // /bml connections at once; past it a new one is refused
-  std::size_t max_message = 1 << 20;         // bytes of one message; past it a warning and close 1009
-  std::size_t max_queue = 4096;              // messages waiting to be sent to one client; past it dropped
+  int max_agents = 64;                // /bml connections at once; past it a new one is refused
+  std::size_t max_message = 1 << 20;  // bytes of one message; past it a warning and close 1009
+  std::size_t max_queue = 4096;       // messages waiting to be sent to one client; past it dropped
+  // The kernel's send buffer of each connection in bytes (0: the system's, which grows to megabytes): what a
+  // client that does not read holds in the kernel before its queue fills and it is dropped.
+  int send_buffer = 0;
   std::chrono::milliseconds timeout{30000};  // a handshake, a request, an unanswered ping
   double fps = 60.0;                         // frames per second of the frame loop
   int network_threads = 1;

@@ -31,6 +31,10 @@ struct Server::Impl {
   std::shared_ptr<const Model> model;
   ServerOptions options;
   Metrics metrics;
+  // Live mode: the viewer's page marked live (its script then follows /bml and /stream, docs/viewer.md) and
+  // the avatar it animates (/avatar.glb), made once.
+  std::string live_index;
+  std::string avatar_glb;
   net::io_context io;
   tcp::acceptor acceptor;
   std::uint16_t port = 0;

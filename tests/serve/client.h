@@ -29,9 +29,13 @@ namespace websocket = beast::websocket;
 using tcp = net::ip::tcp;
 
 // Connects to 127.0.0.1:port; reads time out after `timeout` (SO_RCVTIMEO), failing with an error.
+// With receive_buffer, the socket's receive buffer is that small (a client that reads slowly fills it soon).
 inline tcp::socket connect_to(net::io_context& io, std::uint16_t port,
-                              std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+                              std::chrono::milliseconds timeout = std::chrono::seconds(20),
+                              int receive_buffer = 0) {
   tcp::socket s(io);
+  s.open(tcp::v4());
+  if (receive_buffer > 0) s.set_option(net::socket_base::receive_buffer_size(receive_buffer));
   s.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
   timeval tv{static_cast<time_t>(timeout.count() / 1000),
              static_cast<suseconds_t>(timeout.count() % 1000 * 1000)};
@@ -83,9 +87,9 @@ class WsClient {
   explicit WsClient(std::chrono::milliseconds timeout = std::chrono::seconds(20)) : timeout_(timeout) {}
   // Opens ws://127.0.0.1:port + target; on a refused handshake the HTTP status is in refused_status.
   bool connect(std::uint16_t port, const std::string& target,
-               const std::map<std::string, std::string>& headers = {}) {
+               const std::map<std::string, std::string>& headers = {}, int receive_buffer = 0) {
     try {
-      ws_.emplace(connect_to(io_, port, timeout_));
+      ws_.emplace(connect_to(io_, port, timeout_, receive_buffer));
       ws_->set_option(websocket::stream_base::decorator([headers](websocket::request_type& r) {
         for (const auto& [k, v] : headers) r.set(k, v);
       }));

@@ -52,8 +52,19 @@ TEST(ServeHttp, ServesTheViewerAndTheMetricsOnly) {
   } else {
     EXPECT_EQ(index.status, 200);
     EXPECT_EQ(index.headers.at("content-type"), "text/html; charset=utf-8");
-    EXPECT_EQ(index.body, std::string(avatar::viewer_files()[0].bytes));
+    // The viewer's page, marked live.
+    EXPECT_NE(index.body.find("<script>window.coverbalLive = true;</script><script src=\"viewer.js\">"),
+              std::string::npos);
+    for (const avatar::ViewerFile& f : avatar::viewer_files()) {
+      if (f.name == "viewer.js") {
+        EXPECT_EQ(http_request(s.port(), "/viewer.js").body, std::string(f.bytes));
+      }
+    }
   }
+  const test::HttpReply glb = http_request(s.port(), "/avatar.glb");
+  EXPECT_EQ(glb.status, 200);
+  EXPECT_EQ(glb.headers.at("content-type"), "model/gltf-binary");
+  EXPECT_EQ(glb.body.substr(0, 4), "glTF");
   for (const char* target : {"/.git/config", "/../CMakeLists.txt", "/etc/passwd", "/data/bml/targets.json"})
     EXPECT_EQ(http_request(s.port(), target).status, 404) << target;
   EXPECT_EQ(http_request(s.port(), "/metrics", "", test::http::verb::post).status, 405);

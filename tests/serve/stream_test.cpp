@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "client.h"
 
@@ -96,6 +97,38 @@ TEST(ServeStream, SendsTheAgentsPoseFaceAndSpeech) {
   EXPECT_GE(audio_start, 0.0);
   EXPECT_GT(moved, 0.05) << "the body did not move while it gestured";
   EXPECT_GT(mouth, 0.1) << "the face did not speak";
+}
+
+TEST(ServeStream, AViewerThatDoesNotReadIsDroppedAndTheAgentGoesOn) {
+  serve::ServerOptions o;
+  o.max_queue = 8;
+  o.send_buffer = 8192;
+  RunningServer s(o);
+  WsClient agent, slow;
+  ASSERT_TRUE(agent.connect(s.port(), "/bml"));
+  const auto hello = agent.receive();
+  ASSERT_TRUE(hello);
+  const std::size_t q = hello->find("stream=\"");
+  const std::string target = hello->substr(q + 8, hello->find('"', q + 8) - q - 8);
+  // A viewer with a small receive buffer that never reads: its frames back up into its queue.
+  ASSERT_TRUE(slow.connect(s.port(), target, {}, 4096)) << slow.error;
+  const serve::Metrics& m = s.server().metrics();
+  for (int i = 0; i < 600 && m.clients_dropped.load() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(m.clients_dropped.load(), 1u);
+  EXPECT_EQ(m.viewers.load(), 0);
+  // The agent it watched is served still.
+  agent.send(
+      "<bml xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" id=\"after\"><speech id=\"s1\"><text>Still "
+      "here.</text></speech></bml>");
+  bool ended = false;
+  while (auto msg = agent.receive()) {
+    if (msg->find("<blockProgress id=\"after:end\"") != std::string::npos) {
+      ended = true;
+      break;
+    }
+  }
+  EXPECT_TRUE(ended) << agent.error;
 }
 
 }  // namespace

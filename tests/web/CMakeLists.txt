@@ -18,3 +18,10 @@ if(COVERBAL_NODE)
 else()
   message(WARNING "coverbal: node not found; the browser tests are not registered")
 endif()
+if(COVERBAL_NODE)
+  # coverbal serve's live page: a block sent through the page, the avatar moving.
+  add_test(NAME web_live COMMAND ${COVERBAL_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/live_test.mjs
+    --web ${_web} --coverbal $<TARGET_FILE:coverbal_cli> --chromium /usr/bin/chromium
+    --screenshots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+  set_tests_properties(web_live PROPERTIES LABELS web TIMEOUT 120)
+endif()

@@ -5,10 +5,11 @@
 //
 // node viewer_test.mjs --web WEB_DIR --coverbal COVERBAL --outdir OUTDIR [--chromium PATH]
 //                      [--screenshots DIR] [--image PATH]    (--image: keep the stroke screenshot there)
-import { spawn, spawnSync } from 'node:child_process';
+import { spawnSync } from 'node:child_process';
 import { createRequire } from 'node:module';
 import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
+import { checker, chromiumArgs, collectErrors, meanDiff, startServer } from './browser.mjs';
 
 const args = {};
 for (let i = 2; i < process.argv.length; i += 2) args[process.argv[i].replace(/^--/, '')] = process.argv[i + 1];
@@ -30,46 +31,13 @@ try {
 const shots = resolve(args.screenshots ?? join(args.outdir, 'screenshots'));
 mkdirSync(shots, { recursive: true });
 
-let passed = 0, failed = 0;
-function check(ok, what, detail = '') {
-  if (ok) ++passed;
-  else ++failed;
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}${detail ? ` (${detail})` : ''}`);
-}
+const { check, exit } = checker();
 
 // `coverbal view OUTDIR --port 0`: the address from its first line.
-function startServer() {
-  const child = spawn(args.coverbal, ['view', args.outdir, '--port', '0', '--for', '110'], { stdio: ['ignore', 'pipe', 'inherit'] });
-  return new Promise((ok, fail) => {
-    let out = '';
-    const timer = setTimeout(() => fail(new Error('coverbal view printed no address within 10 s')), 10000);
-    child.stdout.on('data', (d) => {
-      out += d;
-      const m = out.match(/http:\/\/127\.0\.0\.1:\d+\//);
-      if (m) {
-        clearTimeout(timer);
-        ok({ child, url: m[0] });
-      }
-    });
-    child.on('exit', (code) => fail(new Error(`coverbal view exited with ${code}`)));
-  });
-}
+const startView = () =>
+  startServer(args.coverbal, ['view', args.outdir, '--port', '0', '--for', '110'], /http:\/\/127\.0\.0\.1:\d+\//);
 
 const png = (buffer) => PNG.sync.read(buffer);
-// Mean absolute RGB difference of two screenshots over a box (page pixels), clipped to the image.
-function meanDiff(a, b, box) {
-  let sum = 0, n = 0;
-  const x0 = Math.max(0, Math.floor(box.x)), y0 = Math.max(0, Math.floor(box.y));
-  const x1 = Math.min(a.width, Math.ceil(box.x + box.w)), y1 = Math.min(a.height, Math.ceil(box.y + box.h));
-  for (let y = y0; y < y1; ++y) {
-    for (let x = x0; x < x1; ++x) {
-      const i = (y * a.width + x) * 4;
-      sum += Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]);
-      ++n;
-    }
-  }
-  return n ? sum / n / 3 : 0;
-}
 // Fraction of the box's pixels for which pred(r, g, b) holds.
 function fraction(img, box, pred) {
   let hit = 0, n = 0;
@@ -111,7 +79,7 @@ for (const [argv, code, what] of [
   check(r.status === code && r.stderr.includes('error'), `view refuses ${what}`, `exit ${r.status}: ${r.stderr.trim()}`);
 }
 
-const { child, url } = await startServer();
+const { child, url } = await startView();
 let browser;
 try {
   // The server: the page, a byte range of the audio, nothing outside the folder.
@@ -126,16 +94,10 @@ try {
   browser = await chromium.launch({
     executablePath: args.chromium ?? '/usr/bin/chromium',
     headless: true,
-    args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
-      '--autoplay-policy=no-user-gesture-required'], // playwright gives it a fresh profile of its own
+    args: chromiumArgs,
   });
   const page = await browser.newPage({ viewport: { width: 1000, height: 760 }, deviceScaleFactor: 1 });
-  const errors = [];
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
-  page.on('response', (r) => r.status() >= 400 && errors.push(`HTTP ${r.status()} for ${r.url()}`));
+  const errors = collectErrors(page);
 
   async function open(t) {
     await page.goto(`${url}index.html?t=${t}`);
@@ -218,5 +180,4 @@ try {
   if (browser) await browser.close();
   child.kill('SIGTERM');
 }
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed ? 1 : 0);
+exit();

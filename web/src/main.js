@@ -1,9 +1,11 @@
 // The coverbal viewer: plays OUTDIR/animation.glb in sync with OUTDIR/speech.wav and shows the plan of
-// OUTDIR/timeline.json under the avatar. index.html?t=SECONDS opens paused at that time.
+// OUTDIR/timeline.json under the avatar. index.html?t=SECONDS opens paused at that time. Served by
+// coverbal serve (window.coverbalLive), it animates a live agent instead (live.js).
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { Timeline } from './timeline.js';
+import { live } from './live.js';
 
 const $ = (id) => document.getElementById(id);
 const message = $('message');
@@ -54,7 +56,17 @@ function setupScene(canvas, params) {
   );
   floor.rotation.x = -Math.PI / 2;
   scene.add(floor);
-  return { renderer, scene, camera, controls };
+  // Fits the drawing buffer and the camera to the canvas's size on the page.
+  function resize() {
+    const c = renderer.domElement;
+    const w = c.clientWidth, h = c.clientHeight;
+    if (c.width !== Math.round(w * renderer.getPixelRatio()) || c.height !== Math.round(h * renderer.getPixelRatio())) {
+      renderer.setSize(w, h, false);
+      camera.aspect = w / Math.max(h, 1);
+      camera.updateProjectionMatrix();
+    }
+  }
+  return { renderer, scene, camera, controls, resize };
 }
 
 // Both wrists' speed (m/s per frame) from the animation itself, for timelines that do not carry it.
@@ -82,7 +94,10 @@ function wristSpeedFromClip(mixer, root, duration, fps) {
 async function main() {
   if (location.protocol === 'file:') return; // index.html explains
   const params = new URLSearchParams(location.search);
-  const { renderer, scene, camera, controls } = setupScene($('view'), params);
+  const view = setupScene($('view'), params);
+  const { renderer, scene, camera, controls, resize } = view;
+  // coverbal serve's page: the avatar follows a live agent (live.js).
+  if (window.coverbalLive) return live(view, hooks, fail, message);
 
   let gltf;
   try {
@@ -202,16 +217,6 @@ async function main() {
   });
   tlCanvas.addEventListener('pointermove', (e) => dragging && scrubTo(e));
   tlCanvas.addEventListener('pointerup', () => (dragging = false));
-
-  function resize() {
-    const c = renderer.domElement;
-    const w = c.clientWidth, h = c.clientHeight;
-    if (c.width !== Math.round(w * renderer.getPixelRatio()) || c.height !== Math.round(h * renderer.getPixelRatio())) {
-      renderer.setSize(w, h, false);
-      camera.aspect = w / Math.max(h, 1);
-      camera.updateProjectionMatrix();
-    }
-  }
 
   // Draw only when something changed: the time, the camera, the window.
   let dirty = true;
