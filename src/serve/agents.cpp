@@ -14,12 +14,13 @@ EngineOptions on_wall_clock(EngineOptions o) {
   return o;
 }
 
-// "bml1" of "bml1:start" when the element is a blockProgress start.
-bool is_block_start(const Event& e, std::string& block) {
-  constexpr std::string_view kStart = ":start";
+// "bml1" of "bml1:start" (or of "bml1:end") when the element is that blockProgress.
+bool is_block_progress(const Event& e, std::string_view which, std::string& block) {
   const std::string_view id = e.bml_id;
-  if (!e.text.starts_with("<blockProgress") || !id.ends_with(kStart)) return false;
-  block.assign(id.substr(0, id.size() - kStart.size()));
+  if (!e.text.starts_with("<blockProgress") || id.size() <= which.size() + 1 || !id.ends_with(which) ||
+      id[id.size() - which.size() - 1] != ':')
+    return false;
+  block.assign(id.substr(0, id.size() - which.size() - 1));
   return true;
 }
 
@@ -28,6 +29,13 @@ bool is_block_start(const Event& e, std::string& block) {
 Agent::Agent(int agent_id, std::shared_ptr<const Model> model, const EngineOptions& options,
              std::shared_ptr<Connection> c)
     : id(agent_id), connection(std::move(c)), engine(std::move(model), on_wall_clock(options)) {}
+
+bool Agent::add_viewer(const std::shared_ptr<Connection>& v) {
+  std::lock_guard lock(viewers_mutex);
+  if (removed) return false;
+  viewers.push_back(v);
+  return true;
+}
 
 Hub::Hub(std::shared_ptr<const Model> model, EngineOptions options, int max_agents, double fps,
          Metrics& metrics)
@@ -40,9 +48,18 @@ Hub::Hub(std::shared_ptr<const Model> model, EngineOptions options, int max_agen
 Hub::~Hub() { stop_frames(); }
 
 std::shared_ptr<Agent> Hub::add(const std::shared_ptr<Connection>& connection) {
+  int id = 0;
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_ || static_cast<int>(agents_.size()) + reserved_ >= max_agents_) return nullptr;
+    id = next_id_++;
+    ++reserved_;
+  }
+  // Made outside the lock, which the frame loop takes every tick.
+  auto a = std::make_shared<Agent>(id, model_, options_, connection);
   std::lock_guard lock(mutex_);
-  if (stopping_ || static_cast<int>(agents_.size()) >= max_agents_) return nullptr;
-  auto a = std::make_shared<Agent>(next_id_++, model_, options_, connection);
+  --reserved_;
+  if (stopping_) return nullptr;
   agents_.emplace(a->id, a);
   metrics_.agents.store(static_cast<std::int64_t>(agents_.size()), std::memory_order_relaxed);
   metrics_.agents_total.fetch_add(1, std::memory_order_relaxed);
@@ -61,7 +78,8 @@ void Hub::remove(int id) {
   }
   std::vector<std::shared_ptr<Connection>> viewers;
   {
-    std::lock_guard lock(gone->mutex);
+    std::lock_guard lock(gone->viewers_mutex);
+    gone->removed = true;
     viewers.swap(gone->viewers);
   }
   for (const auto& v : viewers) v->close(websocket::close_code::going_away, "the agent is gone");
@@ -94,19 +112,22 @@ void Hub::stop_frames() {
 }
 
 void Hub::frame(Agent& a) {
+  std::lock_guard viewing(a.viewers_mutex);
   a.engine.update();
   metrics_.agent_frames.fetch_add(1, std::memory_order_relaxed);
   std::string block;
   for (Event& e : a.engine.poll_events()) {
     switch (e.kind) {
       case Event::Kind::kBmlFeedback: {
-        if (is_block_start(e, block)) {
+        if (is_block_progress(e, "start", block)) {
           const auto it = a.arrivals.find(block);
           if (it != a.arrivals.end()) {
             metrics_.feedback_latency.observe(
                 std::chrono::duration<double>(SteadyClock::now() - it->second).count());
             a.arrivals.erase(it);
           }
+        } else if (is_block_progress(e, "end", block)) {
+          a.arrivals.erase(block);  // one that ended without starting (dropped, interrupted)
         }
         metrics_.feedback_sent.fetch_add(1, std::memory_order_relaxed);
         a.connection->send_text(std::move(e.text));

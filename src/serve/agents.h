@@ -31,11 +31,18 @@ struct Agent {
   const int id;
   const std::shared_ptr<Connection> connection;  // its /bml connection
 
-  std::mutex mutex;  // guards everything below
+  std::mutex mutex;  // guards the engine and what follows it (held while a message is submitted)
   Engine engine;
   std::map<std::string, SteadyClock::time_point> arrivals;  // block id -> when its message arrived
-  std::vector<std::shared_ptr<Connection>> viewers;         // its /stream connections
   int messages = 0;                                         // received, to name them
+
+  // Its /stream connections, and whether it is gone (no viewer may join then): a lock of their own, never
+  // held long, so that the network threads never wait for a submit.
+  std::mutex viewers_mutex;
+  std::vector<std::shared_ptr<Connection>> viewers;
+  bool removed = false;
+  // Adds a viewer; false once the agent is gone.
+  bool add_viewer(const std::shared_ptr<Connection>& v);
 };
 
 class Hub {
@@ -72,6 +79,7 @@ class Hub {
   mutable std::mutex mutex_;
   std::map<int, std::shared_ptr<Agent>> agents_;
   int next_id_ = 1;
+  int reserved_ = 0;  // agents being made (counted against max_agents_)
   bool stopping_ = false;
   std::atomic<bool> running_{false};
   std::condition_variable wake_;

@@ -60,7 +60,7 @@ class BmlSession : public std::enable_shared_from_this<BmlSession> {
 
   void read() {
     c_->socket().async_read_some(
-        buffer_, 64 * 1024,
+        buffer_, std::size_t{64} * 1024,
         [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
   }
 
@@ -93,9 +93,10 @@ class BmlSession : public std::enable_shared_from_this<BmlSession> {
   }
 
   void submit(const std::string& text, SteadyClock::time_point arrived) {
-    if (server_->stopping) return;
     const Kind k = kind_of(text);
     std::lock_guard lock(agent_->mutex);
+    // (Checked under the lock: a shutdown interrupts every agent under it, and nothing may begin after.)
+    if (server_->stopping) return;
     const std::string name = "message" + std::to_string(++agent_->messages);
     if (k.murml) {
       const SubmitResult r = agent_->engine.submit_murml(text, name);
@@ -127,6 +128,7 @@ class BmlSession : public std::enable_shared_from_this<BmlSession> {
 void start_bml_session(const std::shared_ptr<Connection>& c, Server::Impl* server) {
   std::shared_ptr<Agent> agent = server->hub.add(c);
   if (!agent) {
+    if (server->stopping) return c->close(websocket::close_code::going_away, "the server is shutting down");
     server->metrics.agents_refused.fetch_add(1, std::memory_order_relaxed);
     c->close(websocket::close_code::try_again_later, "as many agents as --max-agents allows");
     return;
@@ -181,11 +183,13 @@ void start_stream_session(const std::shared_ptr<Connection>& c, const std::share
     server->connections.erase(wc.lock());
   });
   c->socket().read_message_max(4096);
-  {
-    std::lock_guard lock(agent->mutex);
-    c->send_text(stream_hello(agent->id, server->options.fps, agent->engine.joint_names(),
-                              agent->engine.face_channels()));
-    agent->viewers.push_back(c);
+  // (The model's names, as every agent's engine orders them: no need of the agent's lock, which a submit
+  // may hold.)
+  c->send_text(stream_hello(agent->id, server->options.fps, server->model->joint_names(),
+                            server->model->face_channels()));
+  if (!agent->add_viewer(c)) {
+    c->close(websocket::close_code::going_away, "the agent is gone");
+    return;
   }
   std::make_shared<StreamSession>(c)->read();
 }

@@ -12,7 +12,7 @@ void Connection::send(std::shared_ptr<const std::string> message, bool binary) {
   push({std::move(message), binary, false, {}});
 }
 
-void Connection::close(websocket::close_code code, std::string reason) {
+void Connection::close(websocket::close_code code, const std::string& reason) {
   Outgoing o;
   o.close = true;
   o.reason = websocket::close_reason(code, reason);
@@ -51,9 +51,10 @@ void Connection::write_next() {
     return;
   }
   socket_.binary(o.binary);
+  // The handler holds the message: finish() may empty the queue while the write is under way.
   socket_.async_write(boost::asio::buffer(*o.data),
-                      [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                        if (ec) return self->finish();
+                      [self = shared_from_this(), data = o.data](beast::error_code ec, std::size_t) {
+                        if (ec || self->gone_) return self->finish();
                         self->queue_.pop_front();
                         self->write_next();
                       });

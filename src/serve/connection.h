@@ -32,7 +32,7 @@ class Connection : public std::enable_shared_from_this<Connection> {
   }
   // Queues a close with `code` behind the messages waiting (thread-safe); once the close is done (or the
   // client is gone) the socket is shut.
-  void close(websocket::close_code code, std::string reason = {});
+  void close(websocket::close_code code, const std::string& reason = {});
   // Shuts the socket at once (thread-safe): what waits is not sent.
   void drop();
   // Called once, on the strand, when the connection is over (closed, dropped, failed).

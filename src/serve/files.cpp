@@ -80,25 +80,28 @@ std::string_view content_type(std::string_view name) {
 }
 
 RangeAnswer parse_range(std::string_view header, std::uint64_t size, ByteRange& range) {
+  // RFC 9110 §14.2: a server may ignore a Range header; this one does for another unit, for several ranges
+  // (browsers ask for one) and for one it cannot read — the whole file then. A range wholly past the end is
+  // unsatisfiable (416).
   constexpr std::string_view kBytes = "bytes=";
-  if (!header.starts_with(kBytes)) return RangeAnswer::kWhole;  // another unit: ignored, as RFC 9110 allows
+  if (!header.starts_with(kBytes)) return RangeAnswer::kWhole;
   const std::string_view spec = header.substr(kBytes.size());
   const std::size_t dash = spec.find('-');
-  if (dash == std::string_view::npos || spec.find(',') != std::string_view::npos)
-    return RangeAnswer::kUnsatisfiable;
+  if (dash == std::string_view::npos || spec.find(',') != std::string_view::npos) return RangeAnswer::kWhole;
   const std::string_view a = spec.substr(0, dash), b = spec.substr(dash + 1);
   std::uint64_t first = 0, last = size == 0 ? 0 : size - 1, n = 0;
-  if (a.empty()) {
-    if (!number(b, n) || n == 0) return RangeAnswer::kUnsatisfiable;
+  if (a.empty()) {  // the last n bytes
+    if (!number(b, n)) return RangeAnswer::kWhole;
+    if (n == 0 || size == 0) return RangeAnswer::kUnsatisfiable;
     first = n >= size ? 0 : size - n;
   } else {
-    if (!number(a, first)) return RangeAnswer::kUnsatisfiable;
+    if (!number(a, first)) return RangeAnswer::kWhole;
     if (!b.empty()) {
-      if (!number(b, n) || n < first) return RangeAnswer::kUnsatisfiable;
+      if (!number(b, n) || n < first) return RangeAnswer::kWhole;
       last = std::min(n, last);
     }
+    if (first >= size) return RangeAnswer::kUnsatisfiable;
   }
-  if (size == 0 || first >= size) return RangeAnswer::kUnsatisfiable;
   range = {first, last};
   return RangeAnswer::kRange;
 }

@@ -18,7 +18,8 @@ std::optional<std::filesystem::path> resolve_in(const std::filesystem::path& fol
 std::string_view content_type(std::string_view name);
 
 // One byte range of a Range header ("bytes=a-b", "bytes=a-", "bytes=-n") of a file of `size` bytes:
-// [first, last], or none when the header asks for none this answers (several ranges, none satisfiable).
+// [first, last]; the whole file for a header this ignores (another unit, several ranges, one that does not
+// parse); unsatisfiable for a range past the end.
 struct ByteRange {
   std::uint64_t first = 0, last = 0;
 };

@@ -61,8 +61,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void read() {
     parser_.emplace();
-    parser_->header_limit(8 * 1024);
-    parser_->body_limit(16 * 1024);
+    parser_->header_limit(std::uint32_t{8} * 1024);
+    parser_->body_limit(std::uint64_t{16} * 1024);
     stream_.expires_after(server_->options.timeout);
     http::async_read(stream_, buffer_, *parser_,
                      [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
@@ -79,9 +79,11 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     server_->metrics.http_requests.fetch_add(1, std::memory_order_relaxed);
     http::request<http::string_body>& req = parser_->get();
     const bool keep = req.keep_alive();
-    if (!server_->host_allowed(req[http::field::host]))
+    const bool head = req.method() == http::verb::head;
+    if (!server_->host_allowed(req[http::field::host])) {
       return reply(
-          text(http::status::misdirected_request, "this server does not answer for that host\n", keep));
+          text(http::status::misdirected_request, "this server does not answer for that host\n", keep), head);
+    }
     const std::string_view target = req.target();
     const std::string_view path = target.substr(0, target.find('?'));
     if (websocket::is_upgrade(req)) return upgrade(path, target);
@@ -90,7 +92,6 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       r.set(http::field::allow, "GET, HEAD");
       return reply(std::move(r));
     }
-    const bool head = req.method() == http::verb::head;
     if (server_->options.folder) return folder_file(req, head);
     if (path == "/metrics") {
       auto r = text(http::status::ok, server_->metrics.text(), keep);
@@ -98,7 +99,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return reply(std::move(r), head);
     }
     if (path == "/bml" || path == "/stream")
-      return reply(text(http::status::upgrade_required, "a WebSocket endpoint\n", keep));
+      return reply(text(http::status::upgrade_required, "a WebSocket endpoint\n", keep), head);
     const std::string_view name = path == "/" ? "index.html" : path.substr(1);
     const auto bytes = [&](std::string_view body, std::string_view type) {
       http::response<http::span_body<char const>> r{http::status::ok, req.version()};
@@ -119,7 +120,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return reply(text(http::status::not_found,
                         "the browser viewer was not built into this coverbal (run scripts/setup-web.sh and "
                         "build again); /bml and /stream work without it\n",
-                        keep));
+                        keep),
+                   head);
     return reply(text(http::status::not_found, "not found\n", keep), head);
   }
 

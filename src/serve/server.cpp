@@ -34,11 +34,12 @@ const ServerOptions& checked(const ServerOptions& o) {
 
 }  // namespace
 
-Server::Impl::Impl(std::shared_ptr<const Model> m, ServerOptions o)
+Server::Impl::Impl(std::shared_ptr<const Model> m, const ServerOptions& o)
     : model(std::move(m)),
       options(checked(o)),
       io(options.network_threads),
       acceptor(io),
+      accept_retry(io),
       planning(static_cast<std::size_t>(options.planning_threads)),
       hub(model, options.engine, options.max_agents, options.fps, metrics) {
   if (!options.folder) {
@@ -109,6 +110,14 @@ void Server::Impl::accept() {
       if (options.send_buffer > 0)
         s.set_option(net::socket_base::send_buffer_size(options.send_buffer), ignored);
       start_http_session(std::move(s), this);
+    } else if (ec != net::error::operation_aborted) {
+      // Out of file descriptors (or another failure of the listening socket): try again in a moment
+      // rather than at once, which would spin.
+      accept_retry.expires_after(std::chrono::milliseconds(100));
+      accept_retry.async_wait([this](beast::error_code e) {
+        if (!e && !stopping) accept();
+      });
+      return;
     }
     accept();
   });
@@ -122,8 +131,8 @@ void Server::Impl::request_stop() {
   stop_requested.notify_all();
 }
 
-Server::Server(std::shared_ptr<const Model> model, ServerOptions options)
-    : impl_(std::make_unique<Impl>(std::move(model), std::move(options))) {}
+Server::Server(std::shared_ptr<const Model> model, const ServerOptions& options)
+    : impl_(std::make_unique<Impl>(std::move(model), options)) {}
 
 Server::~Server() {
   stop();
@@ -153,6 +162,7 @@ void Server::run(bool handle_signals, double for_seconds) {
   }
   s.accept();
   std::vector<std::thread> threads;
+  threads.reserve(static_cast<std::size_t>(s.options.network_threads));
   for (int i = 0; i < s.options.network_threads; ++i) threads.emplace_back([&s] { s.io.run(); });
   if (!s.options.folder) s.hub.start();
   {

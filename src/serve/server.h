@@ -51,7 +51,7 @@ struct ServerOptions {
 class Server {
  public:
   // Listens at once (throws coverbal::Error when it cannot: the address is taken, or not one).
-  Server(std::shared_ptr<const Model> model, ServerOptions options);
+  Server(std::shared_ptr<const Model> model, const ServerOptions& options);
   ~Server();  // stop(), then waits
   Server(const Server&) = delete;
   Server& operator=(const Server&) = delete;

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/asio/thread_pool.hpp>
 #include <memory>
 #include <mutex>
@@ -19,7 +20,7 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 
 struct Server::Impl {
-  Impl(std::shared_ptr<const Model> model, ServerOptions options);
+  Impl(std::shared_ptr<const Model> model, const ServerOptions& options);
 
   // Whether a request's Host header (and a browser's Origin) names this server.
   bool host_allowed(std::string_view host) const;
@@ -37,6 +38,7 @@ struct Server::Impl {
   std::string avatar_glb;
   net::io_context io;
   tcp::acceptor acceptor;
+  net::steady_timer accept_retry;
   std::uint16_t port = 0;
   net::thread_pool planning;
   Hub hub;

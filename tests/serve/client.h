@@ -152,7 +152,7 @@ class RunningServer {
  public:
   explicit RunningServer(serve::ServerOptions o = {}, std::shared_ptr<const Model> model = Model::builtin()) {
     o.port = 0;
-    server_ = std::make_unique<serve::Server>(std::move(model), std::move(o));
+    server_ = std::make_unique<serve::Server>(std::move(model), o);
     thread_ = std::thread([this] { server_->run(false); });
   }
   ~RunningServer() { stop(); }

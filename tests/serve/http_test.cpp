@@ -125,13 +125,27 @@ TEST_F(ServeFolder, ServesTheFolderWithByteRanges) {
   part = range("bytes=90-500");
   EXPECT_EQ(part.body, bytes.substr(90));
   EXPECT_EQ(range("bytes=100-").status, 416);
-  EXPECT_EQ(range("bytes=0-1,5-6").status, 416);
-  EXPECT_EQ(range("bytes=7-3").status, 416);
+  EXPECT_EQ(range("bytes=-0").status, 416);
+  // Headers this ignores (RFC 9110 allows it): the whole file.
+  EXPECT_EQ(range("bytes=0-1,5-6").status, 200);
+  EXPECT_EQ(range("bytes=7-3").status, 200);
+  EXPECT_EQ(range("bytes=x-3").body, bytes);
   EXPECT_EQ(range("items=0-1").status, 200);  // another unit: the whole file
   const test::HttpReply head = http_request(port(), "/speech.wav", "", test::http::verb::head);
   EXPECT_EQ(head.status, 200);
   EXPECT_EQ(head.headers.at("content-length"), "100");
   EXPECT_TRUE(head.body.empty());
+  // A HEAD that is refused has no body either (a keep-alive client would read it as the next response).
+  test::net::io_context io;
+  test::tcp::socket raw = test::connect_to(io, port());
+  test::net::write(raw, test::net::buffer(std::string(
+                            "HEAD /speech.wav HTTP/1.1\r\nHost: evil.example\r\nConnection: close\r\n\r\n")));
+  std::string answer;
+  boost::system::error_code ec;
+  char chunk[4096];
+  for (std::size_t n; (n = raw.read_some(test::net::buffer(chunk), ec)) > 0 || !ec;) answer.append(chunk, n);
+  EXPECT_EQ(answer.rfind("HTTP/1.1 421", 0), 0u) << answer;
+  EXPECT_EQ(answer.substr(answer.find("\r\n\r\n") + 4), "") << "a body after a HEAD";
 }
 
 TEST_F(ServeFolder, ServesNothingBesideTheFolderNorItsDotfiles) {

@@ -17,6 +17,10 @@ grep -q '<blockProgress id="[^"]*:start"' "$out/client.txt"
 grep -q '<syncPointProgress id="[^"]*:end"' "$out/client.txt"
 grep -q '<blockProgress id="[^"]*:end"' "$out/client.txt"
 ! grep -q '<warningFeedback' "$out/client.txt"
+# SIGINT stops the server: exit 0.
+kill -INT "$server"
+wait "$server"
+echo "coverbal serve exited with $? after SIGINT"
 # A server that is not there: a clear error and exit 3.
 set +e
 /usr/bin/python3 "$source/examples/clients/client.py" --url ws://127.0.0.1:1/bml "$source/examples/hello_bml.xml" 2> "$out/err.txt"

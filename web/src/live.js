@@ -54,7 +54,9 @@ export async function live({ renderer, scene, camera, controls, resize }, hooks,
     if (o.morphTargetDictionary) morphs.push(o);
   });
 
-  let joints = [], faces = [], rootRest = null, latest = null;
+  // Frames wait in `pending` until the audio clock reaches them (kLatency behind the agent), so that the
+  // lips meet the sound; until the audio runs (a click starts it), the latest frame is shown at once.
+  let joints = [], faces = [], rootRest = null, pending = [];
   const audio = new (window.AudioContext || window.webkitAudioContext)();
   const sources = [];
   const host = location.host;
@@ -81,8 +83,9 @@ export async function live({ renderer, scene, camera, controls, resize }, hooks,
     bml.send(document.getElementById('block').value);
   };
 
-  // The agent's clock to the audio clock: fixed by the first frame, kLatency behind.
+  // The agent's clock to the audio clock: fixed by the first frame once the audio runs, kLatency behind.
   const toAudio = (t) => t + state.offset;
+  const agentNow = () => audio.currentTime - state.offset;
 
   function follow(path) {
     const stream = new WebSocket(`ws://${host}${path}`);
@@ -98,8 +101,9 @@ export async function live({ renderer, scene, camera, controls, resize }, hooks,
       const v = new DataView(e.data);
       const type = v.getUint8(0), time = v.getFloat64(4, true);
       if (type === 1) {
-        if (state.offset === null) state.offset = audio.currentTime - time + kLatency;
-        latest = e.data;
+        if (state.offset === null && audio.state === 'running') state.offset = audio.currentTime - time + kLatency;
+        pending.push({ time, data: e.data });
+        if (state.offset === null || pending.length > 600) pending = pending.slice(-1);
         state.frames++;
         state.time = time;
       } else if (type === 2 && state.offset !== null) {
@@ -141,9 +145,13 @@ export async function live({ renderer, scene, camera, controls, resize }, hooks,
   }
 
   function frame() {
-    if (latest) {
-      apply(latest);
-      latest = null;
+    // The last frame that is due (all of them while the audio does not run).
+    let due = -1;
+    const now = state.offset === null ? Infinity : agentNow();
+    while (due + 1 < pending.length && pending[due + 1].time <= now) due++;
+    if (due >= 0) {
+      apply(pending[due].data);
+      pending = pending.slice(due + 1);
     }
     resize();
     controls.update();
