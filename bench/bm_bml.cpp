@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bml/schedule.h"
+#include "speech/recent.h"
 
 namespace coverbal::bml {
 namespace {
@@ -84,6 +85,7 @@ constexpr const char* kPerformedBlock = R"(<bml xmlns="http://www.bml-initiative
 void BM_SubmitBmlBlock(benchmark::State& state) {
   const auto model = Model::builtin();
   for (auto _ : state) {
+    speech::recent_phrases().clear();  // its speech synthesized, as for a block never sent before
     Engine engine(model);
     benchmark::DoNotOptimize(engine.submit_bml(kPerformedBlock, "bench.xml"));
   }

@@ -13,6 +13,7 @@
 #include "murml/resolver.h"
 #include "production/chunk_plan.h"
 #include "render/render.h"
+#include "speech/recent.h"
 #include "speech/synthesizer.h"
 
 namespace coverbal {
@@ -86,6 +87,7 @@ void BM_RenderChunks(benchmark::State& state) {
   render::RenderOptions o;
   double seconds = 0.0;
   for (auto _ : state) {
+    speech::recent_phrases().clear();  // synthesized as a fresh process would
     const auto r = render::perform(path, o);
     if (r.status != 0) state.SkipWithError(r.message.c_str());
     seconds = r.recording.duration();
@@ -104,6 +106,7 @@ void BM_RenderFigure2(benchmark::State& state) {
   render::RenderOptions o;
   for (auto _ : state) {
     std::filesystem::remove_all(out);
+    speech::recent_phrases().clear();  // synthesized as a fresh process would
     const auto r = render::render(figure2_path(), out, o);
     if (r.status != 0) state.SkipWithError(r.message.c_str());
     benchmark::DoNotOptimize(r);

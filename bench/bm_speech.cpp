@@ -28,7 +28,7 @@ void BM_SynthesizePhrase(benchmark::State& state) {
   const PhraseRequest r = figure2_chunk2(state.range(0) == 0 ? "en" : "de");
   double audio_seconds = 0.0;
   for (auto _ : state) {
-    const Phrase p = synthesize(r);
+    const Phrase p = espeak().synthesize(r);  // the synthesis itself, never a recent phrase
     audio_seconds += p.duration();
     benchmark::DoNotOptimize(p.nucleus);
   }

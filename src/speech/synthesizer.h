@@ -37,7 +37,8 @@ class Synthesizer {
 // The espeak-ng engine of this process (initialised on first use).
 Synthesizer& espeak();
 
-// espeak().synthesize(request).
-inline Phrase synthesize(const PhraseRequest& request) { return espeak().synthesize(request); }
+// The phrase of `request` from espeak(), or the same phrase kept from a recent synthesis of the same request
+// (speech/recent.h).
+Phrase synthesize(const PhraseRequest& request);
 
 }  // namespace coverbal::speech
