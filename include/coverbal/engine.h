@@ -26,8 +26,11 @@
 // Lifetime and memory. An engine that keeps talking stays the same size: an utterance is retired once it is
 // over (its chunks Done, its gestures' movements ended, its face relaxed), and with it everything the
 // engine kept of it. What a caller holds stays valid: speech clips are shared, events and timelines are
-// copies. Unpolled events are bounded (EngineOptions::max_events). Only with EngineOptions::record_timeline
-// does the engine keep the timeline of everything it performed, which grows with the performance.
+// copies. Unpolled events are bounded (EngineOptions::max_events). The process keeps the phrases it
+// synthesized last (at most 64 or 8 MiB of audio, shared by every engine), so that a BML speech
+// synthesized for its timing at submit_bml() is not synthesized again when it is planned. Only with
+// EngineOptions::record_timeline does the engine keep the timeline of everything it performed, which grows
+// with the performance.
 //
 // Errors. Bad input never throws: submit() returns diagnostics and queues nothing. A chunk whose planning
 // fails (the voice cannot be loaded, the synthesizer fails) gives a kError event; the rest of its utterance
@@ -42,6 +45,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -62,6 +66,11 @@ struct EngineOptions {
   // Events waiting for poll_events(): past this many the oldest are dropped, and the next poll begins with a
   // kWarning saying how many.
   std::size_t max_events = 4096;
+  // Called on the engine's planning thread each time it has planned a chunk (or failed to): the chunk can
+  // begin at the next update(). A live loop that runs frames at a fixed rate can run one at once instead
+  // (coverbal serve does: a block's start then waits for no tick). It must return quickly and call nothing
+  // of this engine itself (another thread may be in a call of it): hand the work to a thread of your own.
+  std::function<void()> on_planned = nullptr;
 };
 
 // A joint's local rotation (unit quaternion) in its parent's frame; identity is the rest pose.

@@ -56,7 +56,7 @@ struct Engine::Impl {
         options(checked(o)),
         agent(model.skeleton, model.motor, model.trajectory, model.arm),
         log(options.max_events, options.record_timeline),
-        planner(model),
+        planner(model, options.on_planned),
         face(model),
         dispatch(model, agent, face),
         scheduler(model, agent, dispatch),

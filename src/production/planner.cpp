@@ -71,6 +71,7 @@ void Planner::run() {
       job->finished.store(true, std::memory_order_release);
     }
     done_.notify_all();
+    if (finished_) finished_();
     // The blackboard may have let the job go already (a dropped chunk): then it ends here.
     job.reset();
     {

@@ -38,8 +38,10 @@ ChunkPlan plan_job(const PlanJob& job, const Model::Parts& model);
 
 class Planner {
  public:
-  // The model must outlive the planner.
-  explicit Planner(const Model::Parts& model) : model_(model), plan_(plan_job) {}
+  // The model must outlive the planner. `finished` (may be empty) is called on the planner's thread after
+  // each job is finished, with no lock held.
+  explicit Planner(const Model::Parts& model, std::function<void()> finished = {})
+      : model_(model), plan_(plan_job), finished_(std::move(finished)) {}
   ~Planner();  // stops the thread (a job being planned is finished first)
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
@@ -57,6 +59,7 @@ class Planner {
 
   const Model::Parts& model_;
   PlanFunction plan_;
+  const std::function<void()> finished_;
   std::thread thread_;
   std::mutex mutex_;
   std::condition_variable work_, done_;

@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +17,7 @@
 #include "../support/builtin.h"
 #include "bml_engine_util.h"
 #include "body/pose.h"
+#include "speech/recent.h"
 
 namespace coverbal {
 namespace {
@@ -78,6 +82,48 @@ TEST(EngineBml, ASpeechBlockReportsItsStartItsMarksAndItsEndAsTheyAreSpoken) {
   // Feedback arrives in time order with the rest.
   EXPECT_TRUE(std::is_sorted(events.begin(), events.end(),
                              [](const Event& a, const Event& b) { return a.time < b.time; }));
+}
+
+// Its timing is synthesized when the block is submitted, and its chunk planned with the same request: one
+// synthesis serves both (speech/recent.h).
+TEST(EngineBml, ASpeechIsSynthesizedOnceForItsTimingAndItsPerformance) {
+  speech::recent_phrases().clear();
+  Engine e;
+  ASSERT_TRUE(e.submit_bml(kSpeech, "speech.xml").ok());
+  run_to_idle(e);
+  const auto counts = speech::recent_phrases().counts();
+  EXPECT_EQ(counts.misses, 1u);
+  EXPECT_EQ(counts.hits, 1u);
+}
+
+// On the wall clock a block with speech begins once its chunk is planned on the engine's thread; on_planned
+// says when, so that the frame which begins it can run at once.
+TEST(EngineBml, OnPlannedSaysWhenAChunkCanBegin) {
+  std::mutex m;
+  std::condition_variable cv;
+  int planned = 0;
+  EngineOptions o;
+  o.clock = Clock::kWall;
+  o.on_planned = [&] {
+    std::lock_guard lock(m);
+    ++planned;
+    cv.notify_all();
+  };
+  Engine e(o);
+  ASSERT_TRUE(e.submit_bml(kSpeech, "speech.xml").ok());
+  std::vector<std::string> ids;
+  for (const Event& x : e.poll_events()) ids.push_back(x.bml_id);
+  EXPECT_EQ(std::count(ids.begin(), ids.end(), "bml1:start"), 0) << "not before it is planned";
+  {
+    std::unique_lock lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(60), [&] { return planned > 0; }));
+  }
+  // The first frame after it begins the block.
+  ASSERT_TRUE(e.update());
+  ids.clear();
+  for (const Event& x : e.poll_events()) ids.push_back(x.bml_id);
+  EXPECT_EQ(std::count(ids.begin(), ids.end(), "bml1:start"), 1);
+  e.interrupt_all("the test");
 }
 
 TEST(EngineBml, ASpeechStartedLaterInTheBlockStartsLater) {
