@@ -13,6 +13,7 @@ left out, and the server's memory per agent (resident, from /proc). Needs python
 import argparse
 import asyncio
 import os
+import random
 import re
 import subprocess
 import sys
@@ -31,7 +32,27 @@ SPEECH = ('<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="{id}">'
 
 def metrics(port):
     text = urllib.request.urlopen(f"http://127.0.0.1:{port}/metrics", timeout=10).read().decode()
-    return {m.group(1): float(m.group(2)) for m in re.finditer(r"^(\w+) ([0-9.e+-]+)$", text, re.M)}
+    values = {m.group(1): float(m.group(2)) for m in re.finditer(r"^(\w+) ([0-9.e+-]+)$", text, re.M)}
+    for m in re.finditer(r'^coverbal_feedback_latency_seconds_bucket\{le="([^"]+)"\} (\d+)$', text, re.M):
+        values[f"latency_le_{m.group(1)}"] = float(m.group(2))
+    return values
+
+
+def histogram_quantile(q, deltas):
+    """The q-quantile of the server's latency histogram over the run, interpolated linearly within its bucket
+    (as Prometheus' histogram_quantile does), in ms."""
+    buckets = sorted((float(k[len("latency_le_"):]), v) for k, v in deltas.items()
+                     if k.startswith("latency_le_") and not k.endswith("+Inf"))
+    total = deltas.get("latency_le_+Inf", 0)
+    if total <= 0:
+        return float("nan")
+    rank, lower, below = q * total, 0.0, 0.0
+    for bound, cumulative in buckets:
+        if cumulative >= rank:
+            inside = cumulative - below
+            return (lower + (bound - lower) * ((rank - below) / inside if inside else 1.0)) * 1e3
+        lower, below = bound, cumulative
+    return float("inf")
 
 
 def resident_kib(pid):
@@ -39,10 +60,11 @@ def resident_kib(pid):
         return int(re.search(r"VmRSS:\s+(\d+)", f.read()).group(1))
 
 
-async def agent(port, k, until, speech, latencies, errors):
+async def agent(port, k, until, speech, delay, latencies, errors):
     try:
         async with websockets.connect(f"ws://127.0.0.1:{port}/bml", max_size=None, open_timeout=30) as ws:
             await ws.recv()  # the hello
+            await asyncio.sleep(delay)
             n = 0
             while time.monotonic() < until:
                 n += 1
@@ -69,7 +91,9 @@ async def run(args, port, pid):
     began = time.monotonic()
     until = time.monotonic() + args.seconds
     latencies, errors = [], []
-    tasks = [asyncio.create_task(agent(port, k, until, args.speech, latencies, errors)) for k in range(args.agents)]
+    phases = random.Random(1)  # the same phases every run
+    tasks = [asyncio.create_task(agent(port, k, until, args.speech, phases.uniform(0, args.stagger), latencies, errors))
+             for k in range(args.agents)]
     await asyncio.sleep(min(args.seconds / 2, 10))
     rss_loaded = resident_kib(pid)
     await asyncio.gather(*tasks)
@@ -81,9 +105,12 @@ async def run(args, port, pid):
         return latencies[min(len(latencies) - 1, int(p * len(latencies)))] * 1e3 if latencies else float("nan")
 
     d = {k: end_metrics.get(k, 0) - start_metrics.get(k, 0) for k in end_metrics}
-    print(f"agents {args.agents}, {args.seconds} s, {'speech and gestures' if args.speech else 'gestures, head and face'}")
+    print(f"agents {args.agents}, {args.seconds} s, {'speech and gestures' if args.speech else 'gestures, head and face'}, "
+          + (f"first blocks spread over {args.stagger} s" if args.stagger else "every agent sending at the same instant"))
     print(f"blocks started {len(latencies)}; latency send -> start: p50 {pct(0.5):.1f} ms, p99 {pct(0.99):.1f} ms, "
           f"max {latencies[-1] * 1e3 if latencies else float('nan'):.1f} ms")
+    print(f"server, block's arrival -> start sent: p50 {histogram_quantile(0.5, d):.1f} ms, "
+          f"p99 {histogram_quantile(0.99, d):.1f} ms")
     print(f"frames {d.get('coverbal_frames_total', 0):.0f} ({d.get('coverbal_frames_total', 0) / elapsed:.1f}/s over {elapsed:.1f} s), "
           f"deadline misses {d.get('coverbal_frame_deadline_misses_total', 0):.0f}, "
           f"agent frames {d.get('coverbal_agent_frames_total', 0):.0f}, "
@@ -102,6 +129,9 @@ def main():
     parser.add_argument("--agents", type=int, default=200)
     parser.add_argument("--seconds", type=float, default=60)
     parser.add_argument("--speech", action="store_true")
+    parser.add_argument("--stagger", type=float, default=1.5,
+                        help="each agent's first block waits a random time up to this (seconds), as independent "
+                             "clients would; 0 sends every agent's blocks at the same instant, block after block")
     args = parser.parse_args()
     server = subprocess.Popen([args.coverbal, "serve", "--port", "0", "--max-agents", str(args.agents + 1),
                                "--for", str(args.seconds + 120)], stdout=subprocess.PIPE, text=True)

@@ -601,15 +601,20 @@ ReadResult read(std::string_view text, std::string_view file_name, const murml::
   return result;
 }
 
-bool is_bml(std::string_view text) {
+Root root_of(std::string_view text) {
+  Root root;
   pugi::xml_document doc;
-  // Elements only: no text, no entities to expand; a document that does not parse is not BML.
-  if (!doc.load_buffer(text.data(), text.size(), pugi::parse_minimal)) return false;
-  const pugi::xml_node root = doc.document_element();
-  const std::string_view name = root.name();
+  // Elements only: no text, no entities to expand.
+  if (!doc.load_buffer(text.data(), text.size(), pugi::parse_minimal)) return root;
+  const pugi::xml_node e = doc.document_element();
+  const std::string_view name = e.name();
   const std::size_t colon = name.find(':');
-  return (colon == std::string_view::npos ? name : name.substr(colon + 1)) == "bml";
+  root.name = colon == std::string_view::npos ? name : name.substr(colon + 1);
+  root.id = e.attribute("id").value();
+  return root;
 }
+
+bool is_bml(std::string_view text) { return root_of(text).name == "bml"; }
 
 ReadResult read_file(const std::filesystem::path& path, const murml::Vocabulary& vocabulary,
                      const ReadOptions& options) {

@@ -28,6 +28,13 @@ struct ReadResult {
 // Whether `text` is a BML document: its root element is <bml> (in any namespace, with any prefix). Cheap
 // enough to decide between the BML and the MURML reader; says nothing of the block's validity.
 bool is_bml(std::string_view text);
+// The root element of `text`: its name without a prefix ("bml", "definition") and its id attribute; both
+// empty for what does not parse. As cheap as is_bml.
+struct Root {
+  std::string name;
+  std::string id;
+};
+Root root_of(std::string_view text);
 
 // Reads one block from memory; `file_name` names the input in diagnostics. The vocabulary is the MURML
 // reader's (for the MURML inside <murmlgesture> and <murmlface>).

@@ -1,6 +1,7 @@
-// coverbal serve [--host 127.0.0.1] [--port 8080] [--max-agents N]: the live realizer service
-// (docs/serve.md): /bml takes BML blocks and MURML from each connection's agent and sends its feedback as
-// it happens, /stream sends an agent's pose, face and speech, / the viewer, /metrics Prometheus' text.
+// coverbal serve [--host 127.0.0.1] [--port 8080] [--max-agents N] [--max-connections N]: the live realizer
+// service (docs/serve.md): /bml takes BML blocks and MURML from each connection's agent and sends its
+// feedback as it happens, /stream sends an agent's pose, face and speech, / the viewer, /metrics Prometheus'
+// text.
 #include <iostream>
 #include <limits>
 
@@ -50,6 +51,10 @@ const Register reg{{
           sub->add_option("--max-agents", options.max_agents, "Agents (/bml connections) at once")
               ->capture_default_str()
               ->check(CLI::Range(1, 100000));
+          sub->add_option("--max-connections", options.max_connections,
+                          "Open connections at once, of every kind (0: twice --max-agents and 64 more)")
+              ->capture_default_str()
+              ->check(CLI::Range(0, 1000000));
           sub->add_option("--max-message", max_message, "Bytes of one message at most")
               ->capture_default_str()
               ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));

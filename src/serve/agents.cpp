@@ -1,12 +1,26 @@
 #include "serve/agents.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <random>
 
 #include "serve/stream.h"
 
 namespace coverbal::serve {
 
 namespace {
+
+// 128 bits from the system's random source, in hex.
+std::string random_key() {
+  std::random_device source;
+  std::string key;
+  for (int k = 0; k < 4; ++k) {
+    char word[9];
+    std::snprintf(word, sizeof word, "%08x", static_cast<unsigned>(source()));
+    key += word;
+  }
+  return key;
+}
 
 EngineOptions on_wall_clock(EngineOptions o) {
   o.clock = Clock::kWall;
@@ -26,9 +40,21 @@ bool is_block_progress(const Event& e, std::string_view which, std::string& bloc
 
 }  // namespace
 
-Agent::Agent(int agent_id, std::shared_ptr<const Model> model, const EngineOptions& options,
-             std::shared_ptr<Connection> c)
-    : id(agent_id), connection(std::move(c)), engine(std::move(model), on_wall_clock(options)) {}
+Agent::Agent(int agent_id, std::string agent_key, std::shared_ptr<const Model> model,
+             const EngineOptions& options, std::shared_ptr<Connection> c)
+    : id(agent_id),
+      key(std::move(agent_key)),
+      connection(std::move(c)),
+      engine(std::move(model), on_wall_clock(options)) {}
+
+bool Agent::key_matches(std::string_view given) const {
+  // In time independent of where they differ.
+  if (given.size() != key.size()) return false;
+  unsigned char diff = 0;
+  for (std::size_t i = 0; i < key.size(); ++i)
+    diff |= static_cast<unsigned char>(given[i]) ^ static_cast<unsigned char>(key[i]);
+  return diff == 0;
+}
 
 bool Agent::add_viewer(const std::shared_ptr<Connection>& v) {
   std::lock_guard lock(viewers_mutex);
@@ -38,12 +64,13 @@ bool Agent::add_viewer(const std::shared_ptr<Connection>& v) {
 }
 
 Hub::Hub(std::shared_ptr<const Model> model, EngineOptions options, int max_agents, double fps,
-         Metrics& metrics)
+         Metrics& metrics, std::function<void(int)> planned)
     : model_(std::move(model)),
       options_(std::move(options)),
       max_agents_(max_agents),
       fps_(fps),
-      metrics_(metrics) {}
+      metrics_(metrics),
+      planned_(std::move(planned)) {}
 
 Hub::~Hub() { stop_frames(); }
 
@@ -56,7 +83,9 @@ std::shared_ptr<Agent> Hub::add(const std::shared_ptr<Connection>& connection) {
     ++reserved_;
   }
   // Made outside the lock, which the frame loop takes every tick.
-  auto a = std::make_shared<Agent>(id, model_, options_, connection);
+  EngineOptions options = options_;
+  if (planned_) options.on_planned = [planned = planned_, id] { planned(id); };
+  auto a = std::make_shared<Agent>(id, random_key(), model_, options, connection);
   std::lock_guard lock(mutex_);
   --reserved_;
   if (stopping_) return nullptr;
@@ -204,10 +233,8 @@ void Hub::interrupt_all(const std::string& by) {
   for (const auto& a : all) {
     std::lock_guard lock(a->mutex);
     a->engine.interrupt_all(by);
+    // Its feedback goes out now; the close the server sends every connection next follows it.
     frame(*a);
-    a->connection->close(websocket::close_code::going_away, "the server is shutting down");
-    for (const auto& v : a->viewers)
-      v->close(websocket::close_code::going_away, "the server is shutting down");
   }
 }
 

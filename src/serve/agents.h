@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -25,10 +26,14 @@ namespace coverbal::serve {
 using SteadyClock = std::chrono::steady_clock;
 
 struct Agent {
-  Agent(int id, std::shared_ptr<const Model> model, const EngineOptions& options,
+  Agent(int id, std::string key, std::shared_ptr<const Model> model, const EngineOptions& options,
         std::shared_ptr<Connection> connection);
 
   const int id;
+  // What a viewer must name besides the id (/stream?agent=ID:KEY): 128 random bits in hex, told only to the
+  // agent's own client, so that no other client can watch it.
+  const std::string key;
+  bool key_matches(std::string_view given) const;
   const std::shared_ptr<Connection> connection;  // its /bml connection
 
   std::mutex mutex;  // guards the engine and what follows it (held while a message is submitted)
@@ -47,8 +52,10 @@ struct Agent {
 
 class Hub {
  public:
-  Hub(std::shared_ptr<const Model> model, EngineOptions options, int max_agents, double fps,
-      Metrics& metrics);
+  // `planned` (may be empty) is called on an agent's planning thread, with its id, each time its engine has
+  // planned a chunk (EngineOptions::on_planned): a frame then lets what begins go out at once.
+  Hub(std::shared_ptr<const Model> model, EngineOptions options, int max_agents, double fps, Metrics& metrics,
+      std::function<void(int)> planned = {});
   ~Hub();
 
   // A new agent for `connection`, or null past max_agents (or once stopping).
@@ -60,8 +67,8 @@ class Hub {
   // Starts and stops the frame loop.
   void start();
   void stop_frames();
-  // Every agent: everything interrupted by `by`, the last frame's feedback sent, its connections closed
-  // with 1001 (going away).
+  // Every agent: everything interrupted by `by` and the last frame's feedback sent (the server closes the
+  // connections after it, with 1001).
   void interrupt_all(const std::string& by);
   std::size_t size() const;
 
@@ -76,6 +83,7 @@ class Hub {
   int max_agents_;
   double fps_;
   Metrics& metrics_;
+  const std::function<void(int)> planned_;
   mutable std::mutex mutex_;
   std::map<int, std::shared_ptr<Agent>> agents_;
   int next_id_ = 1;

@@ -5,8 +5,9 @@
 #include <boost/asio/post.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
-#include <pugixml.hpp>
 
+#include "bml/feedback.h"
+#include "bml/reader.h"
 #include "serve/server_impl.h"
 #include "serve/stream.h"
 
@@ -14,43 +15,14 @@ namespace coverbal::serve {
 
 namespace {
 
-struct StringWriter : pugi::xml_writer {
-  std::string out;
-  void write(const void* data, std::size_t size) override {
-    out.append(static_cast<const char*>(data), size);
-  }
-};
-
 // A warningFeedback element (BML 1.0) of `id` and `type` saying `text`.
-std::string warning(const std::string& id, const char* type, const std::string& text) {
-  pugi::xml_document doc;
-  pugi::xml_node e = doc.append_child("warningFeedback");
-  e.append_attribute("id") = id.c_str();
-  e.append_attribute("type") = type;
-  e.append_child(pugi::node_pcdata).set_value(text.c_str());
-  StringWriter w;
-  e.print(w, "", pugi::format_raw | pugi::format_no_declaration);
-  return std::move(w.out);
-}
-
-// What a message is: its root element's name without prefix, and its id attribute.
-struct Kind {
-  bool bml = false;
-  bool murml = false;
-  std::string id;
-};
-Kind kind_of(const std::string& text) {
-  Kind k;
-  pugi::xml_document doc;
-  if (!doc.load_buffer(text.data(), text.size(), pugi::parse_minimal)) return k;
-  const pugi::xml_node root = doc.document_element();
-  std::string_view name = root.name();
-  if (const std::size_t colon = name.find(':'); colon != std::string_view::npos)
-    name = name.substr(colon + 1);
-  k.bml = name == "bml";
-  k.murml = name == "definition" || name == "utterance";
-  k.id = root.attribute("id").value();
-  return k;
+std::string warning(const std::string& id, bml::WarningType type, const std::string& text) {
+  bml::Feedback f;
+  f.kind = bml::Feedback::Kind::kWarning;
+  f.id = id;
+  f.warning = type;
+  f.text = text;
+  return bml::to_xml(f);
 }
 
 class BmlSession : public std::enable_shared_from_this<BmlSession> {
@@ -69,7 +41,7 @@ class BmlSession : public std::enable_shared_from_this<BmlSession> {
     if (ec) return c_->drop();
     Socket& ws = c_->socket();
     if (buffer_.size() > server_->options.max_message) {
-      c_->send_text(warning("", "PARSING_FAILURE",
+      c_->send_text(warning("", bml::WarningType::kParsingFailure,
                             "a message of over " + std::to_string(server_->options.max_message) +
                                 " bytes: coverbal serve takes messages up to its --max-message"));
       c_->close(websocket::close_code::too_big, "message too big");
@@ -78,7 +50,8 @@ class BmlSession : public std::enable_shared_from_this<BmlSession> {
     if (!ws.is_message_done()) return read();
     if (!ws.got_text()) {
       buffer_.consume(buffer_.size());
-      c_->send_text(warning("", "PARSING_FAILURE", "a binary message: /bml takes BML or MURML as text"));
+      c_->send_text(warning("", bml::WarningType::kParsingFailure,
+                            "a binary message: /bml takes BML or MURML as text"));
       return read();
     }
     server_->metrics.messages_in.fetch_add(1, std::memory_order_relaxed);
@@ -93,25 +66,25 @@ class BmlSession : public std::enable_shared_from_this<BmlSession> {
   }
 
   void submit(const std::string& text, SteadyClock::time_point arrived) {
-    const Kind k = kind_of(text);
+    const bml::Root root = bml::root_of(text);
     std::lock_guard lock(agent_->mutex);
     // (Checked under the lock: a shutdown interrupts every agent under it, and nothing may begin after.)
     if (server_->stopping) return;
     const std::string name = "message" + std::to_string(++agent_->messages);
-    if (k.murml) {
+    if (root.name == "definition" || root.name == "utterance") {  // MURML
       const SubmitResult r = agent_->engine.submit_murml(text, name);
       if (!r.ok()) {
         std::string why;
         for (const spec::Diagnostic& d : r.diagnostics) why += (why.empty() ? "" : "\n") + spec::to_string(d);
-        agent_->connection->send_text(warning(name, "PARSING_FAILURE", why));
+        agent_->connection->send_text(warning(name, bml::WarningType::kParsingFailure, why));
       }
       server_->hub.frame(*agent_);
       return;
     }
     // A block, or what is none (its PARSING_FAILURE comes as the engine's feedback).
-    if (k.bml && !k.id.empty()) agent_->arrivals[k.id] = arrived;
+    if (root.name == "bml" && !root.id.empty()) agent_->arrivals[root.id] = arrived;
     const SubmitResult r = agent_->engine.submit_bml(text, name);
-    if (!r.ok()) agent_->arrivals.erase(k.id);
+    if (!r.ok()) agent_->arrivals.erase(root.id);
     // A frame now: what the block begins with (its prediction and start, or its warnings) goes out at once,
     // not up to a frame later.
     server_->hub.frame(*agent_);
@@ -143,9 +116,10 @@ void start_bml_session(const std::shared_ptr<Connection>& c, Server::Impl* serve
     std::lock_guard lock(server->connections_mutex);
     server->connections.erase(wc.lock());
   });
-  // The first message names the agent, for /stream?agent=N.
+  // The first message names the agent and where to watch it (/stream?agent=ID:KEY).
   c->send_text("<coverbal:agent xmlns:coverbal=\"" + std::string(kServeNamespace) + "\" id=\"" +
-               std::to_string(id) + "\" stream=\"/stream?agent=" + std::to_string(id) + "\"/>");
+               std::to_string(id) + "\" stream=\"/stream?agent=" + std::to_string(id) + ":" + agent->key +
+               "\"/>");
   std::make_shared<BmlSession>(c, server, std::move(agent))->read();
 }
 

@@ -6,7 +6,11 @@
 namespace coverbal::serve {
 
 Connection::Connection(Socket socket, std::size_t max_queue, Metrics& metrics)
-    : socket_(std::move(socket)), max_queue_(max_queue), metrics_(metrics) {}
+    : socket_(std::move(socket)), max_queue_(max_queue), metrics_(metrics) {
+  metrics_.connections.fetch_add(1, std::memory_order_relaxed);
+}
+
+Connection::~Connection() { metrics_.connections.fetch_sub(1, std::memory_order_relaxed); }
 
 void Connection::send(std::shared_ptr<const std::string> message, bool binary) {
   push({std::move(message), binary, false, {}});

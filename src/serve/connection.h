@@ -23,6 +23,9 @@ using Socket = websocket::stream<beast::tcp_stream>;
 class Connection : public std::enable_shared_from_this<Connection> {
  public:
   Connection(Socket socket, std::size_t max_queue, Metrics& metrics);
+  ~Connection();  // (counted in Metrics::connections while it lives)
+  Connection(const Connection&) = delete;
+  Connection& operator=(const Connection&) = delete;
 
   Socket& socket() { return socket_; }
   // Queues a message (thread-safe); nothing once closing or closed.

@@ -57,7 +57,12 @@ using RangeBody = http::basic_file_body<RangeFile>;
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket socket, Server::Impl* server) : stream_(std::move(socket)), server_(server) {}
+  HttpSession(tcp::socket socket, Server::Impl* server) : stream_(std::move(socket)), server_(server) {
+    server_->metrics.connections.fetch_add(1, std::memory_order_relaxed);
+  }
+  ~HttpSession() { server_->metrics.connections.fetch_sub(1, std::memory_order_relaxed); }
+  HttpSession(const HttpSession&) = delete;
+  HttpSession& operator=(const HttpSession&) = delete;
 
   void read() {
     parser_.emplace();
@@ -167,15 +172,22 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return refuse(http::status::forbidden, "a page of another site may not open this WebSocket\n");
     std::shared_ptr<Agent> viewed;
     if (path == "/stream") {
+      // agent=ID:KEY, as the agent's first message names it; a wrong key is told as no agent.
       const std::size_t q = target.find("agent=");
       int id = 0;
+      std::string_view key;
       if (q != std::string_view::npos) {
-        const std::string_view v = target.substr(q + 6);
-        std::from_chars(v.data(), v.data() + v.size(), id);
+        std::string_view v = target.substr(q + 6);
+        v = v.substr(0, v.find('&'));
+        const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), id);
+        if (ec == std::errc() && end < v.data() + v.size() && *end == ':')
+          key = v.substr(static_cast<std::size_t>(end - v.data()) + 1);
       }
       viewed = server_->hub.find(id);
-      if (!viewed)
-        return refuse(http::status::not_found, "no agent " + std::to_string(id) + " (/stream?agent=N)\n");
+      if (!viewed || !viewed->key_matches(key))
+        return refuse(http::status::not_found, "no agent " + std::to_string(id) +
+                                                   " with that key (/stream?agent=ID:KEY, as the agent's "
+                                                   "first message names it)\n");
     } else if (static_cast<int>(server_->hub.size()) >= server_->hub.max_agents()) {
       server_->metrics.agents_refused.fetch_add(1, std::memory_order_relaxed);
       return refuse(http::status::service_unavailable,
@@ -206,7 +218,6 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   http::response<http::string_body> text(http::status s, std::string body, bool keep) {
     http::response<http::string_body> r{s, 11};
-    r.set(http::field::server, "coverbal serve");
     r.set(http::field::content_type, "text/plain; charset=utf-8");
     r.body() = std::move(body);
     r.keep_alive(keep);

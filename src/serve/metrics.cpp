@@ -47,6 +47,9 @@ std::string Metrics::text() const {
   const auto v = [](const auto& a) { return static_cast<double>(a.load(std::memory_order_relaxed)); };
   metric(out, "coverbal_agents", "gauge", "Agents connected to /bml.", v(agents));
   metric(out, "coverbal_viewers", "gauge", "Viewers connected to /stream.", v(viewers));
+  metric(out, "coverbal_connections", "gauge", "Open TCP connections (HTTP and WebSocket).", v(connections));
+  metric(out, "coverbal_connections_refused_total", "counter", "Connections refused past --max-connections.",
+         v(connections_refused));
   metric(out, "coverbal_agents_total", "counter", "Agents ever connected.", v(agents_total));
   metric(out, "coverbal_agents_refused_total", "counter", "Agents refused past --max-agents.",
          v(agents_refused));

@@ -25,6 +25,8 @@ std::string lower(std::string_view s) {
 
 const ServerOptions& checked(const ServerOptions& o) {
   if (o.max_agents < 1) throw Error("coverbal serve: --max-agents must be at least 1");
+  if (o.max_connections < 0)
+    throw Error("coverbal serve: --max-connections must be at least 1 (or 0: its default)");
   if (o.max_message < 1) throw Error("coverbal serve: --max-message must be at least 1 byte");
   if (!(o.fps >= 1.0 && o.fps <= 1000.0)) throw Error("coverbal serve: the frame rate must be 1..1000");
   if (o.max_queue < 1 || o.network_threads < 1 || o.planning_threads < 1 || o.send_buffer < 0)
@@ -37,11 +39,12 @@ const ServerOptions& checked(const ServerOptions& o) {
 Server::Impl::Impl(std::shared_ptr<const Model> m, const ServerOptions& o)
     : model(std::move(m)),
       options(checked(o)),
+      max_connections(options.max_connections > 0 ? options.max_connections : 2 * options.max_agents + 64),
       io(options.network_threads),
       acceptor(io),
       accept_retry(io),
       planning(static_cast<std::size_t>(options.planning_threads)),
-      hub(model, options.engine, options.max_agents, options.fps, metrics) {
+      hub(model, options.engine, options.max_agents, options.fps, metrics, [this](int id) { planned(id); }) {
   if (!options.folder) {
     // Every agent's engine options, checked once now rather than at each connection.
     Engine probe(model, options.engine);
@@ -109,7 +112,11 @@ void Server::Impl::accept() {
       s.set_option(tcp::no_delay(true), ignored);
       if (options.send_buffer > 0)
         s.set_option(net::socket_base::send_buffer_size(options.send_buffer), ignored);
-      start_http_session(std::move(s), this);
+      if (metrics.connections.load(std::memory_order_relaxed) >= max_connections) {
+        refuse(std::move(s));
+      } else {
+        start_http_session(std::move(s), this);
+      }
     } else if (ec != net::error::operation_aborted) {
       // Out of file descriptors (or another failure of the listening socket): try again in a moment
       // rather than at once, which would spin.
@@ -120,6 +127,33 @@ void Server::Impl::accept() {
       return;
     }
     accept();
+  });
+}
+
+void Server::Impl::refuse(tcp::socket s) {
+  metrics.connections_refused.fetch_add(1, std::memory_order_relaxed);
+  // A fresh socket's send buffer takes the short answer at once; written without waiting, then closed.
+  static const std::string kBusy = [] {
+    const std::string body = "coverbal serve has as many connections open as its --max-connections\n";
+    return "HTTP/1.1 503 Service Unavailable\r\nServer: coverbal serve\r\nContent-Type: text/plain; "
+           "charset=utf-8\r\nConnection: close\r\nRetry-After: 1\r\nContent-Length: " +
+           std::to_string(body.size()) + "\r\n\r\n" + body;
+  }();
+  beast::error_code ec;
+  s.non_blocking(true, ec);
+  s.write_some(net::buffer(kBusy), ec);
+  s.shutdown(tcp::socket::shutdown_both, ec);
+  s.close(ec);
+}
+
+void Server::Impl::planned(int agent) {
+  // On the planning pool: a frame of the agent now, so that a block that can begin begins (and says so)
+  // without waiting for the next tick.
+  net::post(planning, [this, agent] {
+    const std::shared_ptr<Agent> a = hub.find(agent);
+    if (!a) return;
+    std::lock_guard lock(a->mutex);
+    if (!stopping) hub.frame(*a);
   });
 }
 

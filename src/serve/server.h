@@ -35,7 +35,11 @@ struct ServerOptions {
   std::vector<std::string> allowed_hosts;
   // A render's folder to serve (coverbal view): its files but dotfiles, nothing else; no /bml or /stream.
   std::optional<std::filesystem::path> folder;
-  int max_agents = 64;                // /bml connections at once; past it a new one is refused
+  int max_agents = 64;  // /bml connections at once; past it a new one is refused
+  // Open TCP connections at once (HTTP and WebSocket, of every kind); past it a new one gets 503 and is
+  // closed at once, so that no crowd of clients exhausts the process's file descriptors. 0: twice
+  // max_agents and 64 more (an agent, a viewer of it, and pages).
+  int max_connections = 0;
   std::size_t max_message = 1 << 20;  // bytes of one message; past it a warning and close 1009
   std::size_t max_queue = 4096;       // messages waiting to be sent to one client; past it dropped
   // The kernel's send buffer of each connection in bytes (0: the system's, which grows to megabytes): what a

@@ -28,9 +28,14 @@ struct Server::Impl {
 
   void accept();
   void request_stop();
+  // Answers a connection past max_connections with 503 and closes it.
+  void refuse(tcp::socket s);
+  // Agent `agent`'s engine has planned a chunk (called on its planning thread).
+  void planned(int agent);
 
   std::shared_ptr<const Model> model;
   ServerOptions options;
+  int max_connections;  // options.max_connections, or its default
   Metrics metrics;
   // Live mode: the viewer's page marked live (its script then follows /bml and /stream, docs/viewer.md) and
   // the avatar it animates (/avatar.glb), made once.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <thread>
 #include <vector>
@@ -79,6 +80,26 @@ TEST(ServeBml, PushesEveryFeedbackElementAsItsOwnMessageInOrder) {
     last = i;
   }
   EXPECT_FALSE(has(got, "warningFeedback"));
+}
+
+// A block with speech begins once its agent has planned it, and its start goes out then, not at the frame
+// loop's next tick: at 1 frame a second, each of five starts arrives well within its second (waiting for the
+// tick, a start would come 0.5 s late on average; all five under 0.5 s by chance one time in 32).
+TEST(ServeBml, AStartGoesOutWhenTheBlockIsPlannedNotAtTheNextTick) {
+  serve::ServerOptions o;
+  o.fps = 1.0;
+  RunningServer s(o);
+  WsClient c;
+  ASSERT_GT(open_agent(c, s.port()), 0) << c.error;
+  for (int k = 0; k < 5; ++k) {
+    const std::string id = "b" + std::to_string(k);
+    const auto sent = std::chrono::steady_clock::now();
+    c.send(block(id, "<speech id=\"s1\"><text>Number " + std::to_string(k) + ".</text></speech>"));
+    const auto got = receive_until(c, id + ":start\"");
+    ASSERT_TRUE(has(got, "<blockProgress id=\"" + id + ":start\"")) << c.error;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count(), 0.5) << id;
+    receive_until(c, id + ":end\"");
+  }
 }
 
 TEST(ServeBml, AnswersBadMessagesWithAWarningAndStaysUsable) {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
 #include <vector>
 
 #include "avatar/viewer.h"
@@ -190,6 +191,52 @@ TEST(ServeHttp, ClientsThatSayNothingHoldUpNoOne) {
     EXPECT_TRUE(ec) << "a silent connection was not closed";
     EXPECT_NE(ec, test::net::error::would_block) << "still open after the timeout";
   }
+}
+
+// Past --max-connections a new connection gets 503 and is closed at once, while those open are served; once
+// one closes, a new one is taken again.
+TEST(ServeHttp, ConnectionsPastTheLimitAreRefusedAndTheOthersServed) {
+  serve::ServerOptions o;
+  o.max_connections = 4;
+  RunningServer s(o);
+  test::net::io_context io;
+  std::vector<test::tcp::socket> open;
+  for (int i = 0; i < 3; ++i) open.push_back(test::connect_to(io, s.port(), std::chrono::seconds(10)));
+  // The fourth is a client that asks something on a connection it keeps.
+  test::tcp::socket kept = test::connect_to(io, s.port(), std::chrono::seconds(10));
+  // Until the server has taken all four, a fifth may still get through: wait for its count.
+  for (int k = 0; k < 200 && s.server().metrics().connections.load() < 4; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // The fifth is answered at once, before it asks (so read, not written to: what it sent after the close
+  // would reset the connection).
+  test::tcp::socket fifth = test::connect_to(io, s.port(), std::chrono::seconds(10));
+  std::string answer;
+  for (;;) {
+    char chunk[512];
+    boost::system::error_code ec;
+    const std::size_t n = fifth.read_some(test::net::buffer(chunk), ec);
+    answer.append(chunk, n);
+    if (ec) break;
+  }
+  EXPECT_EQ(answer.rfind("HTTP/1.1 503 ", 0), 0u) << answer;
+  EXPECT_NE(answer.find("--max-connections"), std::string::npos) << answer;
+  // The connections open are served.
+  test::http::request<test::http::string_body> req{test::http::verb::get, "/metrics", 11};
+  req.set(test::http::field::host, "127.0.0.1:" + std::to_string(s.port()));
+  test::http::write(kept, req);
+  test::beast::flat_buffer buffer;
+  test::http::response<test::http::string_body> res;
+  test::http::read(kept, buffer, res);
+  EXPECT_EQ(res.result_int(), 200u);
+  EXPECT_NE(res.body().find("coverbal_connections_refused_total 1"), std::string::npos) << res.body();
+  // One goes: a new one is taken.
+  open.pop_back();
+  bool served = false;
+  for (int k = 0; k < 100 && !served; ++k) {
+    served = http_request(s.port(), "/metrics").status == 200;
+    if (!served) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_TRUE(served);
 }
 
 }  // namespace

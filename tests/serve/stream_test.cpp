@@ -33,6 +33,16 @@ TEST(ServeStream, SendsTheAgentsPoseFaceAndSpeech) {
   ASSERT_NE(q, std::string::npos) << *hello;
   const std::string target = hello->substr(q + 8, hello->find('"', q + 8) - q - 8);
   EXPECT_FALSE(WsClient().connect(s.port(), "/stream?agent=999"));
+  // Only the agent's own client knows its key: its id alone, or with another key, shows nothing.
+  const std::size_t colon = target.find(':');
+  ASSERT_NE(colon, std::string::npos) << target;
+  const std::string key = target.substr(colon + 1);
+  EXPECT_EQ(key.size(), 32u) << target;
+  EXPECT_FALSE(WsClient().connect(s.port(), target.substr(0, colon)));
+  std::string wrong = key;
+  wrong[0] = wrong[0] == '0' ? '1' : '0';
+  EXPECT_FALSE(WsClient().connect(s.port(), target.substr(0, colon + 1) + wrong));
+  EXPECT_FALSE(WsClient().connect(s.port(), target.substr(0, colon + 1)));
   ASSERT_TRUE(viewer.connect(s.port(), target)) << viewer.error;
   const auto first = viewer.receive();
   ASSERT_TRUE(first);
