@@ -1,5 +1,6 @@
 #include "io/bvh.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -17,24 +18,58 @@ using body::Vec3;
 
 constexpr double kCm = 100.0;
 
-// Z, X, Y Euler angles in degrees with R = Rz(z) * Rx(x) * Ry(y), computed in double.
-void zxy_degrees(const Quat& qf, double out[3]) {
+constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+
+// Z, X, Y Euler angles in degrees with R = Rz(z) * Rx(x) * Ry(y), computed in double: the principal triple
+// (x in [-90, 90]), or with `previous` (the joint's triple in the frame before) the equivalent triple
+// closest to it — the other solution (z + 180, 180 - x, y + 180) or either with whole turns added — so that
+// the curves a tool interpolates or filters do not jump by 180 or 360 degrees where the rotation does not.
+void zxy_degrees(const Quat& qf, const double* previous, double out[3]) {
   const Eigen::Matrix3d m = qf.cast<double>().normalized().toRotationMatrix();
   // For R = Rz(a) Rx(b) Ry(c): R(2,1) = sin b, R(0,1) = -sin a cos b, R(1,1) = cos a cos b,
   // R(2,0) = -cos b sin c, R(2,2) = cos b cos c.
   const double sb = std::clamp(m(2, 1), -1.0, 1.0);
   double a, b = std::asin(sb), c;
-  if (std::abs(sb) < 1.0 - 1e-12) {
+  const bool locked = std::abs(sb) >= 1.0 - 1e-12;
+  if (!locked) {
     a = std::atan2(-m(0, 1), m(1, 1));
     c = std::atan2(-m(2, 0), m(2, 2));
   } else {
+    // Gimbal lock: x = +90 fixes z + y, x = -90 fixes z - y (atan2(R(1,0), R(0,0)) either way).
     a = std::atan2(m(1, 0), m(0, 0));
     c = 0.0;
   }
-  constexpr double k = 180.0 / 3.14159265358979323846;
-  out[0] = a * k;
-  out[1] = b * k;
-  out[2] = c * k;
+  out[0] = a * kDegrees;
+  out[1] = b * kDegrees;
+  out[2] = c * kDegrees;
+  if (previous == nullptr) return;
+  if (locked) {
+    // The y of the frame before kept, z what the rotation leaves.
+    out[2] = previous[2];
+    out[0] += sb > 0.0 ? -previous[2] : previous[2];
+  }
+  const auto nearest = [](double angle, double to) {
+    return angle + 360.0 * std::round((to - angle) / 360.0);
+  };
+  double best[3] = {out[0], out[1], out[2]}, best_distance = 0.0;
+  for (int solution = 0; solution < (locked ? 1 : 2); ++solution) {
+    double t[3] = {out[0], out[1], out[2]};
+    if (solution == 1) {
+      t[0] += 180.0;
+      t[1] = 180.0 - t[1];
+      t[2] += 180.0;
+    }
+    double distance = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      t[k] = nearest(t[k], previous[k]);
+      distance += (t[k] - previous[k]) * (t[k] - previous[k]);
+    }
+    if (solution == 0 || distance < best_distance) {
+      std::copy(t, t + 3, best);
+      best_distance = distance;
+    }
+  }
+  std::copy(best, best + 3, out);
 }
 
 // Formats with up to `decimals` places, trimming trailing zeros ("-0" becomes "0"), locale-independent.
@@ -119,6 +154,7 @@ std::string bvh_text(const body::Skeleton& s, const MotionClip& clip) {
   out += "\n";
   out.reserve(out.size() + static_cast<std::size_t>(frames) * (order.size() * 3 + 3) * 9);
   const Vec3& root_rest = s.offset(0);
+  std::vector<double> angles(order.size() * 3);  // each joint's triple in the frame before
   for (int f = 0; f < frames; ++f) {
     const auto rot = clip.frame(f);
     const Vec3 p = root_rest + clip.root_translations[f];
@@ -127,8 +163,9 @@ std::string bvh_text(const body::Skeleton& s, const MotionClip& clip) {
       out += ' ';
     }
     for (std::size_t n = 0; n < order.size(); ++n) {
-      double e[3];
-      zxy_degrees(rot[order[n]], e);
+      double* e = &angles[n * 3];
+      const double previous[3] = {e[0], e[1], e[2]};
+      zxy_degrees(rot[order[n]], f == 0 ? nullptr : previous, e);
       for (int k = 0; k < 3; ++k) {
         append_number(out, e[k], 4);
         out += (n + 1 == order.size() && k == 2) ? '\n' : ' ';

@@ -1,7 +1,9 @@
 // BVH motion files (Biovision hierarchy): the whole skeleton with H-Anim joint names, offsets and positions
 // in centimetres, the root with six channels (Xposition Yposition Zposition Zrotation Xrotation Yrotation),
-// every other joint with three (Zrotation Xrotation Yrotation), leaves closed by End Sites. The layout that
-// three.js's BVHLoader and Blender's importer read. The root's OFFSET is zero and its position channels
+// every other joint with three (Zrotation Xrotation Yrotation), leaves closed by End Sites. The first frame
+// has each rotation's principal angles (X in [-90, 90]); every later one the equivalent angles nearest the
+// frame before, so the curves stay continuous (they may leave [-180, 180] where a joint keeps turning).
+// The layout that three.js's BVHLoader and Blender's importer read. The root's OFFSET is zero and its position channels
 // carry its absolute position, so no reader adds the offset twice.
 #pragma once
 

@@ -2,9 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "../support/builtin.h"
+#include "../support/bvh_channels.h"
 #include "body/pose.h"
 #include "common/error.h"
 
@@ -150,6 +156,68 @@ TEST(Bvh, RefusesToWriteNonFiniteMotion) {
   EXPECT_THROW(bvh_text(s, far), Error);
   far.root_translations[2].x() = 1e9f;
   EXPECT_THROW(bvh_text(s, far), Error);
+}
+
+using test::largest_rotation_step;
+using test::rotation_channels;
+
+// A clip of the skeleton at rest but for joint `j`, rotated by rotation(t) over `frames` frames, t in [0, 1].
+template <class Rotation>
+MotionClip one_joint(const body::Skeleton& s, int j, int frames, Rotation rotation) {
+  MotionClip clip;
+  clip.fps = 60.0f;
+  clip.joint_count = s.size();
+  for (int f = 0; f < frames; ++f) {
+    for (int k = 0; k < s.size(); ++k)
+      clip.local_rotations.push_back(k == j ? rotation(static_cast<float>(f) / (frames - 1))
+                                            : Quat::Identity());
+    clip.root_translations.push_back(Vec3::Zero());
+  }
+  return clip;
+}
+
+// Flexion about X through 90 degrees (where the principal triple flips z and y by 180), with a little
+// twist and deviation: the curves stay continuous, and each frame is still its rotation exactly.
+TEST(Bvh, EulerCurvesStayContinuousThroughNinetyDegrees) {
+  const body::Skeleton& s = builtin::skeleton();
+  const int elbow = s.find("r_elbow");
+  const int frames = 121;
+  const MotionClip clip = one_joint(s, elbow, frames, [](float t) {
+    return Quat(Eigen::AngleAxisf(0.2f * t, Vec3::UnitZ()) * Eigen::AngleAxisf(2.8f * t, Vec3::UnitX()) *
+                Eigen::AngleAxisf(0.3f - 0.4f * t, Vec3::UnitY()));
+  });
+  const std::string text = bvh_text(s, clip);
+  // 2.8 rad over 120 frames: 1.34 degrees a frame, so no channel may step by more than a few degrees.
+  EXPECT_LT(largest_rotation_step(rotation_channels(text)), 3.0);
+  const BvhFile f = parse_bvh(text);
+  const int k = [&] {
+    for (std::size_t n = 0; n < f.joints.size(); ++n)
+      if (f.joints[n].name == "r_elbow") return static_cast<int>(n);
+    return -1;
+  }();
+  ASSERT_GE(k, 0);
+  for (int fr = 0; fr < frames; ++fr)
+    EXPECT_LT(body::rotation_distance(clip.frame(fr)[elbow], f.motion.frame(fr)[k]), 2e-5f) << fr;
+}
+
+// Through gimbal lock (x exactly 90) and a full turn about Z: no jump either.
+TEST(Bvh, EulerCurvesStayContinuousThroughGimbalLockAndWholeTurns) {
+  const body::Skeleton& s = builtin::skeleton();
+  const int j = s.find("l_shoulder");
+  const int frames = 241;
+  const MotionClip lock = one_joint(s, j, frames, [](float t) {
+    return Quat(Eigen::AngleAxisf(1.5707963f, Vec3::UnitX()) * Eigen::AngleAxisf(1.0f * t, Vec3::UnitY()));
+  });
+  EXPECT_LT(largest_rotation_step(rotation_channels(bvh_text(s, lock))), 1.0);
+  const MotionClip turn =
+      one_joint(s, j, frames, [](float t) { return Quat(Eigen::AngleAxisf(7.0f * t, Vec3::UnitZ())); });
+  const auto rows = rotation_channels(bvh_text(s, turn));
+  EXPECT_LT(largest_rotation_step(rows), 2.5);
+  // The turn's Z channel goes on past 180 degrees rather than wrapping to -180.
+  double z_max = 0.0;
+  for (const auto& r : rows)
+    for (double v : r) z_max = std::max(z_max, v);
+  EXPECT_NEAR(z_max, 7.0 * 180.0 / 3.14159265, 0.01);
 }
 
 TEST(Bvh, TextIsDeterministicAndLocaleFree) {

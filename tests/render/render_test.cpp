@@ -14,6 +14,8 @@
 #include <sstream>
 
 #include "../support/builtin.h"
+#include "../support/bvh_channels.h"
+#include "../support/rendered.h"
 #include "body/pose.h"
 #include "io/bvh.h"
 #include "io/wav.h"
@@ -27,79 +29,30 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::Rendered;
+using test::slurp;
 
 fs::path example(const std::string& name) {
   return fs::path(COVERBAL_SOURCE_DIR) / "examples" / (name + ".xml");
 }
 
-// One folder per test process, removed when the process ends (ctest runs every test in a process of its own,
-// so a folder left behind each time filled /tmp by gigabytes).
-const fs::path& scratch() {
-  static const struct Folder {
-    fs::path dir = fs::temp_directory_path() / ("coverbal-render-test-" + std::to_string(::getpid()));
-    Folder() {
-      fs::remove_all(dir);
-      fs::create_directories(dir);
-    }
-    Folder(const Folder&) = delete;
-    Folder& operator=(const Folder&) = delete;
-    ~Folder() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } folder;
-  return folder.dir;
-}
+const fs::path& scratch() { return test::scratch("coverbal-render-test"); }
 
 // One render per example, shared by the tests.
-struct Rendered {
-  fs::path dir;
-  json timeline;
-  io::BvhFile bvh;
-  io::WavData wav;
-  // Per BVH frame: both wrists' positions (body frame) by FK.
-  std::vector<body::Vec3> right, left;
-  std::vector<std::vector<body::Quat>> local;
-};
-
 const Rendered& rendered(const std::string& name) {
   static std::map<std::string, Rendered> cache;
   auto it = cache.find(name);
   if (it != cache.end()) return it->second;
-  Rendered r;
-  r.dir = scratch() / name;
   const std::string voice = name.size() > 3 && name.substr(name.size() - 3) == "_de" ? "de" : "en";
-  const auto run = test::run_coverbal("render " + example(name).string() + " -o " + r.dir.string() +
-                                      " --voice " + voice + " -q");
-  EXPECT_EQ(run.status, 0) << run.out;
-  r.timeline = json::parse(slurp(r.dir / "timeline.json"));
-  r.bvh = io::parse_bvh(slurp(r.dir / "animation.bvh"));
-  r.wav = io::read_wav(r.dir / "speech.wav");
-  const body::Skeleton& s = builtin::skeleton();
-  std::vector<body::Transform> model(s.size());
-  const int rw = s.require("r_wrist"), lw = s.require("l_wrist");
-  for (int f = 0; f < r.bvh.motion.frame_count(); ++f) {
-    std::vector<body::Quat> local(s.size());
-    for (std::size_t k = 0; k < r.bvh.joints.size(); ++k)
-      local[s.require(r.bvh.joints[k].name)] = r.bvh.motion.frame(f)[k];
-    body::local_to_model(s, local, r.bvh.motion.root_translations[f] - s.offset(0), model);
-    r.right.push_back(model[rw].translation);
-    r.left.push_back(model[lw].translation);
-    r.local.push_back(std::move(local));
-  }
+  Rendered r = test::render(example(name), scratch() / name, "--voice " + voice + " -q");
+  EXPECT_EQ(r.run.status, 0) << r.run.out;
   return cache.emplace(name, std::move(r)).first->second;
 }
 
 const std::vector<std::string> kExamples = {
     "figure2", "circle", "shape_de", "early_affiliate", "quick_succession", "symmetric_dynamic", "pointing"};
 
-double frame_time(const Rendered& r) { return 1.0 / r.timeline["fps"].get<double>(); }
+double frame_time(const Rendered& r) { return r.frame_time(); }
 
 const json* phase(const json& g, const std::string& type) {
   for (const auto& p : g["phases"]) {
@@ -135,6 +88,14 @@ TEST_P(Render, TheStrokeMeetsItsAffiliateOrNucleusWithinOneFrame) {
       EXPECT_NEAR(onset, g["affiliate"]["start"].get<double>() - 0.3, frame) << g["id"];
     }
   }
+}
+
+// The BVH's Euler curves are continuous (each frame's triple the one nearest the frame before): no channel
+// jumps by 180 or 360 degrees from one frame to the next, as the principal triple does where an elbow's
+// flexion passes 90 degrees. At 60 fps no joint turns 30 degrees in a frame.
+TEST_P(Render, TheBvhCurvesDoNotJump) {
+  const Rendered& r = rendered(GetParam());
+  EXPECT_LT(test::largest_rotation_step(test::rotation_channels(r.bvh_text)), 30.0);
 }
 
 TEST_P(Render, StrokeAndHoldCoverTheAffiliate) {
