@@ -18,7 +18,8 @@ constexpr double kMinNormalSine = 0.1;
 constexpr double kRectangularBlend = 0.7;  // how far roundness -1 goes towards the squarish superellipse
 constexpr double kTriangularBlend = 0.5;   // how far roundness +1 goes towards the triangle
 constexpr double kSkewWarp = 0.4;          // a -> a - k s a (1 - a)
-constexpr double kSHalfArc = 0.45;         // an S of curvature 1: two arcs of 0.45 pi
+// An S of curvature c: two arcs as high over their half chords as a C of kSHeight * c (0.45 pi each at 1).
+const double kSHeight = std::tan(0.45 * kPi / 4.0);
 
 // The ideal curve of a curvilinear stroke in chord coordinates: a in [0, 1] along the chord from start to
 // end, y towards the mover's left, both in chord lengths.
@@ -160,7 +161,8 @@ std::array<Vec3d, 2> curve_inner_points(const Vec3d& start, const GuidingStroke&
   const Vec3d left = normal.cross(along);  // the mover's left, seen from the normal's side
   IdealCurve c;
   c.s_form = arcs(stroke.form) == 2;
-  c.theta = std::clamp(curvature, 0.0, 1.0) * kPi * (c.s_form ? kSHalfArc : 1.0);
+  // The documented extent is the arc's height over half its chord: tan(theta / 4) for a circular arc.
+  c.theta = 4.0 * std::atan(std::clamp(curvature, 0.0, 1.0) * (c.s_form ? kSHeight : 1.0));
   c.roundness = stroke.roundness;
   c.skewness = stroke.skewness;
   const auto bulge = static_cast<double>(side(stroke.form)) * left;

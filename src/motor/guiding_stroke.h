@@ -35,6 +35,10 @@ struct GuidingStroke {
   // zero at the end of the movement.
   Vec3d end_velocity = Vec3d::Constant(kNaN);
   double gain = kNaN;  // velocity gain factor k; NaN: the default of data/motor/trajectory.json (1)
+  // A preparation: at its end the hand already moves along the start tangent of the stroke that follows
+  // (the speed still that of Eqs. 2-4), so that stroke begins in its own direction rather than in one bent
+  // towards where the preparation came from.
+  bool lead_in = false;
 
   // Curvilinear strokes only.
   Vec3d normal = Vec3d::UnitZ();  // the movement plane's normal (need not be unit or exactly normal)
@@ -97,8 +101,9 @@ inline constexpr double kInnerArcFraction = 0.36;
 
 // The two inner data points of a curvilinear stroke from `start` (step 3 of trajectory formation): the
 // points at kInnerArcFraction and 1 - kInnerArcFraction of the length of its ideal curve. That curve lies
-// in the plane through the chord with the stroke's normal: a circular arc of central angle curvature * pi
-// for a C (a semicircle at 1); for an S, two arcs of half the chord and curvature * 0.45 pi each, bulging
+// in the plane through the chord with the stroke's normal: for a C a circular arc of height curvature *
+// chord / 2 (central angle 4 atan(curvature): a semicircle at 1, a third of a circle at 0.577); for an S, two
+// arcs over the halves of the chord, each of central angle 4 atan(0.369 curvature) (0.45 pi at 1), bulging
 // to opposite sides. Roundness blends the arc towards a squarish superellipse (-1) or a triangle (+1) of
 // the same height; skewness slides the bulge towards the start (+1, flattening the end) or the end (-1).
 // `curvature` is the one to use (the stroke's or the default). A stroke that is not curve_well_posed()

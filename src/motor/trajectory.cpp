@@ -97,10 +97,34 @@ double preparation_duration(const TrajectoryParams& params, const Vec3d& x, cons
 }
 
 GuidingStroke preparatory_stroke(const TrajectoryParams& params, const Vec3d& x_s, double t_s) {
-  return GuidingStroke::linear(x_s, t_s, params.velocity_gain);
+  GuidingStroke s = GuidingStroke::linear(x_s, t_s, params.velocity_gain);
+  s.lead_in = true;
+  return s;
 }
 
 // ---------------------------------------------------------------------------------------------- step 4
+
+namespace {
+
+// The direction in which a stroke leaves `a` towards its next position constraint `b`: the line to it, or,
+// with a further constraint `c` (a curvilinear stroke's second inner point), the tangent at `a` of the
+// circle through a, b and c (proportional to ab / |ab|^2 - ac / |ac|^2), turned towards b. Unit length;
+// zero when b coincides with a.
+Vec3d start_tangent(const Vec3d& a, const Vec3d& b, const Vec3d* c) {
+  const Vec3d ab = b - a;
+  if (ab.norm() < kTinyLength) return Vec3d::Zero();
+  if (c != nullptr) {
+    const Vec3d ac = *c - a;
+    const Vec3d t = ab / ab.squaredNorm() - ac / std::max(ac.squaredNorm(), kTinyLength * kTinyLength);
+    if (t.norm() > 1e-9 && ac.norm() > kTinyLength) {
+      const Vec3d u = t.normalized();
+      return u.dot(ab) < 0.0 ? -u : u;
+    }
+  }
+  return ab.normalized();
+}
+
+}  // namespace
 
 Vec3d segmentation_velocity(const Vec3d& d_prev, double u_prev, const Vec3d& d, double u, const Vec3d& d_next,
                             double u_next, double k, Tangent tangent) {
@@ -436,6 +460,12 @@ FormStatus form_trajectory(const TrajectoryParams& params, const HandState& star
         const auto& next = out.positions_[j + 1];
         v = segmentation_velocity(prev.position, prev.time, s[i].end_position, s[i].end_time, next.position,
                                   next.time, 0.5 * (s[i].gain + s[i + 1].gain), params.tangent);
+        if (s[i].lead_in) {
+          const Vec3d along = start_tangent(
+              s[i].end_position, out.positions_[j + 1].position,
+              s[i + 1].kind == StrokeKind::kCurvilinear ? &out.positions_[j + 2].position : nullptr);
+          v = along * v.norm();
+        }
       }
       out.velocities_.push_back({s[i].end_time, v});
     }

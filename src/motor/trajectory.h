@@ -67,7 +67,7 @@ struct TrajectoryParams {
 double preparation_duration(const TrajectoryParams& params, const Vec3d& x, const Vec3d& x_s);
 
 // Step 1: the preparatory linear stroke from the current hand state to the start x_s of a gesture's
-// strokes, ending at t_s.
+// strokes, ending at t_s (a lead_in stroke: the first stroke begins along its own tangent).
 GuidingStroke preparatory_stroke(const TrajectoryParams& params, const Vec3d& x_s, double t_s);
 
 // Why a guiding stroke of a formed trajectory is there.

@@ -124,9 +124,12 @@ std::string vocabulary_markdown(const BodyVocabulary& bv) {
   line("");
   line(
       "A curve needs start (or a previous segment), end and shape; normal (the plane's normal, default the "
-      "frontal plane), extent, roundness and skewedness are optional. Extent: the arc's central angle is "
-      "extent × π (1 a semicircle; each arc of an S takes 0.45 of that). The motor layer places two inner "
-      "points per curve (3 position constraints with the end) from these.");
+      "frontal plane), extent, roundness and skewedness are optional. Extent: the arc's height over its "
+      "chord "
+      "(its sagitta) is extent × half the chord, so its central angle is 4·atan(extent): 1 a semicircle, "
+      "0.577 the 120° arc three of which make a circle; each arc of an S, over its half of the chord, is as "
+      "high as a C of 0.37 × the extent there. The motor layer places two inner points per curve (3 position "
+      "constraints with the end) from these.");
   line("");
   line("| Shape | Description |");
   line("|---|---|");

@@ -58,7 +58,7 @@ enum class SegmentKind : std::uint8_t {
 struct CurveForm {
   CurveShape shape = CurveShape::kLeftC;
   body::Vec3 normal = body::Vec3::UnitY();  // unit and perpendicular to the chord once the start is known
-  float extent = 0.5f;      // 0 nearly straight .. 1 semicircle: the arc's central angle is extent * pi
+  float extent = 0.5f;      // 0 nearly straight .. 1 semicircle: the arc's height is extent * chord / 2
   float roundness = 0.0f;   // -1 nearly rectangular .. 1 nearly triangular
   float skewedness = 0.0f;  // -1 flattened at the start .. 1 at the end
 };

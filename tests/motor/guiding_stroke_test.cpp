@@ -101,14 +101,28 @@ TEST(GuidingStroke, CurveInnerPointsLieOnTheIdealArc) {
   EXPECT_NEAR(chord_coordinates(s, e, kFront, line[0]).x(), f, 1e-6);
   EXPECT_NEAR(chord_coordinates(s, e, kFront, line[0]).y(), 0.0, 1e-6);
 
-  // A 120-degree arc: the points at f of the arc's angle from its start, on its circle.
+  // A 120-degree arc (extent 1/sqrt(3): its height over the chord is that times half the chord): the points
+  // at f of the arc's angle from its start, on its circle.
   const auto third =
-      curve_inner_points(s, GuidingStroke::curve(e, 0.5, kFront, CurveForm::kLeftC), 2.0 / 3.0);
+      curve_inner_points(s, GuidingStroke::curve(e, 0.5, kFront, CurveForm::kLeftC), 1.0 / std::sqrt(3.0));
   const double radius = 0.1 / std::sin(pi / 3.0);
   const Vec3d c3 = center - radius * std::cos(pi / 3.0) * Vec3d::UnitY();
   EXPECT_NEAR((third[0] - c3).norm(), radius, 1e-12);
   const Vec3d u = (s - c3).normalized(), w = (third[0] - c3).normalized();
   EXPECT_NEAR(std::acos(u.dot(w)), f * 2.0 * pi / 3.0, 1e-9);
+
+  // Every extent: the circle through the start, the end and an inner point rises extent * chord / 2 over the
+  // chord (docs/murml.md), and both inner points lie on it.
+  for (const double extent : {0.1, 0.3, 0.5, 0.577, 0.8, 1.0}) {
+    const auto p = curve_inner_points(s, GuidingStroke::curve(e, 0.5, kFront, CurveForm::kLeftC), extent);
+    const Eigen::Vector2d q = chord_coordinates(s, e, kFront, p[0]),
+                          q1 = chord_coordinates(s, e, kFront, p[1]);
+    // In chord units: the circle's centre (0.5, k) through (0, 0), (1, 0) and q.
+    const double k = (q.x() * q.x() - q.x() + q.y() * q.y()) / (2.0 * q.y());
+    const double r = std::sqrt(0.25 + k * k);
+    EXPECT_NEAR(r + k, extent * 0.5, 1e-9) << extent;  // the height at the middle, over half the chord 0.5
+    EXPECT_NEAR(std::hypot(q1.x() - 0.5, q1.y() - k), r, 1e-9) << extent;
+  }
 
   // A normal not quite perpendicular to the chord still gives points in the plane through the chord.
   const Vec3d tilted = (kFront + 0.3 * Vec3d::UnitX()).normalized();

@@ -30,8 +30,9 @@ inline Circle figure7_circle(const Vec3d& center = Vec3d(-0.12, 1.25, 0.35), dou
   // Counter-clockwise about +z the centre lies on the mover's left (normal x direction): the arcs bulge
   // right.
   for (int k = 1; k <= 3; ++k) {
-    c.strokes.push_back(GuidingStroke::curve(point(90 + 120 * k), t0 + k * stroke_duration, Vec3d::UnitZ(),
-                                             CurveForm::kRightC, 120.0 / 180.0));
+    c.strokes.push_back(GuidingStroke::curve(
+        point(90 + 120 * k), t0 + k * stroke_duration, Vec3d::UnitZ(), CurveForm::kRightC,
+        std::tan(std::numbers::pi / 6.0)));  // 120-degree arcs  // 120-degree arcs
   }
   return c;
 }

@@ -207,9 +207,44 @@ TEST(Trajectory, Figure7CircleHasThreePeaksWithDropsAtTheBreakpoints) {
     EXPECT_LT(vb, 0.8 * v[peaks[i - 1]]);
     EXPECT_LT(vb, 0.8 * v[peaks[i]]);
   }
-  // Round: every sample within 15% of the radius from the circle.
+  // Round: the nearest sample to the centre at least 0.95 of the farthest one's distance.
   const Vec3d center(-0.12, 1.25, 0.35);
-  for (const auto& x : s.x) EXPECT_NEAR((x - center).norm(), 0.12, 0.018);
+  double nearest = 1.0, farthest = 0.0;
+  for (const auto& x : s.x) {
+    nearest = std::min(nearest, (x - center).norm());
+    farthest = std::max(farthest, (x - center).norm());
+  }
+  EXPECT_GE(nearest / farthest, 0.95);
+}
+
+// A preparation leads into its stroke (GuidingStroke::lead_in): the stroke begins along its own direction, so
+// a linear one is straight from its first sample, while the movement stays C1 and keeps its speed dip at
+// the join; without lead_in the hand enters along the bisector of both directions and the line bows.
+TEST(Trajectory, APreparationLeadsIntoItsStrokeAlongTheStroke) {
+  const HandState rest{0.0, Vec3d(-0.2, 0.9, 0.1), Vec3d::Zero()};
+  const Vec3d a = kChestRight, b = kChestRight + Vec3d(0.3, 0.0, 0.0);
+  for (const bool lead_in : {true, false}) {
+    GuidingStroke prep = preparatory_stroke(params(), a, 0.6);
+    EXPECT_TRUE(prep.lead_in);
+    prep.lead_in = lead_in;
+    const Trajectory t = form(rest, {prep, GuidingStroke::linear(b, 1.1)});
+    const Vec3d along = (b - a).normalized();
+    double deviation = 0.0;
+    for (double x = 0.6; x <= 1.1; x += 0.01) {
+      const Vec3d d = t.position(x) - a;
+      deviation = std::max(deviation, (d - d.dot(along) * along).norm());
+    }
+    const Vec3d v = t.velocity(0.6);
+    if (lead_in) {
+      EXPECT_LT(deviation, 1e-9);
+      EXPECT_GT(v.norm(), 0.05);
+      EXPECT_NEAR(v.normalized().dot(along), 1.0, 1e-9);
+    } else {
+      EXPECT_GT(deviation, 0.005);
+    }
+    // C1 at the join either way.
+    EXPECT_LT((t.velocity(0.6 - 1e-7) - t.velocity(0.6 + 1e-7)).norm(), 1e-4);
+  }
 }
 
 TEST(Trajectory, MeetsEveryConstraintAndIsC1) {
