@@ -17,7 +17,7 @@ namespace coverbal::motor {
 
 inline constexpr int kMaxKeys = 16;
 inline constexpr int kMaxChannels =
-    28;  // a hand's finger joints have 19; the head's gaze 28 (6 torso joints)
+    28;  // a hand's finger joints have 20; the head's gaze 28 (6 torso joints)
 
 // The shortest first segment: a key due sooner than this after the activation is reached this late.
 inline constexpr double kMinBlend = 0.05;

@@ -403,11 +403,11 @@ HandPosture BodyVocabulary::hand_posture(const HandConfig& config, spec::Arm arm
   const HandShapeTable& table = vocabulary_->hand_shapes();
   const body::Skeleton& s = *skeleton_;
   std::array<Quat, kHandJointCount> local;
-  // Thumb: thumb1 turns about y then z, thumb2 and thumb3 about their hinge axes (right hand).
+  // Thumb: thumb1 turns about x, y then z, thumb2 and thumb3 about their hinge axes (right hand).
   const ThumbForm& thumb = table.thumb_forms()[config.thumb.form];
   ThumbAngles t = thumb.closed;
   if (thumb.open) {
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < kThumbAngleCount; ++k)
       t[k] = (*thumb.open)[k] + (thumb.closed[k] - (*thumb.open)[k]) * config.thumb.opening;
   }
   const auto& right = hand_joints_[0];
@@ -419,10 +419,11 @@ HandPosture BodyVocabulary::hand_posture(const HandConfig& config, spec::Arm arm
     }
     return Quat::Identity();
   };
-  local[0] =
-      body::axis_angle(Vec3::UnitY(), t[0] * kDegToRad) * body::axis_angle(Vec3::UnitZ(), t[1] * kDegToRad);
-  local[1] = about_first_axis(right[1], t[2]);
-  local[2] = about_first_axis(right[2], t[3]);
+  local[0] = body::axis_angle(Vec3::UnitX(), t[0] * kDegToRad) *
+             body::axis_angle(Vec3::UnitY(), t[1] * kDegToRad) *
+             body::axis_angle(Vec3::UnitZ(), t[2] * kDegToRad);
+  local[1] = about_first_axis(right[1], t[3]);
+  local[2] = about_first_axis(right[2], t[4]);
   const Vec3 flex_axis = vec(table.flex_axis());
   for (int f = 0; f < kFingerCount; ++f) {
     const FingerDef& finger = table.fingers()[f];

@@ -17,8 +17,10 @@ std::string num(double v, int decimals = 3) {
   return s == "-0" ? "0" : s;
 }
 
-std::string degrees(const std::array<float, 4>& a) {
-  return num(a[0]) + ", " + num(a[1]) + ", " + num(a[2]) + ", " + num(a[3]);
+std::string degrees(const ThumbAngles& a) {
+  std::string out;
+  for (const float d : a) out += (out.empty() ? "" : ", ") + num(d);
+  return out;
 }
 
 std::string code(const std::string& s) { return "`" + s + "`"; }

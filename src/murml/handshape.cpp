@@ -84,8 +84,9 @@ HandShapeTable HandShapeTable::from_json(std::string_view text) {
       ThumbForm d;
       d.name = th.string("name");
       d.modifier = th.boolean("modifier");
-      d.closed = floats<4>(th.at("closed"), -kMaxDegrees, kMaxDegrees);
-      if (const auto open = th.find("open")) d.open = floats<4>(*open, -kMaxDegrees, kMaxDegrees);
+      d.closed = floats<kThumbAngleCount>(th.at("closed"), -kMaxDegrees, kMaxDegrees);
+      if (const auto open = th.find("open"))
+        d.open = floats<kThumbAngleCount>(*open, -kMaxDegrees, kMaxDegrees);
       d.opening = th.string_or("opening", "");
       d.description = th.string_or("description", "");
       th.finish();

@@ -45,8 +45,10 @@ struct SpreadModifier {
   std::string description;
 };
 
-// Thumb angles in degrees, right hand: thumb1 about y, thumb1 about z, thumb2, thumb3.
-using ThumbAngles = std::array<float, 4>;
+// Thumb angles in degrees, right hand: thumb1 about x (towards the index finger in the palm's plane), about y
+// and about z (composed in that order), thumb2, thumb3.
+inline constexpr int kThumbAngleCount = 5;
+using ThumbAngles = std::array<float, kThumbAngleCount>;
 
 struct ThumbForm {
   std::string name;

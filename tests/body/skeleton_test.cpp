@@ -80,10 +80,10 @@ TEST(Skeleton, BuiltInFileLoads) {
   EXPECT_FLOAT_EQ(s.height(), 1.75f);
 }
 
-TEST(Skeleton, StandardBodyHas57JointsAnd103Dof) {
+TEST(Skeleton, StandardBodyHas57JointsAnd105Dof) {
   const Skeleton& s = builtin::skeleton();
   EXPECT_EQ(s.size(), 57);
-  EXPECT_EQ(s.dof_count(), 103);
+  EXPECT_EQ(s.dof_count(), 105);
   EXPECT_EQ(s.parent(0), -1);
   for (int j = 1; j < s.size(); ++j) EXPECT_LT(s.parent(j), j) << s.name(j);
 }

@@ -179,7 +179,7 @@ TEST(Cli, SkeletonJsonListsEveryJoint) {
     dof += j["dof"].get<int>();
     EXPECT_TRUE(j["limits"].contains("type"));
   }
-  EXPECT_EQ(dof, 103);
+  EXPECT_EQ(dof, 105);
   EXPECT_TRUE(doc["joints"][0]["parent"].is_null());
   EXPECT_EQ(doc["joints"][0]["name"], "humanoid_root");
 }

@@ -156,7 +156,7 @@ TEST(JointChannels, AnglesWithinLimitsRoundTrip) {
   EXPECT_THROW(JointChannels(s, unknown), Error);
   const std::array<std::string_view, 4> names = {"r_thumb1", "r_thumb2", "r_index1", "vc4"};
   const JointChannels c(s, names);
-  EXPECT_EQ(c.channels(), 2 + 1 + 2 + 3);
+  EXPECT_EQ(c.channels(), 3 + 1 + 2 + 3);
   std::vector<Quat> local(s.size(), Quat::Identity());
   std::array<float, kMaxChannels> a{}, back{};
   std::mt19937 rng(5);
