@@ -234,6 +234,9 @@ struct Candidate {
   float shoulder_margin = 1.0f;  // signed limit margins (ReachCone::margin): >= 0 within the limits
   float wrist_margin = 1.0f;
   float margin = 1.0f;  // the smaller of both
+  // Radians the wrist's rotation lies outside its limits (cone plus twist), about how far the clamped hand
+  // orientation will be from the goal; computed only when the wrist is out of its limits.
+  float wrist_violation = 0.0f;
   bool feasible() const { return shoulder_ok && wrist_ok; }
 };
 
@@ -273,15 +276,18 @@ class ClosedForm {
       // candidates by the shoulder alone), so the wrist is not even looked at.
       c.wrist_ok = false;
       c.wrist_margin = -1.0f;
+      c.wrist_violation = kPi;
     } else if (goal_) {
       c.wrist = forearm_0_inverse_ * (turn.conjugate() * *goal_);
       c.wrist_margin = wrist_cone_.margin(c.wrist, &wrist_sector_);
       c.wrist_ok = c.wrist_margin >= 0.0f;
       c.margin = std::min(c.margin, c.wrist_margin);
+      c.wrist_violation = c.wrist_ok ? 0.0f : wrist_cone_.violation(c.wrist);
     } else {
       c.wrist = Quat::Identity();
       c.wrist_ok = true;
       c.wrist_margin = 1.0f;
+      c.wrist_violation = 0.0f;
     }
   }
 
@@ -301,6 +307,8 @@ class ClosedForm {
 bool better(const Candidate& a, const Candidate& b) {
   if (a.shoulder_ok != b.shoulder_ok) return a.shoulder_ok;
   if (!a.shoulder_ok) return a.shoulder_margin > b.shoulder_margin;
+  // Where the wrist cannot take the orientation, the swivel whose clamped hand comes nearest to it.
+  if (!a.wrist_ok && !b.wrist_ok) return a.wrist_violation < b.wrist_violation;
   return a.wrist_margin > b.wrist_margin;
 }
 
@@ -366,7 +374,7 @@ Candidate search_swivel(const ClosedForm& form, const ArmParameters& p, float ph
     }
   }
   float h = 0.5f * step;
-  for (int b = 0; b < p.search_bisections; ++b, h *= 0.5f) {
+  for (int b = 0; b < p.search_bisections && h > 1e-4f; ++b, h *= 0.5f) {
     for (const float sign : {1.0f, -1.0f}) {
       form.evaluate(phi_star + least_offset + sign * h, c);
       if (better(c, least)) {
@@ -416,7 +424,7 @@ Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi
   // cone, a jump to the nearest one that does is better than missing the target.
   if (!least.shoulder_ok) return search_swivel(form, p, phi_star);
   float h = 0.5f * max_step / static_cast<float>(n);
-  for (int b = 0; b < p.search_bisections; ++b, h *= 0.5f) {
+  for (int b = 0; b < p.search_bisections && h > 1e-4f; ++b, h *= 0.5f) {
     for (const float sign : {1.0f, -1.0f}) {
       const float phi = least.phi + sign * h;
       if (std::abs(wrap_angle(phi - previous)) > max_step) continue;

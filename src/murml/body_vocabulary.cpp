@@ -32,6 +32,7 @@ std::string format(double v) {
 template <class T>
 std::vector<std::string_view> names(const std::vector<T>& items) {
   std::vector<std::string_view> out;
+  out.reserve(items.size());
   for (const auto& i : items) out.push_back(i.name);
   return out;
 }

@@ -161,6 +161,10 @@ Event event_of(const bml::Feedback& f, int utterance) {
 void PreparedBlock::warn(const std::string& id, bml::WarningType type, const std::string& message,
                          const spec::SourceLocation& where) {
   diagnostics.push_back({spec::Severity::kWarning, where, message});
+  tell(id, type, message);
+}
+
+void PreparedBlock::tell(const std::string& id, bml::WarningType type, const std::string& message) {
   warnings.push_back(warning(id, type, message, block.character));
 }
 

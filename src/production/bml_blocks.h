@@ -52,6 +52,8 @@ struct PreparedBlock {
   // A warning about it: a diagnostic at `where` and the warningFeedback `id` of `type`.
   void warn(const std::string& id, bml::WarningType type, const std::string& message,
             const spec::SourceLocation& where);
+  // The warningFeedback alone, for a warning its diagnostics already hold.
+  void tell(const std::string& id, bml::WarningType type, const std::string& message);
   // How its utterance is validated (the engine queues it so; `coverbal check` checks it so).
   ValidationOptions validation(int rate) const {
     return {.rate = rate, .speech_starts = speech_starts, .speech_rates = speech_rates, .lasts = lasts};

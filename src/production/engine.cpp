@@ -109,6 +109,9 @@ struct Engine::Impl {
       u.merged = begins_now(b);
       u.held = b.preplan;
       block.diagnostics.clear();  // (moved into r above) what the changes say is added to it
+      // A gesture performed with the nearest orientation its arm can take: told as feedback too.
+      for (const ValidUtterance::LimitedGesture& g : queued->limited)
+        block.tell(b.id + ":" + g.id, bml::WarningType::kCannotCreateBehavior, g.message);
       for (const bml::ParameterChange& c : block.volumes)
         change_volume(c, block, r.utterance, now, bml, board);
       r.diagnostics.insert(r.diagnostics.end(), block.diagnostics.begin(), block.diagnostics.end());

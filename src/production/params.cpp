@@ -19,6 +19,7 @@ ProductionParams ProductionParams::from_json(std::string_view text, std::string_
     const auto pauses = section("pauses");
     const auto strokes = section("strokes");
     const auto transitions = section("transitions");
+    const auto orientation = section("orientation");
     p.stroke_offset = sync.number("stroke_offset", 0.0, 2.0);
     p.pause = pauses.number("between_phrases", 0.0, 5.0);
     p.lead_in = pauses.number("lead_in", 0.0, 5.0);
@@ -31,6 +32,7 @@ ProductionParams ProductionParams::from_json(std::string_view text, std::string_
     p.repeat_closure = strokes.number("repeat_closure", 0.0, 1.0);
     p.max_repetitions = strokes.integer("max_repetitions", 1, 100);
     p.direct_threshold = transitions.number("direct_threshold", 0.0, 10.0);
+    p.orientation_tolerance = orientation.number("tolerance", 0.0, 180.0);
     return p;
   });
 }

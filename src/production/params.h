@@ -19,7 +19,8 @@ struct ProductionParams {
   double static_duration = 0.25;  // s
   double repeat_closure = 0.04;   // m
   int max_repetitions = 8;
-  double direct_threshold = 0.6;  // s
+  double direct_threshold = 0.6;        // s
+  double orientation_tolerance = 15.0;  // degrees a reached palm or finger direction may be off unwarned
 
   // Reads the JSON of data/production/production.json; throws coverbal::Error naming the path of a missing,
   // mistyped or out-of-range value and of any unknown key.

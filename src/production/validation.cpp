@@ -6,6 +6,8 @@
 #include <string>
 
 #include "murml/resolver.h"
+#include "production/gesture_planner.h"
+#include "production/orientation_check.h"
 #include "speech/ssml.h"
 #include "speech/text.h"
 
@@ -113,6 +115,15 @@ Validation validate(spec::Utterance utterance, const Model::Parts& model, const 
   u->by_gesture.assign(u->spec.gestures.size(), nullptr);
   if (u->resolved.size() == u->spec.gestures.size()) {
     for (std::size_t k = 0; k < u->resolved.size(); ++k) u->by_gesture[k] = &u->resolved[k];
+  }
+  // What the arm cannot do is said before it is performed: orientations out of the joints' reach.
+  for (std::size_t k = 0; k < u->resolved.size(); ++k) {
+    const GesturePlan plan =
+        plan_gesture(u->resolved[k], static_cast<int>(k), model.production, model.body_vocabulary);
+    const std::size_t before = out.diagnostics.size();
+    check_orientations(u->resolved[k], plan, model, out.diagnostics);
+    for (std::size_t d = before; d < out.diagnostics.size(); ++d)
+      u->limited.push_back({plan.id, out.diagnostics[d].message});
   }
   out.utterance = std::move(u);
   return out;

@@ -47,6 +47,13 @@ struct ValidUtterance {
   std::vector<double> speech_starts;                      // ValidationOptions::speech_starts
   std::vector<int> speech_rates;                          // ValidationOptions::speech_rates
   std::optional<double> lasts;                            // ValidationOptions::lasts
+  // The warnings of production/orientation_check.h (also in the validation's diagnostics), by the gesture's
+  // id: a BML realizer tells them as warningFeedback too.
+  struct LimitedGesture {
+    std::string id;
+    std::string message;
+  };
+  std::vector<LimitedGesture> limited;
 };
 
 struct Validation {

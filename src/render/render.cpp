@@ -140,7 +140,9 @@ RenderResult render(const std::vector<fs::path>& inputs, const fs::path& outdir,
         [&] { io::write_wav(staging / "speech.wav", rec.audio, rec.sample_rate); },
         [&] { io::write_bvh(staging / "animation.bvh", s, rec.motion); },
         [&] { avatar::write_glb(staging / "animation.glb", s, rec.motion, rec.face); },
-        [&] { io::write_file_atomically(staging / "timeline.json", timeline_json(rec.timeline)); },
+        [&] {
+          io::write_file_atomically(staging / "timeline.json", timeline_json(rec.timeline, r.diagnostics));
+        },
         [&] { io::write_file_atomically(staging / "timeline.svg", timeline_svg(rec.timeline)); },
     };
     if (r.bml) {

@@ -16,7 +16,7 @@ double us(double t) { return std::round(t * 1e6) / 1e6; }
 
 }  // namespace
 
-std::string timeline_json(const Timeline& tl) {
+std::string timeline_json(const Timeline& tl, std::span<const spec::Diagnostic> diagnostics) {
   json doc;
   doc["fps"] = tl.fps;
   doc["duration"] = us(tl.duration);
@@ -78,6 +78,13 @@ std::string timeline_json(const Timeline& tl) {
   };
   doc["wrist_speed"] = {
       {"fps", tl.fps}, {"right", speeds(tl.right_wrist_speed)}, {"left", speeds(tl.left_wrist_speed)}};
+  json warnings = json::array();
+  for (const spec::Diagnostic& d : diagnostics) {
+    if (d.severity != spec::Severity::kWarning) continue;
+    warnings.push_back(
+        {{"file", d.where.file}, {"line", d.where.line}, {"column", d.where.column}, {"message", d.message}});
+  }
+  doc["warnings"] = warnings;
   return doc.dump(1) + "\n";
 }
 
@@ -139,7 +146,7 @@ std::string timeline_svg(const Timeline& tl) {
     std::string text = w.text;
     for (const auto& g : tl.gestures) {
       if (g.chunk != w.chunk) continue;
-      if (std::abs(g.affiliate_start - w.start) < 1e-6) text = "(" + text;
+      if (std::abs(g.affiliate_start - w.start) < 1e-6) text.insert(0, "(");
       if (std::abs(g.affiliate_end - w.end) < 1e-6) text += ")";
     }
     const double x = doc.to_x(panel, w.start);

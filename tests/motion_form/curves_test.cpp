@@ -19,11 +19,7 @@ using test::Rendered;
 const fs::path& scratch() { return test::scratch("coverbal-motion-form-test"); }
 
 Rendered render_text(const std::string& name, const std::string& murml) {
-  const fs::path input = scratch() / (name + ".xml");
-  std::ofstream(input) << murml;
-  Rendered r = test::render(input, scratch() / name);
-  EXPECT_EQ(r.run.status, 0) << r.run.out;
-  return r;
+  return test::render_text(scratch(), name, murml);
 }
 
 std::string cm(const Eigen::Vector3d& p) {

@@ -2,8 +2,11 @@
 // alone (forward kinematics of the built-in skeleton), as a user checking the output would.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Dense>
 #include <cmath>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +14,16 @@
 #include "../support/rendered.h"
 
 namespace coverbal::test {
+
+// `murml` written to FOLDER/NAME.xml and rendered into FOLDER/NAME (a failed render fails the test).
+inline Rendered render_text(const std::filesystem::path& folder, const std::string& name,
+                            const std::string& murml) {
+  const std::filesystem::path input = folder / (name + ".xml");
+  std::ofstream(input) << murml;
+  Rendered r = render(input, folder / name);
+  EXPECT_EQ(r.run.status, 0) << r.run.out;
+  return r;
+}
 
 // An utterance of one right-arm gesture on "this is how it goes" whose constraints are `constraints` (MURML
 // inside <parallel>); the stroke spans the affiliate.

@@ -1,0 +1,103 @@
+#include "production/orientation_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "body/pose.h"
+#include "ik/arm_ik.h"
+
+namespace coverbal::production {
+
+namespace {
+
+using body::Quat;
+using body::Vec3;
+
+float angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+
+std::string degrees(float radians) {
+  return std::to_string(static_cast<int>(std::lround(radians * body::kRadToDeg))) + "°";
+}
+
+// The wrist's place at `t` seconds into the stroke: through its start and its guiding strokes' end points.
+Vec3 wrist_at(const ArmStroke& s, double t) {
+  motor::Vec3d from = s.start;
+  double from_time = 0.0;
+  for (const motor::GuidingStroke& g : s.strokes) {
+    if (t <= g.end_time) {
+      const double u = g.end_time - from_time > 1e-9 ? (t - from_time) / (g.end_time - from_time) : 1.0;
+      return (from + (g.end_position - from) * std::clamp(u, 0.0, 1.0)).cast<float>();
+    }
+    from = g.end_position;
+    from_time = g.end_time;
+  }
+  return from.cast<float>();
+}
+
+const murml::ResolvedConstraint* orientation_constraint(const murml::ResolvedGesture& g, murml::Part part,
+                                                        spec::Slot slot) {
+  for (const auto& c : g.constraints) {
+    if (c.part == part && c.slot == slot) return &c;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+ReachedOrientation reach_orientation(const Model::Parts& model, spec::Arm arm, const Vec3& wrist,
+                                     const Quat& hand) {
+  const body::Skeleton& s = model.skeleton;
+  const ik::ArmModel arm_model = ik::ArmModel::build(s, arm, model.arm);
+  body::Pose pose(s);
+  std::vector<body::Transform> rest(s.size());
+  body::local_to_model(s, pose, rest);
+  ik::ArmGoal goal;
+  goal.wrist_position = wrist;
+  goal.hand_orientation = hand;
+  goal.has_orientation = true;
+  ik::solve_arm(arm_model, model.arm, rest[arm_model.torso], goal, pose.local);
+  std::vector<body::Transform> solved(s.size());
+  body::local_to_model(s, pose, solved);
+  const Quat reached = solved[arm_model.wrist].rotation;
+  const murml::BodyVocabulary& v = model.body_vocabulary;
+  ReachedOrientation r;
+  r.palm = reached * v.rest_palm(arm);
+  r.fingers = reached * v.rest_fingers(arm);
+  r.palm_error = angle_between(r.palm, hand * v.rest_palm(arm));
+  r.fingers_error = angle_between(r.fingers, hand * v.rest_fingers(arm));
+  return r;
+}
+
+void check_orientations(const murml::ResolvedGesture& gesture, const GesturePlan& plan,
+                        const Model::Parts& model, std::vector<spec::Diagnostic>& out) {
+  const float tolerance = static_cast<float>(model.production.orientation_tolerance * body::kDegToRad);
+  for (const ArmStroke& s : plan.arms) {
+    if (s.start_from_current || s.orientation.empty()) continue;
+    // The worst orientation of the stroke: one warning per arm.
+    ReachedOrientation worst;
+    for (const OrientationKey& k : s.orientation) {
+      const ReachedOrientation r = reach_orientation(model, s.arm, wrist_at(s, k.time), k.hand);
+      if (std::max(r.palm_error, r.fingers_error) > std::max(worst.palm_error, worst.fingers_error))
+        worst = r;
+    }
+    if (std::max(worst.palm_error, worst.fingers_error) <= tolerance) continue;
+    const murml::Part part = murml::part_of(s.arm);
+    const auto* palm = orientation_constraint(gesture, part, spec::Slot::kPalmOrientation);
+    const auto* fingers = orientation_constraint(gesture, part, spec::Slot::kExtFingerOrientation);
+    const auto* at = palm != nullptr ? palm : fingers;
+    const auto asked = [](const murml::ResolvedConstraint* c, const char* what) {
+      return std::string(what) + (c != nullptr && !c->value.empty() ? " " + c->value : " (by default)");
+    };
+    out.push_back({spec::Severity::kWarning, at != nullptr ? at->where : gesture.where,
+                   (plan.id.empty() ? std::string("the gesture") : "gesture '" + plan.id + "'") + ": the " +
+                       (s.arm == spec::Arm::kRight ? "right" : "left") +
+                       " hand cannot take the orientation asked (" + asked(palm, "palm") + ", " +
+                       asked(fingers, "fingers") +
+                       ") where its wrist is: the arm's joint limits leave the palm " +
+                       degrees(worst.palm_error) + " and the fingers " + degrees(worst.fingers_error) +
+                       " off; the nearest orientation is performed"});
+  }
+}
+
+}  // namespace coverbal::production
