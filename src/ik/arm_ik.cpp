@@ -263,8 +263,9 @@ class ClosedForm {
     sense_ = arm.outward * (f.v.dot(n.cross(f.u)) > 0.0f ? 1.0f : -1.0f) * arm.outward;
   }
 
-  // The closed form at swivel phi and its limit margins.
-  void evaluate(float phi, Candidate& c) const {
+  // The closed form at swivel phi and its limit margins; with `violation`, also how far the wrist is out of
+  // its limits (what ranks candidates when none is feasible; skipped where only feasibility counts).
+  void evaluate(float phi, Candidate& c, bool violation = false) const {
     const Quat turn = body::axis_angle(n_, sense_ * phi);
     c.phi = phi;
     c.shoulder = turn * shoulder_0_;
@@ -282,7 +283,7 @@ class ClosedForm {
       c.wrist_margin = wrist_cone_.margin(c.wrist, &wrist_sector_);
       c.wrist_ok = c.wrist_margin >= 0.0f;
       c.margin = std::min(c.margin, c.wrist_margin);
-      c.wrist_violation = c.wrist_ok ? 0.0f : wrist_cone_.violation(c.wrist);
+      c.wrist_violation = c.wrist_ok || !violation ? 0.0f : wrist_cone_.violation(c.wrist);
     } else {
       c.wrist = Quat::Identity();
       c.wrist_ok = true;
@@ -363,11 +364,11 @@ Candidate search_swivel(const ClosedForm& form, const ArmParameters& p, float ph
   }
   // Nothing feasible: the least violating sample, refined by a local descent.
   Candidate least;
-  form.evaluate(phi_star, least);
+  form.evaluate(phi_star, least, true);
   float least_offset = 0.0f;
   for (int k = 1 - half; k <= half; ++k) {
     const float offset = static_cast<float>(k) * step;
-    form.evaluate(phi_star + offset, c);
+    form.evaluate(phi_star + offset, c, true);
     if (better(c, least)) {
       least = c;
       least_offset = offset;
@@ -376,7 +377,7 @@ Candidate search_swivel(const ClosedForm& form, const ArmParameters& p, float ph
   float h = 0.5f * step;
   for (int b = 0; b < p.search_bisections && h > 1e-4f; ++b, h *= 0.5f) {
     for (const float sign : {1.0f, -1.0f}) {
-      form.evaluate(phi_star + least_offset + sign * h, c);
+      form.evaluate(phi_star + least_offset + sign * h, c, true);
       if (better(c, least)) {
         least = c;
         least_offset += sign * h;
@@ -407,14 +408,15 @@ Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi
     return from;
   }
   // The previous swivel is infeasible now: the nearest feasible swivel within max_step, else the least
-  // violating one there (a local ascent of the margin, which moves continuously with the goal).
+  // violating one there (a local descent of the violation, which moves continuously with the goal).
+  form.evaluate(previous, from, true);
   Candidate least = from;
   const int n = std::max(1, static_cast<int>(std::ceil(max_step / kStride)));
   Candidate inner[2] = {from, from};
   for (int i = 1; i <= n; ++i) {
     for (int side = 0; side < 2; ++side) {
       const float sign = side == 0 ? 1.0f : -1.0f;
-      form.evaluate(previous + sign * max_step * static_cast<float>(i) / static_cast<float>(n), c);
+      form.evaluate(previous + sign * max_step * static_cast<float>(i) / static_cast<float>(n), c, true);
       if (c.feasible()) return boundary(form, p, previous, inner[side], c);
       inner[side] = c;
       if (better(c, least)) least = c;
@@ -424,11 +426,13 @@ Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi
   // cone, a jump to the nearest one that does is better than missing the target.
   if (!least.shoulder_ok) return search_swivel(form, p, phi_star);
   float h = 0.5f * max_step / static_cast<float>(n);
-  for (int b = 0; b < p.search_bisections && h > 1e-4f; ++b, h *= 0.5f) {
+  // Frame by frame a twentieth of a degree is finer than any pose shows (and each step costs a limit test).
+  constexpr float kTrackingTolerance = 1e-3f;
+  for (int b = 0; b < p.search_bisections && h > kTrackingTolerance; ++b, h *= 0.5f) {
     for (const float sign : {1.0f, -1.0f}) {
       const float phi = least.phi + sign * h;
       if (std::abs(wrap_angle(phi - previous)) > max_step) continue;
-      form.evaluate(phi, c);
+      form.evaluate(phi, c, true);
       if (better(c, least)) {
         least = c;
         break;

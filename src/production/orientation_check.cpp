@@ -86,10 +86,15 @@ void check_orientations(const murml::ResolvedGesture& gesture, const GesturePlan
     const auto* palm = orientation_constraint(gesture, part, spec::Slot::kPalmOrientation);
     const auto* fingers = orientation_constraint(gesture, part, spec::Slot::kExtFingerOrientation);
     const auto* at = palm != nullptr ? palm : fingers;
+    // As written (a mirrored constraint keeps the dominant hand's words).
     const auto asked = [](const murml::ResolvedConstraint* c, const char* what) {
-      return std::string(what) + (c != nullptr && !c->value.empty() ? " " + c->value : " (by default)");
+      if (c == nullptr || c->value.empty()) return std::string(what) + " (by default)";
+      return std::string(what) + " " + c->value + (c->mirrored_from >= 0 ? " mirrored" : "");
     };
-    out.push_back({spec::Severity::kWarning, at != nullptr ? at->where : gesture.where,
+    // At the orientation where the user wrote it; a lexeme's (written in the gestuary) at the behaviour.
+    const spec::SourceLocation where =
+        at != nullptr && at->where.file == gesture.where.file ? at->where : gesture.where;
+    out.push_back({spec::Severity::kWarning, where,
                    (plan.id.empty() ? std::string("the gesture") : "gesture '" + plan.id + "'") + ": the " +
                        (s.arm == spec::Arm::kRight ? "right" : "left") +
                        " hand cannot take the orientation asked (" + asked(palm, "palm") + ", " +

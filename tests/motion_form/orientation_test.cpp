@@ -161,6 +161,26 @@ TEST(Orientation, ABmlBlockGetsTheWarningAsFeedback) {
   ASSERT_EQ(r.timeline["gestures"].size(), 1u);
 }
 
+// A lexeme's orientation is written in the gestuary: its warning is at the behaviour that asked for it, and
+// the other hand's, mirrored, says so.
+TEST(Orientation, ALexemesWarningIsAtItsBehaviour) {
+  const fs::path input = scratch() / "lexeme.xml";
+  std::ofstream(input) << R"(<bml xmlns="http://www.bml-initiative.org/bml/bml-1.0" id="bml1">
+  <speech id="s1"><text>This is <sync id="w"/> how it is.</text></speech>
+  <gesture id="g1" lexeme="POINT" mode="BOTH_HANDS" stroke="s1:w"/>
+</bml>)";
+  const test::Run c = test::run_coverbal("check " + input.string());
+  EXPECT_EQ(c.status, 0) << c.out;
+  // (POINT, the arm half stretched forward at shoulder height, is still 14-16 degrees off: docs/motor.md.)
+  for (const std::string hand : {"right hand", "left hand"}) {
+    EXPECT_NE(c.out.find("lexeme.xml:3:3: warning: gesture 'g1': the " + hand + " cannot take"),
+              std::string::npos)
+        << c.out;
+  }
+  EXPECT_NE(c.out.find("(palm PalmL mirrored, fingers DirA mirrored)"), std::string::npos) << c.out;
+  EXPECT_EQ(c.out.find("gestuary.xml"), std::string::npos) << c.out;
+}
+
 // `coverbal check` says the same before anything is performed (one rule for both).
 TEST(Orientation, CheckWarnsAsRenderDoes) {
   const fs::path input = scratch() / "stop_check.xml";
