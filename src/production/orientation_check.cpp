@@ -74,21 +74,25 @@ void check_orientations(const murml::ResolvedGesture& gesture, const GesturePlan
   const float tolerance = static_cast<float>(model.production.orientation_tolerance * body::kDegToRad);
   for (const ArmStroke& s : plan.arms) {
     if (s.start_from_current || s.orientation.empty()) continue;
+    const murml::Part part = murml::part_of(s.arm);
+    const auto* palm = orientation_constraint(gesture, part, spec::Slot::kPalmOrientation);
+    const auto* fingers = orientation_constraint(gesture, part, spec::Slot::kExtFingerOrientation);
+    // Only what was asked counts: a direction left open is the planner's default.
+    const auto error = [&](const ReachedOrientation& r) {
+      return std::max(palm != nullptr ? r.palm_error : 0.0f, fingers != nullptr ? r.fingers_error : 0.0f);
+    };
     // The worst orientation of the stroke: one warning per arm.
     ReachedOrientation worst;
     for (const OrientationKey& k : s.orientation) {
       const ReachedOrientation r = reach_orientation(model, s.arm, wrist_at(s, k.time), k.hand);
-      if (std::max(r.palm_error, r.fingers_error) > std::max(worst.palm_error, worst.fingers_error))
-        worst = r;
+      if (error(r) > error(worst)) worst = r;
     }
-    if (std::max(worst.palm_error, worst.fingers_error) <= tolerance) continue;
-    const murml::Part part = murml::part_of(s.arm);
-    const auto* palm = orientation_constraint(gesture, part, spec::Slot::kPalmOrientation);
-    const auto* fingers = orientation_constraint(gesture, part, spec::Slot::kExtFingerOrientation);
+    if (error(worst) <= tolerance) continue;
     const auto* at = palm != nullptr ? palm : fingers;
     // As written (a mirrored constraint keeps the dominant hand's words).
     const auto asked = [](const murml::ResolvedConstraint* c, const char* what) {
-      if (c == nullptr || c->value.empty()) return std::string(what) + " (by default)";
+      if (c == nullptr) return std::string(what) + " (by default)";
+      if (c->dynamic || c->value.empty()) return std::string(what) + " (as its movement turns it)";
       return std::string(what) + " " + c->value + (c->mirrored_from >= 0 ? " mirrored" : "");
     };
     // At the orientation where the user wrote it; a lexeme's (written in the gestuary) at the behaviour.
