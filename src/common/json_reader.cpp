@@ -446,6 +446,26 @@ std::vector<std::pair<std::string, JsonValue>> JsonObject::entries() const {
   return out;
 }
 
+namespace {
+
+void mark_read(JsonNode& node) {
+  for (JsonMember& m : node.members) {
+    m.asked = true;
+    mark_read(m.value);
+  }
+  for (JsonNode& item : node.items) mark_read(item);
+}
+
+}  // namespace
+
+void JsonObject::leave_rest() const {
+  for (JsonMember& m : node_->members) {
+    if (m.asked) continue;
+    m.asked = true;
+    mark_read(m.value);
+  }
+}
+
 void JsonObject::finish() const { check_asked(*node_, source_, path_); }
 
 JsonObject JsonObject::object(std::string_view key) const { return at(key).object(); }

@@ -136,6 +136,9 @@ class JsonObject {
   // Every member of an object whose keys are data (a table from names to values), in the byte order of the
   // keys; all of them count as read.
   std::vector<std::pair<std::string, JsonValue>> entries() const;
+  // For a loader that reads a part of a file another loader reads whole (and checks): every member not
+  // asked for yet, and everything inside it, counts as read.
+  void leave_rest() const;
   // Fails on the first member (in key order) that was not asked for:
   // "<path>.<key>: unknown key (expected <the keys asked for>)".
   void finish() const;

@@ -93,6 +93,24 @@ TEST(JsonReader, AForgottenFinishStillFailsOnceTheLoaderReturns) {
             "t.json: typo: unknown key (expected a)");
 }
 
+TEST(JsonReader, LeaveRestLeavesTheUnaskedToAnotherLoader) {
+  // What was not asked, and everything inside it, counts as read; what was asked is still checked.
+  EXPECT_EQ(error_of(R"({"a": {"x": 1, "y": {"deep": [{"z": 1}]}}, "b": [{"c": 2}], "d": 3})",
+                     [](const JsonObject& root) {
+                       const JsonObject a = root.object("a");
+                       a.number("x", 0, 9);
+                       a.leave_rest();
+                       root.leave_rest();
+                     }),
+            "");
+  EXPECT_EQ(error_of(R"({"a": [{"x": 1, "typo": 2}], "b": 3})",
+                     [](const JsonObject& root) {
+                       root.array("a")[0].object().number("x", 0, 9);
+                       root.leave_rest();
+                     }),
+            "t.json: a[0].typo: unknown key (expected x)");
+}
+
 TEST(JsonReader, OptionalKeysAndCommentsCountAsKnown) {
   auto load = [](const JsonObject& root) {
     root.comment("description");

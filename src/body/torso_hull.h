@@ -1,0 +1,68 @@
+// The torso as a body the arms must stay out of: the lofted rings of the avatar's torso
+// (data/avatar/body.json, the surface the viewer shows), each carried by its joint, and the radii of the
+// arm's capsules there. Constant and shared; TorsoHullPose places it in one frame of one agent.
+#pragma once
+
+#include <array>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "body/math.h"
+#include "body/pose.h"
+#include "body/skeleton.h"
+
+namespace coverbal::body {
+
+struct TorsoHull {
+  static constexpr int kMaxRings = 16;
+  static constexpr int kAngles = 64;  // the ring's radius is tabulated at this many polar angles
+
+  struct Ring {
+    int joint = -1;
+    Vec3 offset = Vec3::Zero();  // from the joint, in its frame (the body frame at rest)
+    float height = 0.0f;         // of the ring's centre at rest, metres
+    // Distance from the centre to the superellipse in the ring's plane (x left, z forward) at polar angle
+    // k * 2 pi / kAngles from +x towards +z, one entry more closing the circle.
+    std::array<float, kAngles + 1> radius{};
+  };
+  std::vector<Ring> rings;  // bottom to top, heights increasing
+  // The arm's capsules (body.json's {s}_shoulder - {s}_elbow and {s}_elbow - {s}_wrist): their radius at
+  // the proximal and the distal joint.
+  std::array<float, 2> upper_arm_radius{0.0f, 0.0f};
+  std::array<float, 2> forearm_radius{0.0f, 0.0f};
+
+  bool empty() const { return rings.empty(); }
+
+  // Reads the torso and the arm capsules of data/avatar/body.json (the rest of the file is the avatar's).
+  // Throws coverbal::Error naming the path of a missing or malformed value, a joint the skeleton lacks,
+  // rings that do not rise, and more than kMaxRings rings.
+  static TorsoHull from_body_json(std::string_view json, const Skeleton& skeleton,
+                                  std::string_view source = "avatar/body.json");
+};
+
+// The hull in one frame: each ring where its joint carries it. Nothing is allocated.
+class TorsoHullPose {
+ public:
+  TorsoHullPose() = default;
+  explicit TorsoHullPose(const TorsoHull& hull) : hull_(&hull) {}
+
+  // Places the rings from the model transforms of the frame (at least their joints must be current).
+  void update(std::span<const Transform> model);
+
+  const TorsoHull* hull() const { return hull_; }
+  // Signed distance in metres from the torso's surface to p (model space), measured from the torso's axis
+  // in the plane of the rings: negative inside. Above the top ring and below the bottom one: +infinity.
+  float clearance(const Vec3& p) const;
+
+ private:
+  const TorsoHull* hull_ = nullptr;
+  int count_ = 0;
+  mutable int hint_ = 0;  // the ring the last query found itself above (a starting point, nothing more)
+  std::array<Vec3, TorsoHull::kMaxRings> centre_{};
+  std::array<Vec3, TorsoHull::kMaxRings> rise_{};  // from each ring's centre to the next one's
+  // The ring plane's axes in model space (the joint's x and z): a point's coordinates in the ring's frame.
+  std::array<Vec3, TorsoHull::kMaxRings> x_axis_{}, z_axis_{};
+};
+
+}  // namespace coverbal::body
