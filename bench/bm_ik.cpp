@@ -23,6 +23,7 @@ struct Goals {
   const ArmParameters& p = bench::model().arm;
   ArmModel arm = ArmModel::build(s, Arm::kRight, p);
   body::Transform torso;
+  body::TorsoHullPose hull{bench::model().torso_hull};  // the torso the arm stays out of, as engines solve
   std::vector<ArmSample> samples;
 
   Goals() {
@@ -30,6 +31,7 @@ struct Goals {
     std::vector<body::Transform> model(s.size());
     body::local_to_model(s, pose, model);
     torso = model[arm.torso];
+    hull.update(model);
     std::mt19937 rng(42);
     while (samples.size() < 1024) {
       ArmSample a = sample_arm(arm, p, torso, rng);
@@ -50,21 +52,28 @@ void report_accuracy(benchmark::State& state, double sum_pos, double max_pos, do
   state.counters["unreached_pct"] = 100.0 * failed / n;
 }
 
+// The solver alone (range(0) = 0, comparable with KDL's below, which knows no torso) and as engines solve,
+// keeping the arm out of the avatar's torso (range(0) = 1).
 void BM_ArmIK(benchmark::State& state) {
   const Goals& g = Goals::get();
+  const body::TorsoHullPose* hull = state.range(0) != 0 ? &g.hull : nullptr;
   body::Pose pose(g.s);
   std::size_t i = 0;
   for (auto _ : state) {
     ArmGoal goal = g.samples[i++ & 1023].goal;
+    goal.torso_hull = hull;
     const ArmSolution sol = solve_arm(g.arm, g.p, g.torso, goal, pose.local);
     benchmark::DoNotOptimize(sol);
     benchmark::DoNotOptimize(pose.local.data());
   }
   // Accuracy over the goal set (outside the timed loop).
   double sum_pos = 0, max_pos = 0, sum_rot = 0;
-  int failed = 0, searched = 0;
+  int failed = 0, searched = 0, contact = 0;
   for (const ArmSample& a : g.samples) {
-    const ArmSolution sol = solve_arm(g.arm, g.p, g.torso, a.goal, pose.local);
+    ArmGoal goal = a.goal;
+    goal.torso_hull = hull;
+    const ArmSolution sol = solve_arm(g.arm, g.p, g.torso, goal, pose.local);
+    if (sol.status & kTorsoContact) ++contact;
     sum_pos += sol.position_error;
     max_pos = std::max<double>(max_pos, sol.position_error);
     sum_rot += sol.orientation_error;
@@ -73,8 +82,9 @@ void BM_ArmIK(benchmark::State& state) {
   }
   report_accuracy(state, sum_pos, max_pos, sum_rot, 1024, failed);
   state.counters["swivel_searched_pct"] = 100.0 * searched / 1024;
+  if (hull) state.counters["torso_contact_pct"] = 100.0 * contact / 1024;
 }
-BENCHMARK(BM_ArmIK);
+BENCHMARK(BM_ArmIK)->ArgName("torso")->Arg(0)->Arg(1);
 
 // The per-frame case: each goal a small step from the last (a wrist path at 60 fps), the previous
 // frame's swivel as the hint.
@@ -95,6 +105,7 @@ void BM_ArmIK_Tracking(benchmark::State& state) {
   for (auto _ : state) {
     ArmGoal goal = path[i++ % path.size()];
     goal.previous_swivel = swivel;
+    goal.torso_hull = &g.hull;
     const ArmSolution sol = solve_arm(g.arm, g.p, g.torso, goal, pose.local);
     swivel = sol.swivel;
     benchmark::DoNotOptimize(pose.local.data());

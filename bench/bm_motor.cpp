@@ -117,14 +117,14 @@ struct Scene {
 void BM_AgentFrame(benchmark::State& state) {
   const body::Skeleton& s = bench::model().skeleton;
   const Scene scene(s);
-  auto agent =
-      std::make_unique<Agent>(s, bench::model().motor, bench::model().trajectory, bench::model().arm);
+  auto agent = std::make_unique<Agent>(s, bench::model().motor, bench::model().trajectory, bench::model().arm,
+                                       &bench::model().torso_hull);
   scene.add_to(*agent);
   // Start in the middle of the gesture: from here on every LMP is running.
   double t = 0.0;
   for (; t < 1.2; t += 1.0 / 60.0) agent->update(t);
   const double start = t;
-  long frames = 0, reached = 0, limited = 0;
+  long frames = 0, reached = 0, limited = 0, contact = 0;
   for (auto _ : state) {
     agent->update(t);
     benchmark::DoNotOptimize(agent->model().data());
@@ -132,12 +132,14 @@ void BM_AgentFrame(benchmark::State& state) {
       const ik::ArmSolution& sol = agent->arm(side).last_solution();
       reached += sol.reached();
       limited += (sol.status & (ik::kSwivelLimited | ik::kOrientationLimited)) != 0;
+      contact += (sol.status & ik::kTorsoContact) != 0;
     }
     ++frames;
     t += 1.0 / 240.0;
     if (t > Scene::kLength - 0.2) {  // replay the stroke phase
       state.PauseTiming();
-      agent = std::make_unique<Agent>(s, bench::model().motor, bench::model().trajectory, bench::model().arm);
+      agent = std::make_unique<Agent>(s, bench::model().motor, bench::model().trajectory, bench::model().arm,
+                                      &bench::model().torso_hull);
       scene.add_to(*agent);
       for (t = 0.0; t < start; t += 1.0 / 60.0) agent->update(t);
       state.ResumeTiming();
@@ -146,6 +148,8 @@ void BM_AgentFrame(benchmark::State& state) {
     while (agent->events().pop(&e)) benchmark::DoNotOptimize(e);
   }
   state.counters["joints"] = s.size();
+  state.counters["torso_contact_pct"] =
+      frames ? 50.0 * static_cast<double>(contact) / static_cast<double>(frames) : 0.0;
   state.counters["ik_limited_pct"] =
       frames ? 50.0 * static_cast<double>(limited) / static_cast<double>(frames) : 0.0;
   state.counters["ik_reached_pct"] =

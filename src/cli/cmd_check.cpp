@@ -58,7 +58,7 @@ int run() {
       // BML: read, scheduled and translated as the engine does (production/bml_blocks.h), then validated.
       // An agent at rest, as a new engine's (the movements' phases are estimated from where its hands are).
       const Model::Parts& parts = model->parts();
-      const motor::Agent agent(parts.skeleton, parts.motor, parts.trajectory, parts.arm);
+      const motor::Agent agent(parts.skeleton, parts.motor, parts.trajectory, parts.arm, &parts.torso_hull);
       production::PreparedBlock block =
           production::BmlBlocks(parts).prepare(input.bytes, input.name, voice, rate, agent);
       diagnostics.insert(diagnostics.end(), block.diagnostics.begin(), block.diagnostics.end());

@@ -95,6 +95,20 @@ ArmParameters ArmParameters::from_json(std::string_view text, std::string_view s
       protraction_to.fail("must exceed protraction_from");
     }
 
+    const auto collision = root.object("collision");
+    collision.comment("description");
+    p.collision_contact = f(collision.number("contact", 0.0, 0.1));
+    auto fractions = [&](const char* key, std::array<float, ArmParameters::kMaxCollisionPoints>& out) {
+      const auto list = collision.array(key);
+      if (list.size() > out.size()) list.fail("takes at most " + std::to_string(out.size()) + " points");
+      int count = 0;
+      for (const auto value : list) out[count++] = f(value.number(0.0, 1.0));
+      return count;
+    };
+    p.upper_arm_points = fractions("upper_arm", p.upper_arm_fraction);
+    p.forearm_points = fractions("forearm", p.forearm_fraction);
+    collision.finish();
+
     const auto search = root.object("search");
     search.comment("description");
     p.search_samples = search.integer("samples", 8, 720);
@@ -237,7 +251,21 @@ struct Candidate {
   // Radians the wrist's rotation lies outside its limits (cone plus twist), about how far the clamped hand
   // orientation will be from the goal; computed only when the wrist is out of its limits.
   float wrist_violation = 0.0f;
-  bool feasible() const { return shoulder_ok && wrist_ok; }
+  // Torso avoidance: the deepest and the summed penetration of the arm's tested points into the torso
+  // beyond each point's limb radius (metres; 0 when out of it); clear when the deepest is within contact.
+  bool clear = true;
+  float penetration = 0.0f;
+  float penetration_sum = 0.0f;
+  bool feasible() const { return shoulder_ok && clear && wrist_ok; }
+};
+
+// The arm's points tested against the torso, in model space, for one solve.
+struct Collision {
+  const body::TorsoHullPose* hull = nullptr;
+  const ArmParameters* params = nullptr;
+  Quat to_model = Quat::Identity();  // the clavicle's model rotation: the closed form's frame to model space
+  Vec3 shoulder = Vec3::Zero(), wrist = Vec3::Zero();
+  std::array<float, 2> upper_radius{}, forearm_radius{};
 };
 
 // The arm at swivel phi is the arm at swivel 0 turned rigidly by phi about the shoulder-wrist axis n: the
@@ -246,11 +274,12 @@ struct Candidate {
 class ClosedForm {
  public:
   ClosedForm(const ArmModel& arm, const Vec3& n, const SwivelFrame& f, float cos_a, float sin_a,
-             const Quat& elbow, const Quat* goal)
+             const Quat& elbow, const Quat* goal, const Collision* collision)
       : shoulder_cone_(arm.skeleton->cone(arm.shoulder)),
         wrist_cone_(arm.skeleton->cone(arm.wrist)),
         n_(n),
-        goal_(goal) {
+        goal_(goal),
+        collision_(collision) {
     const Vec3 e = cos_a * n + sin_a * f.u;  // upper arm direction at phi = 0
     const Vec3 h = f.u.cross(n);             // elbow hinge axis: normal of the arm's plane
     body::Mat3 m;
@@ -261,6 +290,16 @@ class ClosedForm {
     forearm_0_inverse_ = (shoulder_0_ * elbow).conjugate();
     // The swivel frame's v is outward * (n x u): positive phi turns about n by outward * phi.
     sense_ = arm.outward * (f.v.dot(n.cross(f.u)) > 0.0f ? 1.0f : -1.0f) * arm.outward;
+    if (collision_) {
+      // The elbow at phi = 0 relative to the shoulder, in model space, split along and across n: turning by
+      // phi turns the part across n.
+      const Vec3 n_model = collision_->to_model * n;
+      const Vec3 e = collision_->to_model * (shoulder_0_ * (arm.upper_axis * arm.upper_length));
+      along_ = n_model * n_model.dot(e);
+      across_ = e - along_;
+      across_normal_ = n_model.cross(across_);
+      inverse_upper_length_ = 1.0f / arm.upper_length;
+    }
   }
 
   // The closed form at swivel phi and its limit margins; with `violation`, also how far the wrist is out of
@@ -290,13 +329,55 @@ class ClosedForm {
       c.wrist_margin = 1.0f;
       c.wrist_violation = 0.0f;
     }
+    c.clear = true;
+    c.penetration = c.penetration_sum = 0.0f;
+    // The torso only where it can decide: with the shoulder within its limits (the fallbacks rank others by
+    // the shoulder alone), and, where only feasibility counts, with the wrist within its limits too.
+    if (collision_ && c.shoulder_ok && (c.wrist_ok || violation)) {
+      // The turn's angle from its half-angle quaternion: cos = 2 w^2 - 1, sin = 2 w (v . n).
+      touch(2.0f * turn.w() * turn.w() - 1.0f, 2.0f * turn.w() * turn.vec().dot(n_), violation, c);
+      c.margin =
+          std::min(c.margin, (collision_->params->collision_contact - c.penetration) * inverse_upper_length_);
+    }
   }
 
  private:
   const body::ReachCone& shoulder_cone_;
   const body::ReachCone& wrist_cone_;
   Vec3 n_;
+  // How far the arm turned about n from phi = 0 (by the angle of this cosine and sine) lies inside the torso.
+  // With `whole` false (only feasibility counts) it stops at the first point deeper than contact.
+  void touch(float cos_turn, float sin_turn, bool whole, Candidate& c) const {
+    const Collision& k = *collision_;
+    const ArmParameters& p = *k.params;
+    const Vec3 elbow = k.shoulder + along_ + cos_turn * across_ + sin_turn * across_normal_;
+    // False once the arm is known not to be clear and no more is needed.
+    auto test = [&](const Vec3& point, float radius) {
+      const float depth = radius - k.hull->clearance(point);
+      if (depth > 0.0f) {
+        c.penetration = std::max(c.penetration, depth);
+        c.penetration_sum += depth;
+      }
+      return whole || c.penetration <= p.collision_contact;
+    };
+    bool go = test(elbow, std::max(k.upper_radius[1], k.forearm_radius[0]));
+    for (int i = 0; go && i < p.upper_arm_points; ++i) {
+      const float t = p.upper_arm_fraction[i];
+      go = test(k.shoulder + t * (elbow - k.shoulder),
+                k.upper_radius[0] + t * (k.upper_radius[1] - k.upper_radius[0]));
+    }
+    for (int i = 0; go && i < p.forearm_points; ++i) {
+      const float t = p.forearm_fraction[i];
+      go = test(elbow + t * (k.wrist - elbow),
+                k.forearm_radius[0] + t * (k.forearm_radius[1] - k.forearm_radius[0]));
+    }
+    c.clear = c.penetration <= p.collision_contact;
+  }
+
   const Quat* goal_;
+  const Collision* collision_;
+  Vec3 along_ = Vec3::Zero(), across_ = Vec3::Zero(), across_normal_ = Vec3::Zero();
+  float inverse_upper_length_ = 0.0f;
   Quat shoulder_0_, forearm_0_inverse_;
   float sense_ = 1.0f;
   // Successive evaluations are at nearby swivels: each cone's last sector is tried first.
@@ -308,6 +389,12 @@ class ClosedForm {
 bool better(const Candidate& a, const Candidate& b) {
   if (a.shoulder_ok != b.shoulder_ok) return a.shoulder_ok;
   if (!a.shoulder_ok) return a.shoulder_margin > b.shoulder_margin;
+  // Then the torso: an arm out of it before any orientation, else the least deep in it (differences within
+  // a millimetre do not count: there the orientation decides).
+  if (a.clear != b.clear) return a.clear;
+  constexpr float kPenetrationTie = 1e-3f;
+  if (!a.clear && std::abs(a.penetration_sum - b.penetration_sum) > kPenetrationTie)
+    return a.penetration_sum < b.penetration_sum;
   // Where the wrist cannot take the orientation, the swivel whose clamped hand comes nearest to it.
   if (!a.wrist_ok && !b.wrist_ok) return a.wrist_violation < b.wrist_violation;
   return a.wrist_margin > b.wrist_margin;
@@ -317,12 +404,12 @@ bool better(const Candidate& a, const Candidate& b) {
 // continuous limit margin; returns the feasible end, within 1e-4 rad of the boundary or after the
 // configured number of steps.
 Candidate boundary(const ClosedForm& form, const ArmParameters& p, float phi_star, const Candidate& out,
-                   Candidate in) {
+                   Candidate in, float tolerance = 1e-4f) {
   float a = out.phi - phi_star, fa = out.margin;
   float b = in.phi - phi_star, fb = in.margin;
   int side = 0;
   Candidate c;
-  for (int k = 0; k < p.search_bisections && std::abs(b - a) > 1e-4f; ++k) {
+  for (int k = 0; k < p.search_bisections && std::abs(b - a) > tolerance; ++k) {
     float m = (fb - fa) != 0.0f ? b - fb * (b - a) / (fb - fa) : 0.5f * (a + b);
     // Keep the step strictly inside the bracket (regula falsi can stall on an end).
     const float lo = std::min(a, b), hi = std::max(a, b), eps = 1e-3f * (hi - lo);
@@ -396,13 +483,15 @@ Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi
   const float delta = body::clampf(wrap_angle(phi_star - previous), -max_step, max_step);
   // A stride shorter than any feasible interval of interest: the way is checked at this resolution.
   constexpr float kStride = 1.0f * body::kDegToRad;
+  // Frame by frame a twentieth of a degree is finer than any pose shows (and each step costs a limit test).
+  constexpr float kTrackingTolerance = 1e-3f;
   Candidate from, c;
   form.evaluate(previous, from);
   if (from.feasible()) {
     const int n = std::max(1, static_cast<int>(std::ceil(std::abs(delta) / kStride)));
     for (int i = 1; i <= n; ++i) {
       form.evaluate(previous + delta * static_cast<float>(i) / static_cast<float>(n), c);
-      if (!c.feasible()) return boundary(form, p, previous, c, from);
+      if (!c.feasible()) return boundary(form, p, previous, c, from, kTrackingTolerance);
       from = c;
     }
     return from;
@@ -417,7 +506,7 @@ Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi
     for (int side = 0; side < 2; ++side) {
       const float sign = side == 0 ? 1.0f : -1.0f;
       form.evaluate(previous + sign * max_step * static_cast<float>(i) / static_cast<float>(n), c, true);
-      if (c.feasible()) return boundary(form, p, previous, inner[side], c);
+      if (c.feasible()) return boundary(form, p, previous, inner[side], c, kTrackingTolerance);
       inner[side] = c;
       if (better(c, least)) least = c;
     }
@@ -425,19 +514,28 @@ Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi
   // The wrist position comes first: where no swivel within reach of the last one keeps the shoulder in its
   // cone, a jump to the nearest one that does is better than missing the target.
   if (!least.shoulder_ok) return search_swivel(form, p, phi_star);
-  float h = 0.5f * max_step / static_cast<float>(n);
-  // Frame by frame a twentieth of a degree is finer than any pose shows (and each step costs a limit test).
-  constexpr float kTrackingTolerance = 1e-3f;
-  for (int b = 0; b < p.search_bisections && h > kTrackingTolerance; ++b, h *= 0.5f) {
-    for (const float sign : {1.0f, -1.0f}) {
-      const float phi = least.phi + sign * h;
-      if (std::abs(wrap_angle(phi - previous)) > max_step) continue;
-      form.evaluate(phi, c, true);
-      if (better(c, least)) {
-        least = c;
-        break;
-      }
+  // A local descent from there: a step of the tolerance either way tells whether (and which way) it still
+  // descends, then steps doubling that way while they do. Frame after frame the least violating swivel moves
+  // little, so most frames end after the first two probes.
+  const auto within = [&](float phi) { return std::abs(wrap_angle(phi - previous)) <= max_step; };
+  float way = 0.0f;
+  for (const float sign : {1.0f, -1.0f}) {
+    const float phi = least.phi + sign * kTrackingTolerance;
+    if (!within(phi)) continue;
+    form.evaluate(phi, c, true);
+    if (better(c, least)) {
+      least = c;
+      way = sign;
+      break;
     }
+  }
+  float step = 2.0f * kTrackingTolerance;
+  for (int b = 0; way != 0.0f && b < p.search_bisections; ++b, step *= 2.0f) {
+    const float phi = least.phi + way * step;
+    if (!within(phi)) break;
+    form.evaluate(phi, c, true);
+    if (!better(c, least)) break;
+    least = c;
   }
   return least;
 }
@@ -498,7 +596,20 @@ ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::T
   }
   sol.requested_swivel = phi_star;
 
-  const ClosedForm form(arm, n, frame, cos_a, sin_a, elbow, goal.has_orientation ? &goal_local : nullptr);
+  Collision collision;
+  const bool avoid = goal.torso_hull && goal.torso_hull->hull() && !goal.torso_hull->hull()->empty();
+  if (avoid) {
+    const body::TorsoHull& hull = *goal.torso_hull->hull();
+    collision = {goal.torso_hull,
+                 &p,
+                 clavicle_model,
+                 shoulder_position,
+                 shoulder_position + clavicle_model * (n * reach),
+                 hull.upper_arm_radius,
+                 hull.forearm_radius};
+  }
+  const ClosedForm form(arm, n, frame, cos_a, sin_a, elbow, goal.has_orientation ? &goal_local : nullptr,
+                        avoid ? &collision : nullptr);
   // A step of half a turn or more allows any swivel (and keeps the tracking's walk short); NaN means that.
   const float max_step =
       std::isnan(goal.max_swivel_step) ? kPi : std::clamp(goal.max_swivel_step, 1e-4f, kPi);
@@ -506,6 +617,8 @@ ArmSolution solve_arm(const ArmModel& arm, const ArmParameters& p, const body::T
                     ? track_swivel(form, p, phi_star, goal.previous_swivel, max_step)
                     : search_swivel(form, p, phi_star);
   if (std::abs(wrap_angle(c.phi - phi_star)) > 1e-6f) sol.status |= kSwivelLimited;
+  if (!c.clear) sol.status |= kTorsoContact;
+  sol.penetration = c.penetration;
   sol.swivel = wrap_angle(c.phi);
 
   Quat shoulder = c.shoulder;

@@ -12,6 +12,7 @@
 
 #include <coverbal/spec.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -21,6 +22,7 @@
 #include "body/math.h"
 #include "body/pose.h"
 #include "body/skeleton.h"
+#include "body/torso_hull.h"
 
 namespace coverbal::ik {
 
@@ -48,9 +50,16 @@ struct ArmParameters {
   float clavicle_protraction_from = 0.30f, clavicle_protraction_to = 0.55f;
   int search_samples = 36;
   int search_bisections = 16;
+  // Torso avoidance: how deep a limb's surface may press into the torso, and the points tested besides the
+  // elbow (fractions along the upper arm from the shoulder and the forearm from the elbow).
+  static constexpr int kMaxCollisionPoints = 4;
+  float collision_contact = 0.012f;
+  int upper_arm_points = 1, forearm_points = 3;
+  std::array<float, kMaxCollisionPoints> upper_arm_fraction{0.75f};
+  std::array<float, kMaxCollisionPoints> forearm_fraction{0.25f, 0.5f, 0.75f};
 
-  // Reads the JSON of data/ik/arm.json; `source` names it in errors. Throws coverbal::Error naming the path of
-  // a missing, mistyped or out-of-range value, of one that would give NaN, and of any unknown key.
+  // Reads the JSON of data/ik/arm.json; `source` names it in errors. Throws coverbal::Error naming the path
+  // of a missing, mistyped or out-of-range value, of one that would give NaN, and of any unknown key.
   static ArmParameters from_json(std::string_view json, std::string_view source = "ik/arm.json");
 };
 
@@ -86,6 +95,9 @@ struct ArmGoal {
   // the feasible interval it is in, so no limit boundary can make it flip to another interval.
   float previous_swivel = std::numeric_limits<float>::quiet_NaN();
   float max_swivel_step = 4.0f * body::kDegToRad;
+  // The torso in this frame (model space, as the torso transform): the swivel keeps the arm out of it.
+  // nullptr: no torso avoidance.
+  const body::TorsoHullPose* torso_hull = nullptr;
 };
 
 // What the solver had to give up, as flags; kReached when the goal was met exactly.
@@ -98,6 +110,8 @@ enum ArmStatus : std::uint8_t {
   kOrientationLimited = 1 << 3,  // the wrist's limits do not allow the hand orientation: nearest one taken
   kInvalidGoal = 1 << 4,         // nothing solved, `local` untouched: a non-finite goal or torso, or a pose
                                  // span that does not cover the skeleton
+  kTorsoContact = 1 << 5,        // no swivel the shoulder allows keeps the arm out of the torso: the least
+                                 // penetrating one taken
 };
 
 struct ArmSolution {
@@ -106,6 +120,7 @@ struct ArmSolution {
   float requested_swivel = 0.0f;   // the one given or estimated by Eq. 1
   float position_error = 0.0f;     // metres between the reached and the requested wrist position
   float orientation_error = 0.0f;  // radians between the reached and the requested hand orientation
+  float penetration = 0.0f;        // metres the arm's surface lies deepest inside the torso (0: outside)
   // The wrist position was reached (the orientation may still have been limited).
   bool reached() const { return (status & (kOutOfReach | kShoulderLimited | kInvalidGoal)) == 0; }
 };

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "body/pose.h"
+#include "body/torso_hull.h"
 #include "motor/arm_mcp.h"
 #include "motor/events.h"
 #include "motor/head_mcp.h"
@@ -18,8 +19,9 @@ namespace coverbal::motor {
 
 class Agent {
  public:
+  // `hull` (kept by the caller; nullptr: none) is the torso the arms stay out of.
   Agent(const body::Skeleton& skeleton, const MotorParams& params, const TrajectoryParams& trajectory,
-        const ik::ArmParameters& ik);
+        const ik::ArmParameters& ik, const body::TorsoHull* hull = nullptr);
   // Not copyable (as its ArmMcps).
   Agent(const Agent&) = delete;
   Agent& operator=(const Agent&) = delete;
@@ -51,6 +53,7 @@ class Agent {
   HeadMcp head_;
   KeyframeMcp keyframes_;
   EventQueue events_;
+  body::TorsoHullPose hull_;
   int torso_end_ = 0;  // joints [0, torso_end_) hold both arms' torso joints and none of the arms or neck
 };
 

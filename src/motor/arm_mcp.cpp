@@ -402,7 +402,7 @@ void ArmMcp::retract(Slot& s, double t0, const Vec3d& from, const Vec3d& from_ve
 }
 
 void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> local, EventQueue& events,
-                    const body::Vec3& body_origin) {
+                    const body::Vec3& body_origin, const body::TorsoHullPose* hull) {
   if (static_cast<int>(local.size()) != skeleton_.size()) return;
   if (!started_) {
     // The arm starts in its rest posture, held by the IK like the end of a retraction, so that every LMP
@@ -473,6 +473,7 @@ void ArmMcp::update(double t, const body::Transform& torso, std::span<Quat> loca
       goal.previous_swivel = swivel_;
       goal.max_swivel_step = static_cast<float>(std::max(1e-4, params_.max_swivel_rate * dt));
     }
+    goal.torso_hull = hull;
     solution_ = ik::solve_arm(arm_, ik_params_, torso, goal, local);
     // The swivel's rate from the last IK step, when that spans long enough (else the previous estimate),
     // at most the swivel's limit.

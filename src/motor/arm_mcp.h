@@ -106,8 +106,9 @@ class ArmMcp {
   // clavicle's parent) this frame; `local` all joints' local rotations, of which this arm's are rewritten.
   // Wrist positions are in the body frame, whose origin lies at `body_origin` in model space (the root's
   // translation from its rest: a stance lowers it, and the gestures go with it).
+  // `hull`, when given, is the torso in this frame: the IK keeps the arm out of it.
   void update(double t, const body::Transform& torso, std::span<body::Quat> local, EventQueue& events,
-              const body::Vec3& body_origin = body::Vec3::Zero());
+              const body::Vec3& body_origin = body::Vec3::Zero(), const body::TorsoHullPose* hull = nullptr);
 
   spec::Arm side() const { return arm_.side; }
   Limb limb() const { return limb_of(arm_.side); }

@@ -54,7 +54,7 @@ struct Engine::Impl {
       : model_ptr(checked(std::move(m))),
         model(model_ptr->parts()),
         options(checked(o)),
-        agent(model.skeleton, model.motor, model.trajectory, model.arm),
+        agent(model.skeleton, model.motor, model.trajectory, model.arm, &model.torso_hull),
         log(options.max_events, options.record_timeline),
         planner(model, options.on_planned),
         face(model),

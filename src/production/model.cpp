@@ -79,7 +79,9 @@ Model::Parts::Parts(const std::function<File(std::string_view)>& file)
       postures([&] {
         const File f = file("bml/postures.json");
         return bml::Postures::from_json(f.text, skeleton, f.name);
-      }()) {
+      }()),
+      // The avatar the writers and the viewer build is the built-in one (not a model file): so is its torso.
+      torso_hull(body::TorsoHull::from_body_json(data::file("avatar/body.json"), skeleton)) {
   for (int j = 0; j < skeleton.size(); ++j) joint_names.push_back(skeleton.name(j));
 }
 
@@ -142,7 +144,7 @@ std::shared_ptr<const Model> Model::build(const std::vector<ModelFile>& files,
   // limits, the eyes, the neck, the jaw's hinge — is checked by building an engine's body parts once, here:
   // a model that loads can drive any number of engines.
   try {
-    motor::Agent agent(parts->skeleton, parts->motor, parts->trajectory, parts->arm);
+    motor::Agent agent(parts->skeleton, parts->motor, parts->trajectory, parts->arm, &parts->torso_hull);
     production::FaceMixer face(*parts);
     const production::MotorDispatch dispatch(*parts, agent, face);
   } catch (const std::exception& e) {

@@ -13,6 +13,7 @@
 #include "bml/postures.h"
 #include "bml/targets.h"
 #include "body/skeleton.h"
+#include "body/torso_hull.h"
 #include "face/face_model.h"
 #include "ik/arm_ik.h"
 #include "motor/motor_params.h"
@@ -32,9 +33,10 @@ struct Model::Parts {
   murml::BodyVocabulary body_vocabulary;  // the vocabulary on the skeleton (both above)
   face::FaceModel face;
   production::ProductionParams production;
-  bml::Gestuary gestuary;  // BML's lexemes as MURML templates on the vocabulary
-  bml::Targets targets;    // the scene's targets an engine starts with
-  bml::Postures postures;  // the stances of postureShift on the skeleton
+  bml::Gestuary gestuary;      // BML's lexemes as MURML templates on the vocabulary
+  bml::Targets targets;        // the scene's targets an engine starts with
+  bml::Postures postures;      // the stances of postureShift on the skeleton
+  body::TorsoHull torso_hull;  // the avatar's torso, which the arms stay out of
   std::vector<std::string> joint_names;
 
   // A model file's text and the name errors give it ("skeleton.json", or the caller's path).

@@ -46,16 +46,20 @@ const murml::ResolvedConstraint* orientation_constraint(const murml::ResolvedGes
 }  // namespace
 
 ReachedOrientation reach_orientation(const Model::Parts& model, spec::Arm arm, const Vec3& wrist,
-                                     const Quat& hand) {
+                                     const Quat& hand, bool torso) {
   const body::Skeleton& s = model.skeleton;
   const ik::ArmModel arm_model = ik::ArmModel::build(s, arm, model.arm);
   body::Pose pose(s);
   std::vector<body::Transform> rest(s.size());
   body::local_to_model(s, pose, rest);
+  // As a performance solves it: out of the torso first.
+  body::TorsoHullPose hull(model.torso_hull);
+  hull.update(rest);
   ik::ArmGoal goal;
   goal.wrist_position = wrist;
   goal.hand_orientation = hand;
   goal.has_orientation = true;
+  goal.torso_hull = torso ? &hull : nullptr;
   ik::solve_arm(arm_model, model.arm, rest[arm_model.torso], goal, pose.local);
   std::vector<body::Transform> solved(s.size());
   body::local_to_model(s, pose, solved);
@@ -83,11 +87,19 @@ void check_orientations(const murml::ResolvedGesture& gesture, const GesturePlan
     };
     // The worst orientation of the stroke: one warning per arm.
     ReachedOrientation worst;
+    const OrientationKey* worst_key = nullptr;
     for (const OrientationKey& k : s.orientation) {
       const ReachedOrientation r = reach_orientation(model, s.arm, wrist_at(s, k.time), k.hand);
-      if (error(r) > error(worst)) worst = r;
+      if (error(r) > error(worst)) {
+        worst = r;
+        worst_key = &k;
+      }
     }
     if (error(worst) <= tolerance) continue;
+    // What forbids it: the joint limits alone, or keeping the arm out of the torso (the limits would allow
+    // it with the elbow in the body).
+    const bool torso = error(reach_orientation(model, s.arm, wrist_at(s, worst_key->time), worst_key->hand,
+                                               false)) <= tolerance;
     const auto* at = palm != nullptr ? palm : fingers;
     // As written (a mirrored constraint keeps the dominant hand's words).
     const auto asked = [](const murml::ResolvedConstraint* c, const char* what) {
@@ -102,8 +114,9 @@ void check_orientations(const murml::ResolvedGesture& gesture, const GesturePlan
                    (plan.id.empty() ? std::string("the gesture") : "gesture '" + plan.id + "'") + ": the " +
                        (s.arm == spec::Arm::kRight ? "right" : "left") +
                        " hand cannot take the orientation asked (" + asked(palm, "palm") + ", " +
-                       asked(fingers, "fingers") +
-                       ") where its wrist is: the arm's joint limits leave the palm " +
+                       asked(fingers, "fingers") + ") where its wrist is: " +
+                       (torso ? "with the arm kept out of the torso, its joint limits leave the palm "
+                              : "the arm's joint limits leave the palm ") +
                        degrees(worst.palm_error) + " and the fingers " + degrees(worst.fingers_error) +
                        " off; the nearest orientation is performed"});
   }

@@ -24,9 +24,10 @@ struct ReachedOrientation {
 };
 
 // The hand orientation `hand` (a body-frame rotation from the rest orientation) with the wrist at `wrist`
-// (body frame, metres), on the body at rest.
+// (body frame, metres), on the body at rest, the arm kept out of the torso as a performance keeps it (or,
+// with `torso` false, as if there were none).
 ReachedOrientation reach_orientation(const Model::Parts& model, spec::Arm arm, const body::Vec3& wrist,
-                                     const body::Quat& hand);
+                                     const body::Quat& hand, bool torso = true);
 
 // Appends a warning to `out` for every orientation of `plan` (planned from `gesture`) that is reached more
 // than the tolerance off. Orientations of strokes placed relative to wherever the hand is are not checked.

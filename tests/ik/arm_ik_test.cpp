@@ -368,3 +368,90 @@ TEST(ArmIk, EveryMistakeInTheParametersIsNamed) {
 
 }  // namespace
 }  // namespace coverbal::ik
+namespace coverbal::ik {
+namespace {
+
+// The deepest of the elbow and the arm's points (every 10% of the forearm, the upper arm's lower quarter)
+// inside the torso, beyond the capsules' radii.
+float arm_depth(Fixture& f, const body::TorsoHull& h, const body::TorsoHullPose& hp) {
+  body::local_to_model(f.s, f.pose, f.model);
+  const Vec3 sh = f.model[f.right.shoulder].translation, el = f.model[f.right.elbow].translation,
+             wr = f.model[f.right.wrist].translation;
+  float depth = 0.0f;
+  for (int k = 0; k <= 9; ++k) {
+    const float t = 0.1f * static_cast<float>(k);
+    depth = std::max(depth, h.forearm_radius[0] + t * (h.forearm_radius[1] - h.forearm_radius[0]) -
+                                hp.clearance(el + t * (wr - el)));
+  }
+  for (const float t : {0.75f, 0.875f}) {
+    depth = std::max(depth, h.upper_arm_radius[0] + t * (h.upper_arm_radius[1] - h.upper_arm_radius[0]) -
+                                hp.clearance(sh + t * (el - sh)));
+  }
+  return depth;
+}
+
+TEST(ArmIk, TheSwivelKeepsTheArmOutOfTheTorso) {
+  Fixture f;
+  const body::TorsoHull h = body::TorsoHull::from_body_json(data::file("avatar/body.json"), f.s);
+  body::TorsoHullPose hp(h);
+  hp.update(f.model);
+  // Hands in front of the stomach, near: Eq. 1's swivel puts the elbow into the torso's side.
+  for (const Vec3& w : {Vec3(0.0f, 1.064f, 0.2f), Vec3(-0.05f, 1.0f, 0.2f)}) {
+    ArmGoal g;
+    g.wrist_position = w;
+    f.pose = body::Pose(f.s);
+    solve_arm(f.right, f.p, f.torso, g, f.pose.local);
+    const float unguarded = arm_depth(f, h, hp);
+    g.torso_hull = &hp;
+    f.pose = body::Pose(f.s);
+    const ArmSolution sol = solve_arm(f.right, f.p, f.torso, g, f.pose.local);
+    EXPECT_TRUE(sol.reached());
+    EXPECT_FALSE(sol.status & kTorsoContact);
+    EXPECT_GT(unguarded, 0.04f);
+    EXPECT_LE(sol.penetration, f.p.collision_contact + 1e-4f);
+    EXPECT_LE(arm_depth(f, h, hp), f.p.collision_contact + 0.005f);
+    EXPECT_GT(sol.swivel, sol.requested_swivel);  // the elbow raised outwards
+    EXPECT_LE(f.worst_violation(), 1e-4f);
+  }
+  // Across the body to the left of the stomach: the shoulder allows no swivel out of the chest.
+  ArmGoal g;
+  g.wrist_position = Vec3(0.152f, 1.064f, 0.189f);
+  g.torso_hull = &hp;
+  const ArmSolution sol = solve_arm(f.right, f.p, f.torso, g, f.pose.local);
+  EXPECT_TRUE(sol.status & kTorsoContact);
+  EXPECT_GT(sol.penetration, f.p.collision_contact);
+  EXPECT_TRUE(sol.reached());
+}
+
+TEST(TorsoHull, ReadsTheAvatarsTorsoAndNamesWhatIsWrong) {
+  const body::Skeleton& s = builtin::skeleton();
+  const body::TorsoHull h = body::TorsoHull::from_body_json(data::file("avatar/body.json"), s);
+  EXPECT_GE(h.rings.size(), 2u);
+  EXPECT_GT(h.upper_arm_radius[0], h.forearm_radius[1]);
+  nlohmann::json doc = nlohmann::json::parse(data::file("avatar/body.json"));
+  auto fails = [&](const nlohmann::json& d, const std::string& message) {
+    try {
+      body::TorsoHull::from_body_json(d.dump(), s);
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
+  nlohmann::json d = doc;
+  d["torso"]["rings"][1]["joint"] = "nowhere";
+  fails(d, "torso.rings[1].joint: the skeleton has no joint 'nowhere'");
+  d = doc;
+  std::swap(d["torso"]["rings"][2], d["torso"]["rings"][3]);
+  fails(d, "torso.rings[3]: must lie above the ring before it");
+  d = doc;
+  d["torso"]["rings"][0]["radii"] = {0.1, 0.0};
+  fails(d, "torso.rings[0].radii: must be positive");
+  d = doc;
+  for (auto& c : d["capsules"]) {
+    if (c["from"] == "{s}_elbow") c["from"] = "{s}_shoulder";
+  }
+  fails(d, "capsules: has no capsule from {s}_elbow to {s}_wrist");
+}
+
+}  // namespace
+}  // namespace coverbal::ik
