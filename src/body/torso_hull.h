@@ -41,7 +41,8 @@ struct TorsoHull {
                                   std::string_view source = "avatar/body.json");
 };
 
-// The hull in one frame: each ring where its joint carries it. Nothing is allocated.
+// The hull in one frame: each ring where its joint carries it. Nothing is allocated. Per agent: queries
+// remember where the last one was (a hint), so one pose is not for concurrent queries.
 class TorsoHullPose {
  public:
   TorsoHullPose() = default;
