@@ -68,6 +68,7 @@ TorsoHull TorsoHull::from_body_json(std::string_view json, const Skeleton& skele
         const float theta = 2.0f * kPi * static_cast<float>(k) / static_cast<float>(kAngles);
         ring.radius[k] =
             superellipse_radius(static_cast<float>(radii[0]), static_cast<float>(radii[1]), exponent, theta);
+        ring.max_radius = std::max(ring.max_radius, ring.radius[k]);
       }
       hull.rings.push_back(ring);
       r.leave_rest();
@@ -96,20 +97,24 @@ void TorsoHullPose::update(std::span<const Transform> model) {
   for (int k = 0; k + 1 < count_; ++k) rise_[k] = centre_[k + 1] - centre_[k];
 }
 
-float TorsoHullPose::clearance(const Vec3& p) const {
-  constexpr float kOutside = std::numeric_limits<float>::infinity();
-  if (count_ < 2 || !(p.y() >= centre_[0].y()) || !(p.y() < centre_[count_ - 1].y())) return kOutside;
+bool TorsoHullPose::locate(const Vec3& p, int* ring, float* qx, float* qz, float* w) const {
+  if (count_ < 2 || !(p.y() >= centre_[0].y()) || !(p.y() < centre_[count_ - 1].y())) return false;
   // The ring below p: successive queries (points along one arm) are at nearby heights, so from the last one.
   int k = std::min(hint_, count_ - 2);
   while (k > 0 && p.y() < centre_[k].y()) --k;
   while (k + 2 < count_ && p.y() >= centre_[k + 1].y()) ++k;
   hint_ = k;
   const float span = rise_[k].y();
-  const float w = span > 1e-6f ? (p.y() - centre_[k].y()) / span : 0.0f;
+  *w = span > 1e-6f ? (p.y() - centre_[k].y()) / span : 0.0f;
   // In the frame of the ring below (the rings turn little against each other).
-  const Vec3 d = p - centre_[k] - w * rise_[k];
-  const float qx = x_axis_[k].dot(d), qz = z_axis_[k].dot(d);
-  const float distance = std::sqrt(qx * qx + qz * qz);
+  const Vec3 d = p - centre_[k] - *w * rise_[k];
+  *qx = x_axis_[k].dot(d);
+  *qz = z_axis_[k].dot(d);
+  *ring = k;
+  return true;
+}
+
+float TorsoHullPose::surface_distance(int k, float qx, float qz, float w, float distance) const {
   float theta = fast_atan2(qz, qx);
   if (theta < 0.0f) theta += 2.0f * kPi;
   const float at = theta * (static_cast<float>(TorsoHull::kAngles) / (2.0f * kPi));
@@ -120,6 +125,24 @@ float TorsoHullPose::clearance(const Vec3& p) const {
   const float r_lo = lo[i] + f * (lo[i + 1] - lo[i]);
   const float r_hi = hi[i] + f * (hi[i + 1] - hi[i]);
   return distance - (r_lo + w * (r_hi - r_lo));
+}
+
+float TorsoHullPose::clearance(const Vec3& p) const {
+  int k;
+  float qx, qz, w;
+  if (!locate(p, &k, &qx, &qz, &w)) return std::numeric_limits<float>::infinity();
+  return surface_distance(k, qx, qz, w, std::sqrt(qx * qx + qz * qz));
+}
+
+float TorsoHullPose::depth(const Vec3& p, float radius) const {
+  int k;
+  float qx, qz, w;
+  if (!locate(p, &k, &qx, &qz, &w)) return 0.0f;
+  // The surface between two rings lies within the wider one's widest radius from the axis.
+  const float reach = radius + std::max(hull_->rings[k].max_radius, hull_->rings[k + 1].max_radius);
+  const float distance2 = qx * qx + qz * qz;
+  if (distance2 >= reach * reach) return 0.0f;
+  return std::max(0.0f, radius - surface_distance(k, qx, qz, w, std::sqrt(distance2)));
 }
 
 }  // namespace coverbal::body

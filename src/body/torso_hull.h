@@ -25,6 +25,7 @@ struct TorsoHull {
     // Distance from the centre to the superellipse in the ring's plane (x left, z forward) at polar angle
     // k * 2 pi / kAngles from +x towards +z, one entry more closing the circle.
     std::array<float, kAngles + 1> radius{};
+    float max_radius = 0.0f;  // the largest entry: no interpolation between entries reaches farther
   };
   std::vector<Ring> rings;  // bottom to top, heights increasing
   // The arm's capsules (body.json's {s}_shoulder - {s}_elbow and {s}_elbow - {s}_wrist): their radius at
@@ -55,8 +56,17 @@ class TorsoHullPose {
   // Signed distance in metres from the torso's surface to p (model space), measured from the torso's axis
   // in the plane of the rings: negative inside. Above the top ring and below the bottom one: +infinity.
   float clearance(const Vec3& p) const;
+  // How deep a ball of `radius` about p lies in the torso: max(0, radius - clearance(p)), the same number,
+  // but skipping the ring's shape where p lies farther from the axis than the rings' widest.
+  float depth(const Vec3& p, float radius) const;
 
  private:
+  // Where p lies between rings k and k + 1 (false above and below them): its offset across the axis in the
+  // lower ring's frame and its fraction of the way up.
+  bool locate(const Vec3& p, int* k, float* qx, float* qz, float* w) const;
+  // The signed distance of a point located so, at `distance` from the axis.
+  float surface_distance(int k, float qx, float qz, float w, float distance) const;
+
   const TorsoHull* hull_ = nullptr;
   int count_ = 0;
   mutable int hint_ = 0;  // the ring the last query found itself above (a starting point, nothing more)

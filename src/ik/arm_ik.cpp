@@ -259,6 +259,9 @@ struct Candidate {
   bool feasible() const { return shoulder_ok && clear && wrist_ok; }
 };
 
+// Penetrations (summed, metres) within this of each other do not rank candidates: the orientation does.
+constexpr float kPenetrationTie = 1e-3f;
+
 // The arm's points tested against the torso, in model space, for one solve.
 struct Collision {
   const body::TorsoHullPose* hull = nullptr;
@@ -303,14 +306,17 @@ class ClosedForm {
   }
 
   // The closed form at swivel phi and its limit margins; with `violation`, also how far the wrist is out of
-  // its limits (what ranks candidates when none is feasible; skipped where only feasibility counts).
-  void evaluate(float phi, Candidate& c, bool violation = false) const {
+  // its limits and the arm's whole penetration (what ranks candidates when none is feasible; skipped where
+  // only feasibility counts). With a `rival` (shoulder within its limits) that the candidate is to beat,
+  // the ranking stops as soon as the torso shows it cannot (better(c, *rival) is then false).
+  void evaluate(float phi, Candidate& c, bool violation = false, const Candidate* rival = nullptr) const {
     const Quat turn = body::axis_angle(n_, sense_ * phi);
     c.phi = phi;
     c.shoulder = turn * shoulder_0_;
     c.shoulder_margin = shoulder_cone_.margin(c.shoulder, &shoulder_sector_);
     c.shoulder_ok = c.shoulder_margin >= 0.0f;
     c.margin = c.shoulder_margin;
+    c.wrist_violation = 0.0f;
     if (goal_ && c.shoulder_margin < -0.05f) {
       // Clearly outside the shoulder's cone: infeasible whatever the wrist does (and the fallbacks rank such
       // candidates by the shoulder alone), so the wrist is not even looked at.
@@ -322,22 +328,25 @@ class ClosedForm {
       c.wrist_margin = wrist_cone_.margin(c.wrist, &wrist_sector_);
       c.wrist_ok = c.wrist_margin >= 0.0f;
       c.margin = std::min(c.margin, c.wrist_margin);
-      c.wrist_violation = c.wrist_ok || !violation ? 0.0f : wrist_cone_.violation(c.wrist);
     } else {
       c.wrist = Quat::Identity();
       c.wrist_ok = true;
       c.wrist_margin = 1.0f;
-      c.wrist_violation = 0.0f;
     }
     c.clear = true;
     c.penetration = c.penetration_sum = 0.0f;
     // The torso only where it can decide: with the shoulder within its limits (the fallbacks rank others by
     // the shoulder alone), and, where only feasibility counts, with the wrist within its limits too.
+    bool beaten = false;
     if (collision_ && c.shoulder_ok && (c.wrist_ok || violation)) {
       // The turn's angle from its half-angle quaternion: cos = 2 w^2 - 1, sin = 2 w (v . n).
-      touch(2.0f * turn.w() * turn.w() - 1.0f, 2.0f * turn.w() * turn.vec().dot(n_), violation, c);
+      beaten = touch(2.0f * turn.w() * turn.w() - 1.0f, 2.0f * turn.w() * turn.vec().dot(n_), violation,
+                     rival && rival->shoulder_ok ? rival : nullptr, c);
       c.margin =
           std::min(c.margin, (collision_->params->collision_contact - c.penetration) * inverse_upper_length_);
+    }
+    if (violation && !c.wrist_ok && !beaten && c.wrist_violation == 0.0f) {
+      c.wrist_violation = wrist_cone_.violation(c.wrist);
     }
   }
 
@@ -346,19 +355,28 @@ class ClosedForm {
   const body::ReachCone& wrist_cone_;
   Vec3 n_;
   // How far the arm turned about n from phi = 0 (by the angle of this cosine and sine) lies inside the torso.
-  // With `whole` false (only feasibility counts) it stops at the first point deeper than contact.
-  void touch(float cos_turn, float sin_turn, bool whole, Candidate& c) const {
+  // With `whole` false (only feasibility counts) it stops at the first point deeper than contact; with a
+  // rival, where the arm is deeper than contact and deeper in all than the rival (or the rival is clear), and
+  // returns true then: the candidate cannot rank above the rival.
+  bool touch(float cos_turn, float sin_turn, bool whole, const Candidate* rival, Candidate& c) const {
     const Collision& k = *collision_;
     const ArmParameters& p = *k.params;
     const Vec3 elbow = k.shoulder + along_ + cos_turn * across_ + sin_turn * across_normal_;
-    // False once the arm is known not to be clear and no more is needed.
+    // As better(): a rival is beaten by a deeper sum only beyond the tie.
+    const float beaten_sum = !rival         ? std::numeric_limits<float>::infinity()
+                             : rival->clear ? 0.0f
+                                            : rival->penetration_sum + kPenetrationTie;
+    bool beaten = false;
+    // False once no more is needed: the arm is known not to be clear and (with a rival) not to beat it.
     auto test = [&](const Vec3& point, float radius) {
-      const float depth = radius - k.hull->clearance(point);
+      const float depth = k.hull->depth(point, radius);
       if (depth > 0.0f) {
         c.penetration = std::max(c.penetration, depth);
         c.penetration_sum += depth;
       }
-      return whole || c.penetration <= p.collision_contact;
+      if (c.penetration <= p.collision_contact) return true;
+      beaten = c.penetration_sum > beaten_sum;
+      return whole && !beaten;
     };
     bool go = test(elbow, std::max(k.upper_radius[1], k.forearm_radius[0]));
     for (int i = 0; go && i < p.upper_arm_points; ++i) {
@@ -372,6 +390,7 @@ class ClosedForm {
                 k.forearm_radius[0] + t * (k.forearm_radius[1] - k.forearm_radius[0]));
     }
     c.clear = c.penetration <= p.collision_contact;
+    return beaten;
   }
 
   const Quat* goal_;
@@ -392,7 +411,6 @@ bool better(const Candidate& a, const Candidate& b) {
   // Then the torso: an arm out of it before any orientation, else the least deep in it (differences within
   // a millimetre do not count: there the orientation decides).
   if (a.clear != b.clear) return a.clear;
-  constexpr float kPenetrationTie = 1e-3f;
   if (!a.clear && std::abs(a.penetration_sum - b.penetration_sum) > kPenetrationTie)
     return a.penetration_sum < b.penetration_sum;
   // Where the wrist cannot take the orientation, the swivel whose clamped hand comes nearest to it.
@@ -455,7 +473,7 @@ Candidate search_swivel(const ClosedForm& form, const ArmParameters& p, float ph
   float least_offset = 0.0f;
   for (int k = 1 - half; k <= half; ++k) {
     const float offset = static_cast<float>(k) * step;
-    form.evaluate(phi_star + offset, c, true);
+    form.evaluate(phi_star + offset, c, true, &least);
     if (better(c, least)) {
       least = c;
       least_offset = offset;
@@ -464,7 +482,7 @@ Candidate search_swivel(const ClosedForm& form, const ArmParameters& p, float ph
   float h = 0.5f * step;
   for (int b = 0; b < p.search_bisections && h > 1e-4f; ++b, h *= 0.5f) {
     for (const float sign : {1.0f, -1.0f}) {
-      form.evaluate(phi_star + least_offset + sign * h, c, true);
+      form.evaluate(phi_star + least_offset + sign * h, c, true, &least);
       if (better(c, least)) {
         least = c;
         least_offset += sign * h;
@@ -485,8 +503,10 @@ Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi
   constexpr float kStride = 1.0f * body::kDegToRad;
   // Frame by frame a twentieth of a degree is finer than any pose shows (and each step costs a limit test).
   constexpr float kTrackingTolerance = 1e-3f;
+  // With the violation: the same verdict (touch() stops early only for an arm already known not clear), and
+  // where it is infeasible, what the descent ranks.
   Candidate from, c;
-  form.evaluate(previous, from);
+  form.evaluate(previous, from, true);
   if (from.feasible()) {
     const int n = std::max(1, static_cast<int>(std::ceil(std::abs(delta) / kStride)));
     for (int i = 1; i <= n; ++i) {
@@ -498,14 +518,14 @@ Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi
   }
   // The previous swivel is infeasible now: the nearest feasible swivel within max_step, else the least
   // violating one there (a local descent of the violation, which moves continuously with the goal).
-  form.evaluate(previous, from, true);
   Candidate least = from;
   const int n = std::max(1, static_cast<int>(std::ceil(max_step / kStride)));
   Candidate inner[2] = {from, from};
   for (int i = 1; i <= n; ++i) {
     for (int side = 0; side < 2; ++side) {
       const float sign = side == 0 ? 1.0f : -1.0f;
-      form.evaluate(previous + sign * max_step * static_cast<float>(i) / static_cast<float>(n), c, true);
+      form.evaluate(previous + sign * max_step * static_cast<float>(i) / static_cast<float>(n), c, true,
+                    &least);
       if (c.feasible()) return boundary(form, p, previous, inner[side], c, kTrackingTolerance);
       inner[side] = c;
       if (better(c, least)) least = c;
@@ -522,7 +542,7 @@ Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi
   for (const float sign : {1.0f, -1.0f}) {
     const float phi = least.phi + sign * kTrackingTolerance;
     if (!within(phi)) continue;
-    form.evaluate(phi, c, true);
+    form.evaluate(phi, c, true, &least);
     if (better(c, least)) {
       least = c;
       way = sign;
@@ -533,7 +553,7 @@ Candidate track_swivel(const ClosedForm& form, const ArmParameters& p, float phi
   for (int b = 0; way != 0.0f && b < p.search_bisections; ++b, step *= 2.0f) {
     const float phi = least.phi + way * step;
     if (!within(phi)) break;
-    form.evaluate(phi, c, true);
+    form.evaluate(phi, c, true, &least);
     if (!better(c, least)) break;
     least = c;
   }

@@ -4,6 +4,7 @@
 // joints' limits by construction.
 #pragma once
 
+#include <array>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -14,16 +15,23 @@ namespace coverbal::motor {
 
 class JointChannels {
  public:
+  static constexpr int kMaxAngles = 64;  // channels in one set
+
   struct Joint {
     int index = -1;  // in the skeleton
     body::LimitKind kind = body::LimitKind::kEuler;
     int first = 0;  // its first channel
     int count = 0;  // its channels
+    // What its rotation is made of: a hinge's axis, an Euler joint's coordinate axes (0 x, 1 y, 2 z) in the
+    // order of its channels.
+    body::Vec3 hinge_axis = body::Vec3::UnitX();
+    std::array<int, 3> axes{0, 1, 2};
   };
 
   JointChannels() = default;
   // The channels of the named joints; throws coverbal::Error for an unknown joint or one whose limits are
-  // not Euler angles or a hinge (reach cones and free joints have no angle channels).
+  // not Euler angles or a hinge (reach cones and free joints have no angle channels), and for more than
+  // kMaxAngles channels.
   JointChannels(const body::Skeleton& skeleton, std::span<const std::string_view> names);
 
   int channels() const { return channels_; }

@@ -423,6 +423,36 @@ TEST(ArmIk, TheSwivelKeepsTheArmOutOfTheTorso) {
   EXPECT_TRUE(sol.reached());
 }
 
+TEST(TorsoHull, DepthIsTheClearanceBeyondARadius) {
+  // depth() skips the ring's shape far from the axis: the same numbers as the clearance everywhere, in a
+  // turned and leaning torso, including points just beyond the rings' widest radius.
+  const body::Skeleton& s = builtin::skeleton();
+  const body::TorsoHull h = body::TorsoHull::from_body_json(data::file("avatar/body.json"), s);
+  body::Pose pose(s);
+  pose.local[s.require("vl3")] = body::axis_angle(Vec3(0.3f, 1.0f, 0.2f).normalized(), 0.4f);
+  std::vector<body::Transform> model(static_cast<std::size_t>(s.size()));
+  body::local_to_model(s, pose, model);
+  body::TorsoHullPose hp(h);
+  hp.update(model);
+  float widest = 0.0f;
+  for (const auto& r : h.rings) widest = std::max(widest, r.max_radius);
+  const Vec3 centre = model[s.require("vl3")].translation;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> angle(-kPi, kPi), height(-0.45f, 0.35f), around(0.0f, 1.6f);
+  int inside = 0, skipped = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const float a = angle(rng), r = around(rng) * widest;
+    const Vec3 p = centre + Vec3(r * std::cos(a), height(rng), r * std::sin(a));
+    const float radius = 0.01f * static_cast<float>(i % 6);
+    const float expected = std::max(0.0f, radius - hp.clearance(p));
+    ASSERT_NEAR(hp.depth(p, radius), expected, 1e-6f) << p.transpose() << " radius " << radius;
+    inside += expected > 0.0f;
+    skipped += r > widest + radius;
+  }
+  EXPECT_GT(inside, 2000);
+  EXPECT_GT(skipped, 2000);
+}
+
 TEST(TorsoHull, ReadsTheAvatarsTorsoAndNamesWhatIsWrong) {
   const body::Skeleton& s = builtin::skeleton();
   const body::TorsoHull h = body::TorsoHull::from_body_json(data::file("avatar/body.json"), s);

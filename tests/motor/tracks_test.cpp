@@ -164,8 +164,11 @@ TEST(JointChannels, AnglesWithinLimitsRoundTrip) {
   for (int i = 0; i < 100; ++i) {
     for (int k = 0; k < c.channels(); ++k) a[k] = u(rng);
     c.write(a, local);
-    for (const auto& j : c.joints())
-      EXPECT_TRUE(s.within_limits(j.index, local[j.index], 1e-4f)) << s.name(j.index);
+    for (int j = 0; j < static_cast<int>(c.joints().size()); ++j) {
+      const int index = c.joints()[j].index;
+      EXPECT_TRUE(s.within_limits(index, local[index], 1e-4f)) << s.name(index);
+      EXPECT_LE(body::rotation_distance(c.rotation(j, a), local[index]), 1e-5f) << s.name(index);
+    }
     c.clamp(a);
     c.angles(local, back);
     for (int k = 0; k < c.channels(); ++k) EXPECT_NEAR(back[k], a[k], 1e-4f) << k;
