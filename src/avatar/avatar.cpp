@@ -152,6 +152,21 @@ class BodyBuilder {
       colors.push_back(color(ring_color ? *ring_color : *torso_color));
       r.finish();
     }
+    // Where the colour changes (the shirt's hem on the trousers), a seam halfway between the two rings: two
+    // coincident rings, one in each colour, so that the edge is a level line rather than a blend along the
+    // triangles' diagonals.
+    for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
+      if (colors[i] == colors[i + 1]) continue;
+      const Ring& a = rings[i];
+      const Ring& b = rings[i + 1];
+      const Ring seam{0.5f * (a.center + b.center),   a.u, a.v, 0.5f * (a.ru + b.ru), 0.5f * (a.rv + b.rv),
+                      Skin::mix(a.skin, b.skin, 0.5f)};
+      const Vec3 below = colors[i], above = colors[i + 1];
+      const auto at = static_cast<std::ptrdiff_t>(i) + 1;
+      rings.insert(rings.begin() + at, {seam, seam});
+      colors.insert(colors.begin() + at, {below, above});
+      i += 2;  // past the seam, to the upper ring
+    }
     Ring bottom = rings.front(), top = rings.back();
     bottom.center.y() -= 0.5f * bottom.rv;
     top.center.y() += 0.3f * top.rv;

@@ -42,7 +42,7 @@ Vec3 linear_from_srgb(const Vec3& c) {
 
 int segments_for_radius(float r) {
   const int n = static_cast<int>(std::ceil(2.0f * body::kPi * r / 0.012f));
-  return std::clamp(n, 8, 20);
+  return std::clamp(n, 8, 40);
 }
 
 void perpendicular_frame(const Vec3& d, const Vec3& hint, Vec3* u, Vec3* v) {
@@ -114,6 +114,10 @@ std::uint32_t MeshBuilder::loft(std::span<const Ring> rings, int segments, const
   }
   for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
     if (pole[i] && pole[i + 1]) continue;
+    // Coincident rings are a seam (each side its own colour and normals): nothing between them.
+    if (rings[i].center == rings[i + 1].center && rings[i].ru == rings[i + 1].ru &&
+        rings[i].rv == rings[i + 1].rv)
+      continue;
     // The rings' frames satisfy u x v = d; flip the winding where the loft runs against d.
     const Ring& ring = pole[i] ? rings[i + 1] : rings[i];
     const bool forward = ring.u.cross(ring.v).dot(rings[i + 1].center - rings[i].center) >= 0.0f;

@@ -50,7 +50,8 @@ class MeshBuilder {
   void begin_part(std::string name);
 
   // A tube through the rings in order, `segments` vertices around, closed wherever a ring is a pole.
-  // Faces point away from the ring centers. Returns the index of its first vertex.
+  // Faces point away from the ring centers. Two coincident rings in a row make a seam: nothing is spanned
+  // between them. Returns the index of its first vertex.
   std::uint32_t loft(std::span<const Ring> rings, int segments, const body::Vec3& color,
                      float exponent = 2.0f);
 
@@ -81,7 +82,7 @@ class MeshBuilder {
 // Linear RGB from an sRGB colour in [0, 1].
 body::Vec3 linear_from_srgb(const body::Vec3& srgb);
 
-// Segments around a tube of radius r: about one every 12 mm, 8 to 20.
+// Segments around a tube of radius r: about one every 12 mm, 8 to 40.
 int segments_for_radius(float r);
 
 // Two unit vectors completing d to a right-handed frame (u, v, d); u is `hint` made perpendicular to d when

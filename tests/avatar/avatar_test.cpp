@@ -103,6 +103,39 @@ TEST(Avatar, TrianglesFaceOutwards) {
   }
 }
 
+TEST(Avatar, TheShirtsHemIsALevelEdge) {
+  // Where the shirt meets the trousers, no triangle blends the two colours (a blend along the triangles'
+  // diagonals is what made the hem jagged), and the shirt's lowest vertices lie at one height at rest.
+  const SkinnedMesh& m = builtin::avatar().body;
+  const MeshPart* p = m.part("torso");
+  ASSERT_NE(p, nullptr);
+  const std::uint32_t first = p->first_vertex, end = p->first_vertex + p->vertex_count;
+  const Vec3 trousers = m.colors[first];  // the bottom pole's
+  int triangles = 0;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const std::uint32_t a = m.indices[t], b = m.indices[t + 1], c = m.indices[t + 2];
+    if (a < first || a >= end) continue;
+    ++triangles;
+    EXPECT_TRUE(m.colors[a] == m.colors[b] && m.colors[b] == m.colors[c]) << "triangle " << t / 3;
+  }
+  EXPECT_GT(triangles, 1000);
+  float low = 1e9f, high = -1e9f, trousers_top = -1e9f;
+  for (std::uint32_t v = first; v < end; ++v) {
+    const float y = m.positions[v].y();
+    if (m.colors[v] == trousers) {
+      trousers_top = std::max(trousers_top, y);
+    } else {
+      low = std::min(low, y);
+    }
+  }
+  for (std::uint32_t v = first; v < end; ++v) {
+    if (!(m.colors[v] == trousers) && m.positions[v].y() < low + 0.01f)
+      high = std::max(high, m.positions[v].y());
+  }
+  EXPECT_LT(high - low, 1e-4f);           // the shirt's lowest ring is level
+  EXPECT_NEAR(trousers_top, low, 1e-4f);  // and meets the trousers' top there
+}
+
 // Hand shapes show only if fingers are apart: at rest no point of one finger lies within 1 mm of the next.
 TEST(Avatar, FingersAreSeparate) {
   const SkinnedMesh& m = builtin::avatar().body;
