@@ -9,6 +9,7 @@
 
 #include "avatar/head.h"
 #include "avatar/mesh_builder.h"
+#include "body/torso_hull.h"
 #include "common/embedded_data.h"
 #include "common/error.h"
 
@@ -135,18 +136,17 @@ class BodyBuilder {
     const JsonArray ring_list = t.array("rings");
     const auto torso_color = t.find("color");  // of the rings that name none
     const int segments = t.integer_or("segments", 3, 256, 24);
-    const auto exponent = static_cast<float>(t.number_or("exponent", 0.1, 20.0, 2.0));
+    const float exponent = body::read_torso_exponent(t);
     t.finish();
     if (ring_list.size() < 2) ring_list.fail("needs two rings or more");
     std::vector<Ring> rings;
     std::vector<Vec3> colors;
     for (const JsonValue ring_value : ring_list) {
       const JsonObject r = ring_value.object();
-      const int j = joint(r.at("joint"), r.string("joint"));
-      const auto radii = positive_pair(r, "radii");
+      const body::TorsoRingShape shape = body::read_torso_ring(r, s_);
       // u x v = +y: the rings run upwards.
-      rings.push_back({s_.rest_positions()[j] + offset(r, "offset"), Vec3::UnitX(), -Vec3::UnitZ(), radii[0],
-                       radii[1], weights(r, Side{}, j)});
+      rings.push_back({s_.rest_positions()[shape.joint] + shape.offset, Vec3::UnitX(), -Vec3::UnitZ(),
+                       shape.radii[0], shape.radii[1], weights(r, Side{}, shape.joint)});
       const auto ring_color = r.find("color");
       if (!ring_color && !torso_color) r.fail("names no color, and the torso none either");
       colors.push_back(color(ring_color ? *ring_color : *torso_color));

@@ -37,37 +37,49 @@ std::array<float, 2> capsule_radius(const data::JsonArray& capsules, const std::
 
 }  // namespace
 
+TorsoRingShape read_torso_ring(const data::JsonObject& r, const Skeleton& skeleton) {
+  TorsoRingShape ring;
+  const data::JsonValue joint_value = r.at("joint");
+  const std::string name = joint_value.string();
+  ring.joint = skeleton.find(name);
+  if (ring.joint < 0) joint_value.fail("the skeleton has no joint '" + name + "'");
+  if (const auto o = r.find("offset")) {
+    const auto x = o->numbers<3>(-10.0, 10.0);
+    ring.offset = Vec3(static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2]));
+  }
+  const data::JsonValue radii_value = r.at("radii");
+  const auto radii = radii_value.numbers<2>(-10.0, 10.0);
+  if (!(radii[0] > 0.0) || !(radii[1] > 0.0)) radii_value.fail("must be positive");
+  ring.radii = {static_cast<float>(radii[0]), static_cast<float>(radii[1])};
+  return ring;
+}
+
+float read_torso_exponent(const data::JsonObject& torso) {
+  return static_cast<float>(torso.number_or("exponent", 0.1, 20.0, 2.0));
+}
+
 TorsoHull TorsoHull::from_body_json(std::string_view json, const Skeleton& skeleton,
                                     std::string_view source) {
   return data::read_json(json, source, [&](const data::JsonObject& root) {
     TorsoHull hull;
     const data::JsonObject torso = root.object("torso");
-    const auto exponent = static_cast<float>(torso.number_or("exponent", 0.1, 20.0, 2.0));
+    const float exponent = read_torso_exponent(torso);
     const data::JsonArray rings = torso.array("rings");
     if (rings.size() < 2) rings.fail("needs two rings or more");
     if (rings.size() > static_cast<std::size_t>(kMaxRings))
       rings.fail("has more than " + std::to_string(kMaxRings) + " rings");
     for (const data::JsonValue value : rings) {
       const data::JsonObject r = value.object();
-      const data::JsonValue joint_value = r.at("joint");
-      const std::string name = joint_value.string();
+      const TorsoRingShape shape = read_torso_ring(r, skeleton);
       Ring ring;
-      ring.joint = skeleton.find(name);
-      if (ring.joint < 0) joint_value.fail("the skeleton has no joint '" + name + "'");
-      if (const auto o = r.find("offset")) {
-        const auto x = o->numbers<3>(-10.0, 10.0);
-        ring.offset = Vec3(static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2]));
-      }
-      const data::JsonValue radii_value = r.at("radii");
-      const auto radii = radii_value.numbers<2>(0.0, 10.0);
-      if (!(radii[0] > 0.0) || !(radii[1] > 0.0)) radii_value.fail("must be positive");
+      ring.joint = shape.joint;
+      ring.offset = shape.offset;
       ring.height = skeleton.rest_positions()[ring.joint].y() + ring.offset.y();
       if (!hull.rings.empty() && !(ring.height > hull.rings.back().height))
         r.fail("must lie above the ring before it (the torso's rings rise)");
       for (int k = 0; k <= kAngles; ++k) {
         const float theta = 2.0f * kPi * static_cast<float>(k) / static_cast<float>(kAngles);
-        ring.radius[k] =
-            superellipse_radius(static_cast<float>(radii[0]), static_cast<float>(radii[1]), exponent, theta);
+        ring.radius[k] = superellipse_radius(shape.radii[0], shape.radii[1], exponent, theta);
         ring.max_radius = std::max(ring.max_radius, ring.radius[k]);
       }
       hull.rings.push_back(ring);

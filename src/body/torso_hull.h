@@ -12,7 +12,23 @@
 #include "body/pose.h"
 #include "body/skeleton.h"
 
+namespace coverbal::data {
+class JsonObject;
+}
+
 namespace coverbal::body {
+
+// The shape of one ring of data/avatar/body.json's torso, read alike by the avatar (which lofts it) and the
+// hull (which keeps the arms out of it): its joint, its offset from it and its half-axes (x to the left,
+// z forward). Throws coverbal::Error naming the path of a missing or wrong value.
+struct TorsoRingShape {
+  int joint = -1;
+  Vec3 offset = Vec3::Zero();
+  std::array<float, 2> radii{0.0f, 0.0f};
+};
+TorsoRingShape read_torso_ring(const data::JsonObject& ring, const Skeleton& skeleton);
+// The torso's superellipse exponent (2 when not given).
+float read_torso_exponent(const data::JsonObject& torso);
 
 struct TorsoHull {
   static constexpr int kMaxRings = 16;
