@@ -23,21 +23,26 @@ std::string RecentPhrases::key(const PhraseRequest& request) {
 
 Phrase RecentPhrases::synthesize(const PhraseRequest& request) {
   std::string k = key(request);
+  // The lock guards the table only: a kept phrase is shared, and copied (its audio) outside the lock.
+  std::shared_ptr<const Phrase> kept;
   {
     std::lock_guard lock(mutex_);
     if (const auto it = index_.find(k); it != index_.end()) {
       order_.splice(order_.begin(), order_, it->second);
       ++counts_.hits;
-      return *it->second->phrase;
+      kept = it->second->phrase;
+    } else {
+      ++counts_.misses;
     }
-    ++counts_.misses;
   }
+  if (kept) return *kept;
   Phrase phrase = synthesizer_.synthesize(request);
   const std::size_t bytes = phrase.samples.size() * sizeof(std::int16_t);
   if (limits_.phrases == 0 || bytes > limits_.bytes) return phrase;
+  kept = std::make_shared<const Phrase>(phrase);
   std::lock_guard lock(mutex_);
   if (index_.contains(k)) return phrase;  // another thread kept it meanwhile
-  order_.push_front({k, std::make_shared<const Phrase>(phrase), bytes});
+  order_.push_front({k, std::move(kept), bytes});
   index_.emplace(std::move(k), order_.begin());
   counts_.bytes += bytes;
   while (order_.size() > limits_.phrases || counts_.bytes > limits_.bytes) {
