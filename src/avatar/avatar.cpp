@@ -167,6 +167,27 @@ class BodyBuilder {
       colors.insert(colors.begin() + at, {below, above});
       i += 2;  // past the seam, to the upper ring
     }
+    // Rings about every 2 cm up the torso (each span divided evenly, everything interpolated), so that the
+    // surface is as fine up as round and its crossings with the limbs' capsules are smooth lines.
+    constexpr float kRingSpacing = 0.02f;
+    std::vector<Ring> fine;
+    std::vector<Vec3> fine_colors;
+    for (std::size_t i = 0; i < rings.size(); ++i) {
+      fine.push_back(rings[i]);
+      fine_colors.push_back(colors[i]);
+      if (i + 1 == rings.size()) break;
+      const Ring& a = rings[i];
+      const Ring& b = rings[i + 1];
+      const int spans = static_cast<int>(std::ceil((b.center - a.center).norm() / kRingSpacing));
+      for (int k = 1; k < spans; ++k) {
+        const float t = static_cast<float>(k) / static_cast<float>(spans);
+        fine.push_back({a.center + t * (b.center - a.center), a.u, a.v, a.ru + t * (b.ru - a.ru),
+                        a.rv + t * (b.rv - a.rv), Skin::mix(a.skin, b.skin, t)});
+        fine_colors.push_back(colors[i]);
+      }
+    }
+    rings = std::move(fine);
+    colors = std::move(fine_colors);
     Ring bottom = rings.front(), top = rings.back();
     bottom.center.y() -= 0.5f * bottom.rv;
     top.center.y() += 0.3f * top.rv;

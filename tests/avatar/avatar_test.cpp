@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -134,6 +135,12 @@ TEST(Avatar, TheShirtsHemIsALevelEdge) {
   }
   EXPECT_LT(high - low, 1e-4f);           // the shirt's lowest ring is level
   EXPECT_NEAR(trousers_top, low, 1e-4f);  // and meets the trousers' top there
+  // Rings about every 2 cm up the torso: no gap over 2 cm between the heights of its ring vertices (the
+  // closing poles, its first and last vertex, apart).
+  std::vector<float> heights;
+  for (std::uint32_t v = first + 1; v + 1 < end; ++v) heights.push_back(m.positions[v].y());
+  std::sort(heights.begin(), heights.end());
+  for (std::size_t i = 1; i < heights.size(); ++i) EXPECT_LE(heights[i] - heights[i - 1], 0.0201f) << i;
 }
 
 // Hand shapes show only if fingers are apart: at rest no point of one finger lies within 1 mm of the next.
