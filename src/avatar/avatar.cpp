@@ -152,23 +152,26 @@ class BodyBuilder {
       colors.push_back(color(ring_color ? *ring_color : *torso_color));
       r.finish();
     }
+    // A ring the way from a to b (everything interpolated).
+    const auto between = [](const Ring& a, const Ring& b, float t) {
+      return Ring{
+          a.center + t * (b.center - a.center), a.u, a.v, a.ru + t * (b.ru - a.ru), a.rv + t * (b.rv - a.rv),
+          Skin::mix(a.skin, b.skin, t)};
+    };
     // Where the colour changes (the shirt's hem on the trousers), a seam halfway between the two rings: two
     // coincident rings, one in each colour, so that the edge is a level line rather than a blend along the
     // triangles' diagonals.
     for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
       if (colors[i] == colors[i + 1]) continue;
-      const Ring& a = rings[i];
-      const Ring& b = rings[i + 1];
-      const Ring seam{0.5f * (a.center + b.center),   a.u, a.v, 0.5f * (a.ru + b.ru), 0.5f * (a.rv + b.rv),
-                      Skin::mix(a.skin, b.skin, 0.5f)};
+      const Ring seam = between(rings[i], rings[i + 1], 0.5f);
       const Vec3 below = colors[i], above = colors[i + 1];
       const auto at = static_cast<std::ptrdiff_t>(i) + 1;
       rings.insert(rings.begin() + at, {seam, seam});
       colors.insert(colors.begin() + at, {below, above});
       i += 2;  // past the seam, to the upper ring
     }
-    // Rings about every 2 cm up the torso (each span divided evenly, everything interpolated), so that the
-    // surface is as fine up as round and its crossings with the limbs' capsules are smooth lines.
+    // Rings about every 2 cm up the torso (each span divided evenly), so that the surface is as fine up as
+    // round and its crossings with the limbs' capsules are smooth lines.
     constexpr float kRingSpacing = 0.02f;
     std::vector<Ring> fine;
     std::vector<Vec3> fine_colors;
@@ -176,13 +179,10 @@ class BodyBuilder {
       fine.push_back(rings[i]);
       fine_colors.push_back(colors[i]);
       if (i + 1 == rings.size()) break;
-      const Ring& a = rings[i];
-      const Ring& b = rings[i + 1];
-      const int spans = static_cast<int>(std::ceil((b.center - a.center).norm() / kRingSpacing));
+      const int spans =
+          static_cast<int>(std::ceil((rings[i + 1].center - rings[i].center).norm() / kRingSpacing));
       for (int k = 1; k < spans; ++k) {
-        const float t = static_cast<float>(k) / static_cast<float>(spans);
-        fine.push_back({a.center + t * (b.center - a.center), a.u, a.v, a.ru + t * (b.ru - a.ru),
-                        a.rv + t * (b.rv - a.rv), Skin::mix(a.skin, b.skin, t)});
+        fine.push_back(between(rings[i], rings[i + 1], static_cast<float>(k) / static_cast<float>(spans)));
         fine_colors.push_back(colors[i]);
       }
     }
